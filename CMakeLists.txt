@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because CMake's FindHDF5 needs it for the parallel (Open MPI) build.
+project(fe2dem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# No -march=native and no -ffast-math: results must be bitwise reproducible on every
+# machine of the same architecture (determinism, restart continuity).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+option(FE2DEM_TESTS "Build the GoogleTest suite" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(WARNING "HDF5 found is not the parallel build; install libhdf5-openmpi-dev")
+endif()
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(micro)
+add_subdirectory(apps)
+
+if(FE2DEM_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Luding's adhesive elasto-plastic normal contact law (thesis eqs. 17-19;
+// S. Luding, Granular Matter 10 (2008) 235):
+//   loading          f = k1 delta                 while delta = delta_max < delta*_max,
+//   un-/reloading    f = k2(delta_max) (delta - delta_0),  delta_0 = delta_max (1 - k1/k2),
+//   adhesive branch  f = -kc delta,
+//   k2(delta_max) = k1 + (k2* - k1) delta_max / delta*_max, capped at k2*,
+//   delta*_max = k2*/(k2* - k1) phi 2 a_i a_j /(a_i + a_j),
+// plus a linear dashpot gamma_n d(delta)/dt. With k1 = k2* it is the linear spring-dashpot
+// f = k delta + gamma_n d(delta)/dt (kc and phi are then meaningless and ignored).
+// With constant_k2 the unloading stiffness is k2* whatever delta_max (Walton & Braun 1986).
+
+namespace fe2dem {
+
+/// Parameters of the normal law. Stiffnesses in N/m, viscosity in kg/s.
+struct LudingNormalParams {
+  double k1 = 0;      ///< plastic (first loading) stiffness, N/m
+  double k2_max = 0;  ///< elastic un-/reloading stiffness k2*, N/m
+  double kc = 0;      ///< adhesion stiffness, N/m
+  double phi = 0;     ///< plasticity depth (dimensionless), in (0, 1)
+  double gamma = 0;   ///< normal viscosity gamma_n, kg/s
+  /// Walton-Braun variant: un-/reloading always with k2* (no delta*_max, no stone regime).
+  bool constant_k2 = false;
+
+  bool is_linear() const { return k1 == k2_max; }
+  /// delta*_max for a pair with radii a_i, a_j (a_j = +inf for a wall), m.
+  double delta_star(double a_i, double a_j) const;
+  /// k2(delta_max) of eq. 19, N/m.
+  double k2(double delta_max, double delta_star) const;
+};
+
+/// History of one contact's normal law: the largest overlap reached (adjusted on the
+/// adhesive branch so that reloading is continuous).
+struct NormalHistory {
+  double delta_max = 0;  ///< m
+};
+
+struct NormalForce {
+  double elastic = 0;  ///< hysteretic (spring) part, N, positive = repulsive
+  double total = 0;    ///< elastic + viscous, N
+  double energy = 0;   ///< elastic energy recoverable along the unloading branch, J
+};
+
+/// Normal force for overlap `delta` > 0 (m) and overlap rate `delta_dot` (m/s);
+/// updates the history.
+NormalForce luding_normal_force(const LudingNormalParams& p, double delta, double delta_dot,
+                                double delta_star, NormalHistory& h);
+
+}  // namespace fe2dem

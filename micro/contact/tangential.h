@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// One routine for the three tangential resistances of Luding's model (thesis section 3.5;
+// Luding, Granular Matter 10 (2008) 235, section 2.2): sliding (force), rolling and torsion
+// (quasi-forces whose torques follow from the contact radius). Each is an elastic spring
+// with history xi, a viscous part and a static/dynamic Coulomb limit:
+//   trial   f0 = -k xi - gamma v,
+//   stick   |f0| <= mu_s f_N (or <= mu_d f_N while sliding):   f = f0,  xi += v dt,
+//   slip    f = mu_d f_N f0/|f0|,  xi = -(f + gamma v)/k  (spring consistent with the slip).
+// Before use the spring is kept in the tangent plane (sliding, rolling) or on the normal
+// axis (torsion) as the contact rotates, with its length preserved.
+#include "micro/base/types.h"
+
+namespace fe2dem {
+
+/// Parameters of one tangential resistance. k in N/m, gamma in kg/s.
+struct TangentialParams {
+  double k = 0;          ///< spring stiffness
+  double mu_static = 0;  ///< static Coulomb coefficient
+  double mu_dynamic = 0; ///< dynamic Coulomb coefficient
+  double gamma = 0;      ///< viscosity
+  /// False when the resistance can never be non-zero (then it is skipped).
+  bool active() const { return (k > 0 && mu_static > 0) || gamma > 0; }
+};
+
+/// History of one resistance at one contact.
+struct TangentialHistory {
+  Vec3 spring = Vec3::Zero();  ///< xi, m
+  bool sliding = false;        ///< in dynamic (slip) state
+};
+
+/// Which subspace the spring lives in: the plane normal to n, or the axis n.
+enum class SpringSpace { Plane, Axis };
+
+/// Force (or quasi-force) for the relative velocity `v` (already in the subspace), the
+/// normal force `f_normal` that sets the Coulomb limit (N, clamped at 0), the time step
+/// `dt` (s) and the contact normal `n`; updates the history.
+Vec3 tangential_force(const TangentialParams& p, const Vec3& v, double f_normal, double dt,
+                      const Vec3& n, SpringSpace space, TangentialHistory& h);
+
+/// Elastic energy stored in the spring, J.
+inline double tangential_energy(const TangentialParams& p, const TangentialHistory& h) {
+  return 0.5 * p.k * h.spring.squaredNorm();
+}
+
+}  // namespace fe2dem

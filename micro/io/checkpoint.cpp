@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: MIT
+#include "micro/io/checkpoint.h"
+
+#include <filesystem>
+
+#include "micro/base/error.h"
+#include "micro/io/hdf5_file.h"
+
+namespace fe2dem {
+
+namespace {
+
+constexpr const char* kFormat = "fe2dem-dem-checkpoint-1";
+
+std::vector<double> flat(const std::vector<Vec3>& v) {
+  std::vector<double> out(3 * v.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int d = 0; d < 3; ++d) out[3 * i + d] = v[i][d];
+  return out;
+}
+std::vector<Vec3> unflat(const std::vector<double>& f) {
+  std::vector<Vec3> v(f.size() / 3);
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(f[3 * i], f[3 * i + 1], f[3 * i + 2]);
+  return v;
+}
+std::vector<double> flat(const Mat3& m) {
+  std::vector<double> out(9);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out[3 * i + j] = m(i, j);
+  return out;
+}
+Mat3 unflat_mat(const std::vector<double>& f) {
+  FE2DEM_CHECK(f.size() == 9, "expected a 3x3 matrix, found " << f.size() << " values");
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = f[3 * i + j];
+  return m;
+}
+
+// Contact histories: delta_max, 3 springs (9), 3 sliding flags, delta, fn, force (3).
+constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3;
+
+void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& f, double* row) {
+  row[0] = h.normal.delta_max;
+  const TangentialHistory* t[3] = {&h.sliding, &h.rolling, &h.torsion};
+  for (int k = 0; k < 3; ++k) {
+    for (int d = 0; d < 3; ++d) row[1 + 3 * k + d] = t[k]->spring[d];
+    row[10 + k] = t[k]->sliding ? 1.0 : 0.0;
+  }
+  row[13] = delta;
+  row[14] = fn;
+  for (int d = 0; d < 3; ++d) row[15 + d] = f[d];
+}
+
+void unpack_history(const double* row, ContactHistory& h, double& delta, double& fn, Vec3& f) {
+  h.normal.delta_max = row[0];
+  TangentialHistory* t[3] = {&h.sliding, &h.rolling, &h.torsion};
+  for (int k = 0; k < 3; ++k) {
+    for (int d = 0; d < 3; ++d) t[k]->spring[d] = row[1 + 3 * k + d];
+    t[k]->sliding = row[10 + k] != 0.0;
+  }
+  delta = row[13];
+  fn = row[14];
+  f = Vec3(row[15], row[16], row[17]);
+}
+
+void write_state(H5Group& g, const System& s) {
+  const Particles& P = s.particles;
+  g.write_string("format", kFormat);
+  g.write_scalar("time", s.time);
+  g.write_scalar("step", static_cast<std::int64_t>(s.step));
+  g.write_scalar("growing", static_cast<std::int64_t>(s.growing));
+  g.write_scalar("n_rebuilds", s.n_rebuilds());
+  g.write_scalar("elastic_energy", s.elastic_energy());
+  g.write("contact_stress_sum", flat(s.contact_stress_sum()), 3);
+
+  auto p = g.create_group("particles");
+  p.write("position", flat(P.x), 3);
+  p.write("velocity", flat(P.v), 3);
+  p.write("angular_velocity", flat(P.omega), 3);
+  p.write("force", flat(P.f), 3);
+  p.write("torque", flat(P.torque), 3);
+  p.write("radius", P.radius);
+  p.write("mass", P.mass);
+  p.write("inertia", P.inertia);
+  std::vector<std::int64_t> img(3 * P.size());
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (int d = 0; d < 3; ++d) img[3 * i + d] = P.image[i][d];
+  p.write("image", img, 3);
+
+  if (s.walls) {
+    auto w = g.create_group("walls");
+    std::vector<double> pos, start, vel, force;
+    for (int k = 0; k < WallBox::n_walls; ++k) {
+      const Wall& wl = s.walls->wall(k);
+      pos.push_back(wl.position);
+      start.push_back(wl.stage_start_position);
+      vel.push_back(wl.velocity);
+      for (int d = 0; d < 3; ++d) force.push_back(wl.force[d]);
+    }
+    w.write("position", pos);
+    w.write("stage_start_position", start);
+    w.write("velocity", vel);
+    w.write("force", force, 3);
+    w.write_scalar("stage_t0", s.walls->stage_t0());
+  }
+  if (s.cell) {
+    auto c = g.create_group("cell");
+    c.write("H", flat(s.cell->H()), 3);
+    c.write("L", flat(s.cell->L()), 3);
+    c.write("H_stage", flat(s.cell->H_stage()), 3);
+    c.write_scalar("stage_t0", s.cell->stage_t0());
+  }
+
+  auto l = g.create_group("lists");
+  const auto& pairs = s.pairs();
+  std::vector<std::int64_t> idx;
+  std::vector<double> hist(pairs.size() * kHistCols);
+  idx.reserve(pairs.size() * 6);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const ParticlePair& pr = pairs[k];
+    for (std::int64_t v : {std::int64_t(pr.i), std::int64_t(pr.j), std::int64_t(pr.shift[0]),
+                           std::int64_t(pr.shift[1]), std::int64_t(pr.shift[2]),
+                           std::int64_t(pr.touching)})
+      idx.push_back(v);
+    pack_history(pr.history, pr.delta, pr.fn, pr.force, &hist[k * kHistCols]);
+  }
+  l.write("pairs", idx, 6);
+  l.write("pair_history", hist, kHistCols);
+  const auto& wpairs = s.wall_pairs();
+  std::vector<std::int64_t> widx;
+  std::vector<double> whist(wpairs.size() * kHistCols);
+  for (std::size_t k = 0; k < wpairs.size(); ++k) {
+    const WallPair& pr = wpairs[k];
+    for (std::int64_t v : {std::int64_t(pr.i), std::int64_t(pr.wall), std::int64_t(pr.touching)})
+      widx.push_back(v);
+    pack_history(pr.history, pr.delta, pr.fn, pr.force, &whist[k * kHistCols]);
+  }
+  l.write("wall_pairs", widx, 3);
+  l.write("wall_pair_history", whist, kHistCols);
+  const System::ListState& ref = s.list_state();
+  l.write("x_ref", flat(ref.x_ref), 3);
+  l.write("a_ref", ref.a_ref);
+  l.write("H_ref", flat(ref.H_ref), 3);
+  l.write("wall_ref", std::vector<double>(ref.wall_ref.begin(), ref.wall_ref.end()));
+}
+
+void read_state(const H5Group& g, System& s, bool keep_time) {
+  const std::string format = g.read_string("format");
+  FE2DEM_CHECK(format == kFormat, "unsupported checkpoint format '" << format << "' (expected "
+                                                                      << kFormat << ")");
+  Particles& P = s.particles;
+  auto p = g.open_group("particles");
+  P = Particles{};
+  const auto x = unflat(p.read_doubles("position", 3));
+  P.resize(x.size());
+  P.x = x;
+  P.v = unflat(p.read_doubles("velocity", 3));
+  P.omega = unflat(p.read_doubles("angular_velocity", 3));
+  P.f = unflat(p.read_doubles("force", 3));
+  P.torque = unflat(p.read_doubles("torque", 3));
+  P.radius = p.read_doubles("radius");
+  P.mass = p.read_doubles("mass");
+  P.inertia = p.read_doubles("inertia");
+  const auto img = p.read_ints("image", 3);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    P.image[i] = Int3(int(img[3 * i]), int(img[3 * i + 1]), int(img[3 * i + 2]));
+  FE2DEM_CHECK(P.v.size() == P.size() && P.radius.size() == P.size() && P.mass.size() == P.size(),
+               "inconsistent particle arrays in checkpoint");
+
+  if (g.has("walls")) {
+    auto w = g.open_group("walls");
+    const auto pos = w.read_doubles("position"), start = w.read_doubles("stage_start_position"),
+               vel = w.read_doubles("velocity"), force = w.read_doubles("force", 3);
+    if (!s.walls) s.walls = WallBox(Vec3::Zero(), Vec3::Ones());
+    for (int k = 0; k < WallBox::n_walls; ++k) {
+      Wall& wl = s.walls->wall(k);
+      wl.position = pos[k];
+      wl.stage_start_position = keep_time ? start[k] : pos[k];
+      wl.velocity = keep_time ? vel[k] : 0.0;
+      wl.force = Vec3(force[3 * k], force[3 * k + 1], force[3 * k + 2]);
+    }
+    s.walls->set_stage_t0(keep_time ? w.read_double("stage_t0") : 0.0);
+  }
+  if (g.has("cell")) {
+    auto c = g.open_group("cell");
+    const Mat3 H = unflat_mat(c.read_doubles("H", 3));
+    if (!s.cell) s.cell = PeriodicCell(H);
+    s.cell->set_H(H);
+    if (keep_time)
+      s.cell->restore_stage(unflat_mat(c.read_doubles("H_stage", 3)), c.read_double("stage_t0"),
+                            unflat_mat(c.read_doubles("L", 3)));
+  }
+
+  auto l = g.open_group("lists");
+  const auto idx = l.read_ints("pairs", 6);
+  const auto hist = l.read_doubles("pair_history", kHistCols);
+  std::vector<ParticlePair> pairs(idx.size() / 6);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    ParticlePair& pr = pairs[k];
+    pr.i = static_cast<std::uint32_t>(idx[6 * k]);
+    pr.j = static_cast<std::uint32_t>(idx[6 * k + 1]);
+    pr.shift = Int3(int(idx[6 * k + 2]), int(idx[6 * k + 3]), int(idx[6 * k + 4]));
+    pr.touching = idx[6 * k + 5] != 0;
+    unpack_history(&hist[k * kHistCols], pr.history, pr.delta, pr.fn, pr.force);
+  }
+  const auto widx = l.read_ints("wall_pairs", 3);
+  const auto whist = l.read_doubles("wall_pair_history", kHistCols);
+  std::vector<WallPair> wpairs(widx.size() / 3);
+  for (std::size_t k = 0; k < wpairs.size(); ++k) {
+    WallPair& pr = wpairs[k];
+    pr.i = static_cast<std::uint32_t>(widx[3 * k]);
+    pr.wall = int(widx[3 * k + 1]);
+    pr.touching = widx[3 * k + 2] != 0;
+    unpack_history(&whist[k * kHistCols], pr.history, pr.delta, pr.fn, pr.force);
+  }
+  System::ListState ref;
+  ref.x_ref = unflat(l.read_doubles("x_ref", 3));
+  ref.a_ref = l.read_doubles("a_ref");
+  ref.H_ref = unflat_mat(l.read_doubles("H_ref", 3));
+  const auto wr = l.read_doubles("wall_ref");
+  for (int k = 0; k < WallBox::n_walls && k < int(wr.size()); ++k) ref.wall_ref[k] = wr[k];
+  s.restore(std::move(pairs), std::move(wpairs), std::move(ref),
+            unflat_mat(g.read_doubles("contact_stress_sum", 3)), g.read_double("elastic_energy"),
+            g.read_int("n_rebuilds"));
+  if (keep_time) {
+    s.time = g.read_double("time");
+    s.step = g.read_int("step");
+    s.growing = g.read_int("growing") != 0;
+  } else {
+    // A new experiment on a prepared sample: its own clock and the deck's density.
+    s.time = 0;
+    s.step = 0;
+    s.growing = false;
+    for (std::size_t i = 0; i < P.size(); ++i) P.set_radius(i, P.radius[i], s.density);
+  }
+}
+
+}  // namespace
+
+void save_checkpoint(const std::string& path, const System& s, const RunPosition& pos) {
+  const std::string tmp = path + ".tmp";
+  {
+    H5File f(tmp, H5File::Mode::Create);
+    H5Group root = f.root();
+    auto g = root.create_group("state");
+    write_state(g, s);
+    g.write_scalar("stage", pos.stage);
+    g.write_scalar("stage_first_step", pos.stage_first_step);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+RunPosition load_checkpoint(const std::string& path, System& s) {
+  H5File f(path, H5File::Mode::Read);
+  H5Group root = f.root();
+  auto g = root.open_group("state");
+  read_state(g, s, true);
+  return RunPosition{g.read_int("stage"), g.read_int("stage_first_step")};
+}
+
+RunPosition read_run_position(const std::string& path) {
+  H5File f(path, H5File::Mode::Read);
+  H5Group root = f.root();
+  auto g = root.open_group("state");
+  return RunPosition{g.read_int("stage"), g.read_int("stage_first_step")};
+}
+
+void load_sample(const std::string& path, bool periodic, System& s) {
+  H5File f(path, H5File::Mode::Read);
+  H5Group root = f.root();
+  auto g = root.open_group("state");
+  FE2DEM_CHECK(g.has(periodic ? "cell" : "walls"),
+               "sample file '" << path << "' has no " << (periodic ? "periodic cell" : "wall box")
+                               << "; the deck's boundary must match the sample's");
+  read_state(g, s, false);
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Checkpoint/restart of a DEM system through HDF5. A checkpoint holds everything the
+// integrator carries from one step to the next - particles with their forces, the
+// boundary, the Verlet lists with every contact history and the rebuild references - so
+// a restarted run continues bit for bit. The same file serves as a prepared sample.
+#include <cstdint>
+#include <string>
+
+#include "micro/system.h"
+
+namespace fe2dem {
+
+/// Where in the deck's stage list a checkpoint was taken.
+struct RunPosition {
+  std::int64_t stage = 0;             ///< index of the stage in progress
+  std::int64_t stage_first_step = 0;  ///< global step at which that stage began
+};
+
+/// Writes atomically (temporary file, then rename).
+void save_checkpoint(const std::string& path, const System& s, const RunPosition& pos);
+/// Restores the full state into a system configured from the same deck.
+RunPosition load_checkpoint(const std::string& path, System& s);
+/// Only the run position stored in a checkpoint.
+RunPosition read_run_position(const std::string& path);
+/// Reads a prepared sample (a checkpoint of another run) as the starting state of a new
+/// run: particles, boundary geometry and contact histories; time and step restart at 0.
+void load_sample(const std::string& path, bool periodic, System& s);
+
+}  // namespace fe2dem

@@ -1,0 +1,330 @@
+// SPDX-License-Identifier: MIT
+#include "micro/io/deck.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "micro/base/error.h"
+#include "micro/io/checkpoint.h"
+#include "micro/io/input.h"
+
+namespace fe2dem {
+
+namespace {
+
+Units read_units(InputMap& root) {
+  Units u;
+  auto m = root.optional_map("units");
+  if (!m) {
+    root.set_units(u);
+    return u;
+  }
+  u.system = m->choice("system", {"SI", "thesis"}, "SI");
+  if (u.system == "thesis") {
+    // The unit factors themselves are SI numbers.
+    u.time_unit = m->number("time_unit", dims::none, Range::positive());
+    u.length_unit = m->number("length_unit", dims::none, Range::positive(), 1.0);
+    u.mass_unit = m->number("mass_unit", dims::none, Range::positive(), 1.0);
+  }
+  m->finish();
+  root.set_units(u);
+  return u;
+}
+
+void read_normal(InputMap& m, LudingNormalParams& p) {
+  const std::string law = m.choice("law", {"luding", "linear"}, "luding");
+  if (law == "linear") {
+    p.k1 = p.k2_max = m.number("k", dims::stiffness, Range::positive());
+    p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(), 0.0);
+    m.finish();
+    return;
+  }
+  p.k1 = m.number("k1", dims::stiffness, Range::positive());
+  p.k2_max = m.number("k2_max", dims::stiffness, Range::positive());
+  if (p.k1 > p.k2_max)
+    m.fail("k1", "k1 <= k2_max (the plastic loading stiffness cannot exceed the elastic one; k2_max = " +
+                     std::to_string(p.k2_max) + " N/m)");
+  p.kc = m.number("kc", dims::stiffness, Range::non_negative(), 0.0);
+  p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(), 0.0);
+  p.constant_k2 = m.choice("k2", {"luding", "constant"}, "luding") == "constant";
+  if (!p.is_linear() && !p.constant_k2) {
+    p.phi = m.number("phi", dims::none, Range::open(0.0, 1.0));
+  } else {
+    p.phi = m.number("phi", dims::none, Range::open(0.0, 1.0), 0.1);
+  }
+  m.finish();
+}
+
+void read_tangential(InputMap& m, TangentialParams& p) {
+  p.k = m.number("k", dims::stiffness, Range::non_negative(), p.k / m.units().to_si(dims::stiffness));
+  if (m.has("mu")) {
+    p.mu_static = p.mu_dynamic = m.number("mu", dims::none, Range::non_negative());
+  } else {
+    p.mu_static = m.number("mu_static", dims::none, Range::non_negative(), p.mu_static);
+    p.mu_dynamic = m.number("mu_dynamic", dims::none, Range::non_negative(), p.mu_static);
+  }
+  if (p.mu_dynamic > p.mu_static)
+    m.fail("mu_dynamic", "mu_dynamic <= mu_static (" + std::to_string(p.mu_static) + ")");
+  p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(),
+                     p.gamma / m.units().to_si(dims::viscosity));
+  m.finish();
+}
+
+void read_law(InputMap& m, ContactLaw& law, bool normal_required) {
+  if (normal_required || m.has("normal")) {
+    auto n = m.map("normal");
+    read_normal(n, law.normal);
+  }
+  for (auto [key, target] : {std::pair{"sliding", &law.sliding}, std::pair{"rolling", &law.rolling},
+                             std::pair{"torsion", &law.torsion}})
+    if (auto t = m.optional_map(key)) read_tangential(*t, *target);
+}
+
+std::array<WallMotion, WallBox::n_walls> read_walls(InputMap& m) {
+  std::array<WallMotion, WallBox::n_walls> out{};
+  std::array<bool, WallBox::n_walls> seen{};
+  for (const char* name : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max", "bottom", "top"}) {
+    auto w = m.optional_map(name);
+    if (!w) continue;
+    const int idx = WallBox::index(name);
+    if (seen[idx]) w->fail_here("wall given twice (bottom = z_min, top = z_max)");
+    seen[idx] = true;
+    WallMotion& mo = out[idx];
+    const std::string kind = w->one_of({"fixed", "sinusoid", "velocity", "servo"});
+    if (kind == "fixed") {
+      w->boolean("fixed", true);
+      mo.kind = WallMotion::Kind::Fixed;
+    } else if (kind == "sinusoid") {
+      auto s = w->map("sinusoid");
+      mo.kind = WallMotion::Kind::Sinusoid;
+      mo.amplitude = s.number("amplitude", dims::length, Range::any());
+      mo.period = s.number("period", dims::time, Range::positive());
+      s.finish();
+    } else if (kind == "velocity") {
+      mo.kind = WallMotion::Kind::Velocity;
+      mo.speed = w->number("velocity", dims::velocity);
+    } else {
+      auto s = w->map("servo");
+      mo.kind = WallMotion::Kind::Servo;
+      mo.stress = s.number("stress", dims::stress, Range::positive());
+      mo.rate = s.number("rate", dims::rate, Range::positive());
+      s.finish();
+    }
+    w->finish();
+  }
+  m.finish();
+  return out;
+}
+
+CellControl read_cell(InputMap& m, double duration) {
+  CellControl c;
+  c.duration = duration;
+  if (m.has("velocity_gradient") && m.has("F"))
+    m.fail_here("give either velocity_gradient or F, not both");
+  if (m.has("velocity_gradient")) c.velocity_gradient = m.matrix("velocity_gradient", dims::rate);
+  if (m.has("F")) {
+    c.target_F = m.matrix("F", dims::none);
+    if (c.target_F->determinant() <= 0) m.fail("F", "a deformation gradient with det F > 0");
+  }
+  if (auto s = m.optional_map("stress")) {
+    // Components under servo control: Cauchy stress, tension positive (xx, yy, ...).
+    const char* names[3][3] = {{"xx", "xy", "xz"}, {"yx", "yy", "yz"}, {"zx", "zy", "zz"}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (auto v = s->optional_number(names[i][j], dims::stress)) {
+          c.servo[i][j] = true;
+          c.target_stress(i, j) = *v;
+        }
+    s->finish();
+  }
+  if (auto p = m.optional_number("pressure", dims::stress, Range::positive())) {
+    for (int i = 0; i < 3; ++i) {
+      if (c.servo[i][i]) m.fail("pressure", "either pressure or diagonal stress components, not both");
+      c.servo[i][i] = true;
+      c.target_stress(i, i) = -*p;
+    }
+  }
+  bool any_servo = false;
+  double largest = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (c.servo[i][j]) {
+        any_servo = true;
+        largest = std::max(largest, std::abs(c.target_stress(i, j)));
+      }
+  if (any_servo) {
+    auto s = m.map("servo");
+    c.servo_rate = s.number("rate", dims::rate, Range::positive());
+    c.stress_scale = s.number("stress_scale", dims::stress, Range::positive(),
+                              largest / m.units().to_si(dims::stress));
+    if (!(c.stress_scale > 0)) s.fail("stress_scale", "a positive stress (all targets are zero)");
+    s.finish();
+  }
+  m.finish();
+  return c;
+}
+
+// Uniform double in [0, 1) from 53 random bits (identical on every platform).
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
+  const long long count = g.integer("count", 1, 100000000);
+  auto r = g.map("radius");
+  const std::vector<double> ab = r.numbers("uniform", 2, dims::length, Range::positive());
+  r.finish();
+  if (ab[0] > ab[1]) g.fail("radius", "uniform: [a_min, a_max] with a_min <= a_max");
+  const double speed = g.number("speed", dims::velocity, Range::non_negative(), 0.0);
+  const std::uint64_t seed = static_cast<std::uint64_t>(g.integer("seed", 0, (1LL << 62), 1));
+  g.finish();
+  seed_out = seed;
+
+  // Simple cubic lattice filling the box (thesis section 4.2.1).
+  const Mat3 H = s.cell ? s.cell->H() : Mat3(s.walls->extent().asDiagonal());
+  const Vec3 origin = s.cell ? Vec3::Zero() : s.walls->lo();
+  const int per_side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count)) - 1e-9));
+  const Vec3 widths = s.cell ? s.cell->perpendicular_widths() : s.walls->extent();
+  const double spacing = widths.minCoeff() / per_side;
+  if (2.0 * ab[1] >= spacing)
+    g.fail("radius", "a_max below half the lattice spacing (" + std::to_string(0.5 * spacing) +
+                         " m for " + std::to_string(count) + " particles in this box)");
+  std::mt19937_64 rng(seed);
+  s.particles = Particles{};
+  for (long long n = 0; n < count; ++n) {
+    const int i = static_cast<int>(n / (per_side * per_side));
+    const int j = static_cast<int>((n / per_side) % per_side);
+    const int k = static_cast<int>(n % per_side);
+    const Vec3 frac((i + 0.5) / per_side, (j + 0.5) / per_side, (k + 0.5) / per_side);
+    const double a = ab[0] + (ab[1] - ab[0]) * uniform01(rng);
+    s.particles.add(origin + H * frac, a, s.density);
+    // Isotropic direction, magnitude uniform in [0, speed].
+    const double cz = 2.0 * uniform01(rng) - 1.0, phi = 2.0 * std::numbers::pi * uniform01(rng);
+    const double sz = std::sqrt(std::max(0.0, 1.0 - cz * cz));
+    const double mag = speed * uniform01(rng);
+    s.particles.v.back() = mag * Vec3(sz * std::cos(phi), sz * std::sin(phi), cz);
+  }
+}
+
+}  // namespace
+
+Deck load_deck(const std::string& file) {
+  InputMap root = InputMap::load(file);
+  Deck d;
+  d.file = file;
+  d.units = read_units(root);
+  System& s = d.system;
+
+  // Species: the particle law, and the wall law (defaults to the particle law).
+  {
+    auto species = root.map("species");
+    auto p = species.map("particle");
+    s.density = p.number("density", dims::density, Range::positive());
+    read_law(p, s.particle_law, true);
+    p.finish();
+    s.wall_law = s.particle_law;
+    if (auto w = species.optional_map("wall")) {
+      const std::string base = w->choice("same_as", {"particle"}, "particle");
+      (void)base;
+      read_law(*w, s.wall_law, false);
+      w->finish();
+    }
+    species.finish();
+  }
+  if (auto b = root.optional_map("background_damping")) {
+    s.gamma_b = b->number("translation", dims::viscosity, Range::non_negative(), 0.0);
+    s.gamma_br = b->number("rotation", dims::viscosity, Range::non_negative(), 0.0);
+    b->finish();
+  }
+  if (root.has("gravity")) {
+    const auto g = root.numbers("gravity", 3, dims::acceleration);
+    s.gravity = Vec3(g[0], g[1], g[2]);
+  }
+
+  // Sample source first: a sample read from a file brings its own boundary geometry.
+  auto sample = root.map("sample");
+  const std::string source = sample.one_of({"generate", "from"});
+  auto boundary = root.map("boundary");
+  const std::string kind = boundary.one_of({"walls", "periodic"});
+  auto bmap = boundary.map(kind);
+  if (source == "from") {
+    d.sample_from = sample.string("from");
+    if (bmap.has("box") || bmap.has("H"))
+      bmap.fail_here("the geometry comes from the sample file '" + *d.sample_from +
+                     "'; remove box/H here");
+    load_sample(*d.sample_from, kind == "periodic", s);
+  } else {
+    if (kind == "walls") {
+      const auto box = bmap.numbers("box", 3, dims::length, Range::positive());
+      s.walls = WallBox(Vec3::Zero(), Vec3(box[0], box[1], box[2]));
+    } else {
+      Mat3 H;
+      if (bmap.has("H")) {
+        H = bmap.matrix("H", dims::length);
+        if (H.determinant() <= 0) bmap.fail("H", "cell vectors (columns) with det H > 0");
+      } else {
+        const auto box = bmap.numbers("box", 3, dims::length, Range::positive());
+        H = Vec3(box[0], box[1], box[2]).asDiagonal();
+      }
+      s.cell = PeriodicCell(H);
+    }
+    auto g = sample.map("generate");
+    generate_sample(g, s, d.seed);
+  }
+  bmap.finish();
+  boundary.finish();
+  sample.finish();
+
+  // Run controls.
+  {
+    auto r = root.map("run");
+    s.dt = r.number("dt", dims::time, Range::positive());
+    d.run.dt = s.dt;
+    d.run.record_every = r.integer("record_every", 1, 1LL << 40, 100);
+    d.run.snapshot_every = r.integer("snapshot_every", 0, 1LL << 40, 0);
+    d.run.checkpoint_every = r.integer("checkpoint_every", 0, 1LL << 40, 0);
+    d.run.max_dt_fraction = r.number("max_dt_fraction", dims::none, Range{0, 1, true, false}, 0.2);
+    d.run.contact_scatter = r.boolean("contact_scatter", false);
+    d.run.progress_interval_s = r.number("progress_interval", dims::none, Range::positive(), 5.0);
+    double a_mean = 0;
+    for (double a : s.particles.radius) a_mean += a;
+    a_mean /= static_cast<double>(s.particles.size());
+    s.skin = r.number("skin", dims::length, Range::positive(), 0.4 * a_mean / d.units.to_si(dims::length));
+    const double tc = s.shortest_contact_duration();
+    if (s.dt > d.run.max_dt_fraction * tc) {
+      std::ostringstream os;
+      os << "dt <= " << d.run.max_dt_fraction << " x the shortest contact duration "
+         << tc / d.units.to_si(dims::time) << " (input units; k2_max = " << s.particle_law.normal.k2_max
+         << " N/m, lightest particle " << *std::min_element(s.particles.mass.begin(), s.particles.mass.end())
+         << " kg)";
+      r.fail("dt", os.str());
+    }
+    r.finish();
+  }
+
+  for (InputMap& st : root.map_list("stages")) {
+    StageSpec spec;
+    spec.name = st.string("name", "stage" + std::to_string(d.stages.size()));
+    spec.duration = st.number("duration", dims::time, Range::positive());
+    if (auto g = st.optional_map("growth")) {
+      spec.growth.rate = g->number("rate", dims::rate, Range::any());
+      spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
+      g->finish();
+    }
+    if (auto w = st.optional_map("walls")) {
+      if (!s.walls) w->fail_here("wall motions given for a periodic cell");
+      spec.walls = read_walls(*w);
+    }
+    if (auto c = st.optional_map("cell")) {
+      if (!s.cell) c->fail_here("cell control given for a wall box");
+      spec.cell = read_cell(*c, spec.duration);
+    }
+    st.finish();
+    d.stages.push_back(std::move(spec));
+  }
+  root.finish();
+  d.as_read = root.echo();
+  return d;
+}
+
+}  // namespace fe2dem

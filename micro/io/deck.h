@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The `fe2dem dem` input deck: species, boundary, sample, stages and run controls, read
+// and validated into a configured System (docs/input-dem.md lists every key).
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "micro/cell/periodic_cell.h"
+#include "micro/cell/walls.h"
+#include "micro/io/units.h"
+#include "micro/system.h"
+
+namespace fe2dem {
+
+struct StageSpec {
+  std::string name;
+  double duration = 0;  ///< s
+  Growth growth;
+  std::array<WallMotion, WallBox::n_walls> walls{};
+  CellControl cell;
+};
+
+struct RunSpec {
+  double dt = 0;                      ///< s
+  std::int64_t record_every = 100;    ///< steps between time-series rows
+  std::int64_t snapshot_every = 0;    ///< steps between particle snapshots (0: first and last only)
+  std::int64_t checkpoint_every = 0;  ///< steps between checkpoints (0: final only)
+  double max_dt_fraction = 0.2;       ///< dt must not exceed this fraction of the contact duration
+  bool contact_scatter = false;       ///< write the (delta, fn) scatter of the final state
+  double progress_interval_s = 5;     ///< wall-clock seconds between progress lines
+};
+
+struct Deck {
+  std::string file;
+  Units units;
+  System system;                   ///< configured, not yet initialised
+  std::vector<StageSpec> stages;
+  RunSpec run;
+  std::uint64_t seed = 0;
+  std::optional<std::string> sample_from;  ///< checkpoint the sample was read from
+  nlohmann::json as_read;          ///< the deck as understood, defaults filled in
+};
+
+/// Reads and validates a deck; throws fe2dem::Error naming file, line, key and value.
+Deck load_deck(const std::string& file);
+
+}  // namespace fe2dem

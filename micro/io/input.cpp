@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+#include "micro/io/input.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "micro/base/error.h"
+
+namespace fe2dem {
+
+bool Range::contains(double x) const {
+  if (!std::isfinite(x)) return false;
+  if (lo_open ? !(x > lo) : !(x >= lo)) return false;
+  if (hi_open ? !(x < hi) : !(x <= hi)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  std::ostringstream os;
+  const bool has_lo = lo > -1e307, has_hi = hi < 1e307;
+  if (has_lo && has_hi) {
+    os << "a number in " << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
+  } else if (has_lo) {
+    os << "a number " << (lo_open ? "> " : ">= ") << lo;
+  } else if (has_hi) {
+    os << "a number " << (hi_open ? "< " : "<= ") << hi;
+  } else {
+    os << "a finite number";
+  }
+  return os.str();
+}
+
+InputMap InputMap::load(const std::string& file) {
+  FE2DEM_CHECK(std::filesystem::exists(file), "input file '" << file << "' does not exist");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    FE2DEM_FAIL(file << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
+                     << ": malformed YAML: " << e.msg);
+  }
+  if (!root.IsMap()) FE2DEM_FAIL(file << ": expected a YAML map of keys at the top level");
+  auto echo = std::make_shared<nlohmann::json>(nlohmann::json::object());
+  InputMap m(root, file, "", echo.get());
+  m.root_echo_ = echo;
+  return m;
+}
+
+InputMap::InputMap(YAML::Node node, std::string file, std::string path, nlohmann::json* echo)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), echo_(echo) {
+  if (echo_ && !echo_->is_object()) *echo_ = nlohmann::json::object();
+}
+
+std::string InputMap::where(const YAML::Node& n) const {
+  std::ostringstream os;
+  os << file_;
+  const YAML::Mark m = n.Mark();
+  if (m.line >= 0) os << ":" << m.line + 1 << ":" << m.column + 1;
+  return os.str();
+}
+
+std::string InputMap::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool InputMap::has(const std::string& key) const {
+  asked_->insert(key);
+  return node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node InputMap::child(const std::string& key) const {
+  asked_->insert(key);
+  const YAML::Node c = node_[key];
+  if (!c.IsDefined() || c.IsNull())
+    FE2DEM_FAIL(where(node_) << ": missing required key '" << key_path(key) << "'");
+  return c;
+}
+
+void InputMap::fail(const std::string& key, const std::string& expected) const {
+  const YAML::Node c = node_[key];
+  std::string value = "<missing>";
+  if (c.IsDefined()) {
+    if (c.IsScalar()) {
+      value = c.Scalar();
+    } else {
+      YAML::Emitter e;
+      e << YAML::Flow << c;
+      value = e.c_str();
+    }
+  }
+  FE2DEM_FAIL((c.IsDefined() ? where(c) : where(node_)) << ": key '" << key_path(key)
+              << "': value '" << value << "' is invalid; expected " << expected);
+}
+
+void InputMap::fail_here(const std::string& message) const {
+  FE2DEM_FAIL(where(node_) << ": " << (path_.empty() ? "" : "'" + path_ + "': ") << message);
+}
+
+InputMap InputMap::map(const std::string& key) {
+  const YAML::Node c = child(key);
+  if (!c.IsMap()) fail(key, "a map of keys");
+  InputMap m(c, file_, key_path(key), echo_ ? &(*echo_)[key] : nullptr);
+  m.units_ = units_;
+  return m;
+}
+
+std::optional<InputMap> InputMap::optional_map(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return map(key);
+}
+
+std::vector<InputMap> InputMap::map_list(const std::string& key) {
+  const YAML::Node c = child(key);
+  if (!c.IsSequence() || c.size() == 0) fail(key, "a non-empty list of maps");
+  nlohmann::json* arr = nullptr;
+  if (echo_) {
+    (*echo_)[key] = nlohmann::json::array();
+    for (std::size_t i = 0; i < c.size(); ++i) (*echo_)[key].push_back(nlohmann::json::object());
+    arr = &(*echo_)[key];
+  }
+  std::vector<InputMap> out;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c[i].IsMap()) fail(key, "a list of maps (entry " + std::to_string(i) + " is not a map)");
+    InputMap m(c[i], file_, key_path(key) + "[" + std::to_string(i) + "]",
+               arr ? &(*arr)[i] : nullptr);
+    m.units_ = units_;
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+double InputMap::scalar_number(const YAML::Node& n, const std::string& key) const {
+  if (!n.IsScalar()) fail(key, "a number");
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "a number");
+  }
+  return v;
+}
+
+double InputMap::number(const std::string& key, Dim d, Range r) {
+  const double v = scalar_number(child(key), key);
+  if (!r.contains(v)) fail(key, r.describe() + " (" + si_unit_name(d) + (units_->system == "SI" ? "" : ", in thesis units") + ")");
+  if (echo_) (*echo_)[key] = v;
+  return v * units_->to_si(d);
+}
+
+double InputMap::number(const std::string& key, Dim d, Range r, double fallback) {
+  if (!has(key)) {
+    if (echo_) (*echo_)[key] = fallback;
+    return fallback * units_->to_si(d);
+  }
+  return number(key, d, r);
+}
+
+std::optional<double> InputMap::optional_number(const std::string& key, Dim d, Range r) {
+  if (!has(key)) return std::nullopt;
+  return number(key, d, r);
+}
+
+long long InputMap::integer(const std::string& key, long long lo, long long hi) {
+  const YAML::Node c = child(key);
+  long long v;
+  std::ostringstream exp;
+  exp << "an integer in [" << lo << ", " << hi << "]";
+  if (!c.IsScalar()) fail(key, exp.str());
+  try {
+    v = c.as<long long>();
+  } catch (const YAML::Exception&) {
+    fail(key, exp.str());
+  }
+  if (v < lo || v > hi) fail(key, exp.str());
+  if (echo_) (*echo_)[key] = v;
+  return v;
+}
+
+long long InputMap::integer(const std::string& key, long long lo, long long hi, long long fallback) {
+  if (!has(key)) {
+    if (echo_) (*echo_)[key] = fallback;
+    return fallback;
+  }
+  return integer(key, lo, hi);
+}
+
+bool InputMap::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) {
+    if (echo_) (*echo_)[key] = fallback;
+    return fallback;
+  }
+  const YAML::Node c = child(key);
+  bool v;
+  if (!c.IsScalar()) fail(key, "true or false");
+  try {
+    v = c.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "true or false");
+  }
+  if (echo_) (*echo_)[key] = v;
+  return v;
+}
+
+std::string InputMap::string(const std::string& key) {
+  const YAML::Node c = child(key);
+  if (!c.IsScalar()) fail(key, "a string");
+  if (echo_) (*echo_)[key] = c.Scalar();
+  return c.Scalar();
+}
+
+std::string InputMap::string(const std::string& key, const std::string& fallback) {
+  if (!has(key)) {
+    if (echo_) (*echo_)[key] = fallback;
+    return fallback;
+  }
+  return string(key);
+}
+
+std::string InputMap::choice(const std::string& key, const std::vector<std::string>& choices,
+                             const std::string& fallback) {
+  const std::string v = string(key, fallback);
+  for (const auto& c : choices)
+    if (c == v) return v;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  fail(key, "one of: " + list);
+}
+
+std::vector<double> InputMap::numbers(const std::string& key, std::size_t n, Dim d, Range r) {
+  const YAML::Node c = child(key);
+  const std::string exp = "a list of " + std::to_string(n) + " numbers, each " + r.describe();
+  if (!c.IsSequence() || c.size() != n) fail(key, exp);
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!c[i].IsScalar()) fail(key, exp);
+    double v;
+    try {
+      v = c[i].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, exp);
+    }
+    if (!r.contains(v)) fail(key, exp);
+    out.push_back(v);
+  }
+  if (echo_) (*echo_)[key] = out;
+  for (double& v : out) v *= units_->to_si(d);
+  return out;
+}
+
+Mat3 InputMap::matrix(const std::string& key, Dim d) {
+  const YAML::Node c = child(key);
+  const std::string exp = "a 3x3 matrix written as [[a, b, c], [d, e, f], [g, h, i]]";
+  if (!c.IsSequence() || c.size() != 3) fail(key, exp);
+  Mat3 m;
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) {
+    if (!c[i].IsSequence() || c[i].size() != 3) fail(key, exp);
+    std::vector<double> row;
+    for (int j = 0; j < 3; ++j) {
+      try {
+        m(i, j) = c[i][j].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, exp);
+      }
+      if (!std::isfinite(m(i, j))) fail(key, exp);
+      row.push_back(m(i, j));
+    }
+    rows.push_back(row);
+  }
+  if (echo_) (*echo_)[key] = rows;
+  return m * units_->to_si(d);
+}
+
+std::string InputMap::one_of(const std::vector<std::string>& keys) {
+  std::string found, list;
+  int count = 0;
+  for (const auto& k : keys) {
+    list += (list.empty() ? "" : ", ") + k;
+    if (has(k)) {
+      found = k;
+      ++count;
+    }
+  }
+  if (count != 1)
+    fail_here("expected exactly one of the keys {" + list + "}, found " + std::to_string(count));
+  return found;
+}
+
+void InputMap::finish() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.as<std::string>();
+    if (asked_->count(k)) continue;
+    std::string valid;
+    for (const auto& a : *asked_) valid += (valid.empty() ? "" : ", ") + a;
+    FE2DEM_FAIL(where(it->first) << ": unknown key '" << key_path(k) << "'; valid keys here: "
+                                 << valid);
+  }
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+#include "micro/io/output.h"
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <unistd.h>
+
+#include "micro/base/error.h"
+#include "micro/io/hdf5_file.h"
+#include "micro/system.h"
+
+namespace fe2dem {
+
+namespace fs = std::filesystem;
+
+OutputDir::OutputDir(const fs::path& dir) : dir_(dir) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  FE2DEM_CHECK(!ec && fs::is_directory(dir_), "cannot create output folder '" << dir_.string()
+                                                                             << "': " << ec.message());
+  std::ostringstream name;
+  name << ".partial-" << ::getpid() << "-"
+       << std::chrono::system_clock::now().time_since_epoch().count();
+  staging_ = dir_ / name.str();
+  fs::create_directories(staging_, ec);
+  FE2DEM_CHECK(!ec, "cannot create staging folder '" << staging_.string() << "'");
+}
+
+OutputDir::~OutputDir() {
+  if (!committed_) {
+    std::error_code ec;
+    if (fs::is_empty(staging_, ec)) fs::remove(staging_, ec);
+  }
+}
+
+void OutputDir::commit() {
+  for (const auto& e : fs::directory_iterator(staging_)) {
+    const fs::path target = dir_ / e.path().filename();
+    std::error_code ec;
+    if (fs::is_directory(target) && !fs::is_directory(e.path())) fs::remove_all(target, ec);
+    fs::rename(e.path(), target, ec);
+    FE2DEM_CHECK(!ec, "cannot move '" << e.path().string() << "' to '" << target.string()
+                                      << "': " << ec.message());
+  }
+  fs::remove(staging_);
+  committed_ = true;
+}
+
+CsvWriter::CsvWriter(const fs::path& path, const std::vector<std::string>& columns)
+    : n_(columns.size()), path_(path.string()) {
+  f_ = std::fopen(path_.c_str(), "w");
+  FE2DEM_CHECK(f_, "cannot write '" << path_ << "'");
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    std::fprintf(f_, "%s%s", i ? "," : "", columns[i].c_str());
+  std::fprintf(f_, "\n");
+}
+
+CsvWriter::~CsvWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvWriter::row(const std::vector<double>& values) {
+  FE2DEM_ASSERT(values.size() == n_, "CSV row of " << values.size() << " values, header has " << n_);
+  for (std::size_t i = 0; i < values.size(); ++i) std::fprintf(f_, "%s%.12g", i ? "," : "", values[i]);
+  std::fprintf(f_, "\n");
+}
+
+void CsvWriter::flush() { std::fflush(f_); }
+
+struct SnapshotWriter::Impl {
+  explicit Impl(const fs::path& p) : file(p.string(), H5File::Mode::Create), root(file.root()) {}
+  H5File file;
+  H5Group root;
+};
+
+SnapshotWriter::SnapshotWriter(const fs::path& h5, const fs::path& xdmf)
+    : h5_(h5), xdmf_(xdmf), impl_(std::make_unique<Impl>(h5)) {}
+
+SnapshotWriter::~SnapshotWriter() = default;
+
+void SnapshotWriter::write(const System& s) {
+  const Particles& P = s.particles;
+  std::ostringstream gname;
+  gname << "step_" << std::setw(10) << std::setfill('0') << s.step;
+  H5Group g = impl_->root.create_group(gname.str());
+  const auto flat3 = [](const std::vector<Vec3>& v) {
+    std::vector<double> out;
+    out.reserve(3 * v.size());
+    for (const Vec3& x : v) out.insert(out.end(), {x[0], x[1], x[2]});
+    return out;
+  };
+  g.write_scalar("time", s.time);
+  g.write("position", flat3(P.x), 3);
+  g.write("radius", P.radius);
+  g.write("velocity", flat3(P.v), 3);
+  g.write("angular_velocity", flat3(P.omega), 3);
+  g.write("force", flat3(P.f), 3);
+
+  // Contacts as segments from a centre to the (image) partner centre, or to the wall.
+  std::vector<double> points, fn, delta, delta_rel;
+  std::vector<std::int64_t> conn;
+  std::int64_t k = 0;
+  for (const ParticlePair& p : s.pairs()) {
+    if (!p.touching) continue;
+    const Vec3 a = P.x[p.i], b = P.x[p.i] - s.branch(p);
+    points.insert(points.end(), {a[0], a[1], a[2], b[0], b[1], b[2]});
+    conn.insert(conn.end(), {2 * k, 2 * k + 1});
+    fn.push_back(p.fn);
+    delta.push_back(p.delta);
+    delta_rel.push_back(p.delta / s.particle_law.normal.delta_star(P.radius[p.i], P.radius[p.j]));
+    ++k;
+  }
+  if (s.walls) {
+    for (const WallPair& p : s.wall_pairs()) {
+      if (!p.touching) continue;
+      const Wall& w = s.walls->wall(p.wall);
+      const Vec3 a = P.x[p.i], b = a - (P.radius[p.i] - p.delta) * w.inward_normal();
+      points.insert(points.end(), {a[0], a[1], a[2], b[0], b[1], b[2]});
+      conn.insert(conn.end(), {2 * k, 2 * k + 1});
+      fn.push_back(p.fn);
+      delta.push_back(p.delta);
+      delta_rel.push_back(p.delta / s.wall_law.normal.delta_star(P.radius[p.i], HUGE_VAL));
+      ++k;
+    }
+  }
+  g.write("contact_points", points, 3);
+  g.write("contact_connectivity", conn, 2);
+  g.write("contact_normal_force", fn);
+  g.write("contact_overlap", delta);
+  g.write("contact_overlap_over_delta_star", delta_rel);
+  impl_->file.flush();  // ParaView can open the snapshots while the run goes on
+  entries_.push_back({gname.str(), s.time, P.size(), static_cast<std::size_t>(k)});
+  write_xdmf();
+}
+
+void SnapshotWriter::write_xdmf() const {
+  const std::string h5name = h5_.filename().string();
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+  const auto item = [&](const std::string& path, std::size_t n, int cols, const char* type) {
+    std::ostringstream o;
+    o << "<DataItem Dimensions=\"" << n;
+    if (cols > 1) o << " " << cols;
+    o << "\" NumberType=\"" << type << "\" Precision=\"8\" Format=\"HDF\">" << h5name << ":/"
+      << path << "</DataItem>";
+    return o.str();
+  };
+  for (const char* which : {"particles", "contacts"}) {
+    x << "  <Grid Name=\"" << which << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Entry& e : entries_) {
+      x << "   <Grid Name=\"" << which << "_" << e.group << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << std::setprecision(12) << e.time << "\"/>\n";
+      if (std::string(which) == "particles") {
+        x << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.n_particles << "\"/>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item(e.group + "/position", e.n_particles, 3, "Float") << "</Geometry>\n";
+        for (auto [name, cols] : {std::pair{"radius", 1}, std::pair{"velocity", 3},
+                                  std::pair{"angular_velocity", 3}, std::pair{"force", 3}})
+          x << "    <Attribute Name=\"" << name << "\" AttributeType=\"" << (cols == 1 ? "Scalar" : "Vector")
+            << "\" Center=\"Node\">" << item(e.group + "/" + name, e.n_particles, cols, "Float") << "</Attribute>\n";
+      } else {
+        x << "    <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << e.n_contacts << "\">"
+          << item(e.group + "/contact_connectivity", e.n_contacts, 2, "Int") << "</Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item(e.group + "/contact_points", 2 * e.n_contacts, 3, "Float") << "</Geometry>\n";
+        for (const char* name : {"contact_normal_force", "contact_overlap", "contact_overlap_over_delta_star"})
+          x << "    <Attribute Name=\"" << name << "\" AttributeType=\"Scalar\" Center=\"Cell\">"
+            << item(e.group + "/" + name, e.n_contacts, 1, "Float") << "</Attribute>\n";
+      }
+      x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n";
+  }
+  x << " </Domain>\n</Xdmf>\n";
+  const fs::path tmp = xdmf_.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
+    f << x.str();
+  }
+  fs::rename(tmp, xdmf_);
+}
+
+void write_json(const fs::path& path, const nlohmann::json& j) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
+    f << j.dump(2) << "\n";
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace fe2dem

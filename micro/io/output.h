@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Run outputs. Everything is first written into a staging folder inside DIR and moved
+// into DIR only when the run succeeds, so a failed run never overwrites earlier results
+// (its partial outputs stay in the staging folder, whose path is reported).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace fe2dem {
+
+class System;
+
+class OutputDir {
+ public:
+  explicit OutputDir(const std::filesystem::path& dir);
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  /// Path of an output file (inside the staging folder until commit()).
+  std::filesystem::path path(const std::string& name) const { return staging_ / name; }
+  const std::filesystem::path& dir() const { return dir_; }
+  const std::filesystem::path& staging() const { return staging_; }
+  /// Moves every staged file into DIR (replacing files of the same name).
+  void commit();
+
+ private:
+  std::filesystem::path dir_, staging_;
+  bool committed_ = false;
+};
+
+/// A CSV time series with a fixed header.
+class CsvWriter {
+ public:
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
+  ~CsvWriter();
+  void row(const std::vector<double>& values);
+  void flush();
+
+ private:
+  std::FILE* f_ = nullptr;
+  std::size_t n_ = 0;
+  std::string path_;
+};
+
+/// Particle snapshots in one HDF5 file with an XDMF index that ParaView opens: one
+/// temporal collection of particle point sets (radius, velocity, ...) and of contact
+/// line sets (normal force, overlap).
+class SnapshotWriter {
+ public:
+  SnapshotWriter(const std::filesystem::path& h5, const std::filesystem::path& xdmf);
+  ~SnapshotWriter();
+  void write(const System& s);
+
+ private:
+  void write_xdmf() const;
+  struct Entry {
+    std::string group;
+    double time;
+    std::size_t n_particles, n_contacts;
+  };
+  std::filesystem::path h5_, xdmf_;
+  std::vector<Entry> entries_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes JSON atomically (temporary file, then rename).
+void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+
+}  // namespace fe2dem

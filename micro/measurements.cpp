@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#include "micro/measurements.h"
+
+#include <cmath>
+#include <limits>
+
+#include "micro/system.h"
+
+namespace fe2dem {
+
+Measurement measure(const System& s) {
+  const Particles& P = s.particles;
+  const std::size_t n = P.size();
+  Measurement m;
+  m.time = s.time;
+  double mass = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    m.kinetic_energy += 0.5 * P.mass[i] * P.v[i].squaredNorm() +
+                        0.5 * P.inertia[i] * P.omega[i].squaredNorm();
+    m.centre_of_mass += P.mass[i] * P.x[i];
+    m.momentum += P.mass[i] * P.v[i];
+    mass += P.mass[i];
+  }
+  m.centre_of_mass /= mass;
+  m.elastic_energy = s.elastic_energy();
+  m.energy_ratio = m.elastic_energy > 0 ? m.kinetic_energy / m.elastic_energy
+                                        : std::numeric_limits<double>::infinity();
+  int stone = 0;
+  for (const ParticlePair& p : s.pairs()) {
+    if (!p.touching) continue;
+    ++m.contacts_particle;
+    const double dstar = s.particle_law.normal.delta_star(P.radius[p.i], P.radius[p.j]);
+    if (p.delta >= dstar) ++stone;
+  }
+  for (const WallPair& p : s.wall_pairs())
+    if (p.touching) ++m.contacts_wall;
+  m.coordination = (2.0 * m.contacts_particle + m.contacts_wall) / static_cast<double>(n);
+  m.contacts_per_particle = (m.contacts_particle + m.contacts_wall) / static_cast<double>(n);
+  m.stone_fraction = m.contacts_particle > 0 ? stone / static_cast<double>(m.contacts_particle) : 0;
+  m.volume = s.volume();
+  m.volume_fraction = P.solid_volume() / m.volume;
+  m.stress = s.stress();
+  m.pressure = -m.stress.trace() / 3.0;
+  const Mat3 sym = 0.5 * (m.stress + m.stress.transpose());
+  const Mat3 dev = sym - (sym.trace() / 3.0) * Mat3::Identity();
+  m.deviatoric = std::sqrt(1.5 * dev.squaredNorm());
+  if (s.walls) {
+    double sum = 0;
+    for (int w = 0; w < WallBox::n_walls; ++w) {
+      m.wall_stress[w] = s.walls->normal_stress(w);
+      m.wall_position[w] = s.walls->wall(w).position;
+      sum += m.wall_stress[w];
+    }
+    m.mean_wall_stress = sum / WallBox::n_walls;
+  }
+  return m;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Scalar measurements of a DEM state (thesis section 4.2 "solid" criteria and more).
+// Coordination: Z = (2 M_pp + M_pw) / N counts every contact at each particle it touches
+// (the usual convention); the thesis's C = M / N (eq. 21) counts each contact once,
+// M = M_pp + M_pw. Both are reported.
+#include <array>
+
+#include "micro/base/types.h"
+#include "micro/cell/walls.h"
+
+namespace fe2dem {
+
+class System;
+
+struct Measurement {
+  double time = 0;                ///< s
+  double kinetic_energy = 0;      ///< translational + rotational (fluctuating), J
+  double elastic_energy = 0;      ///< stored in the contacts, J
+  double energy_ratio = 0;        ///< kinetic / elastic (inf when no elastic energy)
+  int contacts_particle = 0;      ///< M_pp
+  int contacts_wall = 0;          ///< M_pw
+  double coordination = 0;        ///< Z
+  double contacts_per_particle = 0;  ///< thesis C = M / N
+  double stone_fraction = 0;      ///< particle contacts with delta >= delta*_max (stone-stone)
+  double volume = 0;              ///< m^3
+  double volume_fraction = 0;
+  Mat3 stress = Mat3::Zero();     ///< Love-Weber Cauchy stress, tension positive, Pa
+  double pressure = 0;            ///< -tr(stress)/3, Pa
+  double deviatoric = 0;          ///< von Mises q of the symmetric stress, Pa
+  Vec3 centre_of_mass = Vec3::Zero();  ///< m
+  Vec3 momentum = Vec3::Zero();   ///< kg m/s (fluctuating velocities)
+  std::array<double, WallBox::n_walls> wall_stress{};    ///< compression positive, Pa
+  std::array<double, WallBox::n_walls> wall_position{};  ///< m
+  double mean_wall_stress = 0;    ///< average over the six walls, Pa
+};
+
+Measurement measure(const System& s);
+
+}  // namespace fe2dem

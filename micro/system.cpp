@@ -1,0 +1,399 @@
+// SPDX-License-Identifier: MIT
+#include "micro/system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <unordered_map>
+
+#include "micro/base/error.h"
+
+namespace fe2dem {
+
+namespace {
+
+// History lookup key that survives periodic wrapping: the image offset between the
+// unwrapped positions, K = shift + image_i - image_j, is invariant.
+struct PairKey {
+  std::uint32_t i, j;
+  int k0, k1, k2;
+  bool operator==(const PairKey&) const = default;
+};
+struct PairKeyHash {
+  std::size_t operator()(const PairKey& k) const {
+    std::size_t h = k.i;
+    h = h * 1000003u ^ k.j;
+    h = h * 1000003u ^ static_cast<std::size_t>(k.k0 + 1024);
+    h = h * 1000003u ^ static_cast<std::size_t>(k.k1 + 1024);
+    h = h * 1000003u ^ static_cast<std::size_t>(k.k2 + 1024);
+    return h;
+  }
+};
+
+}  // namespace
+
+double System::volume() const { return cell ? cell->volume() : walls->volume(); }
+
+Vec3 System::branch(const ParticlePair& p) const {
+  Vec3 r = particles.x[p.i] - particles.x[p.j];
+  if (cell) r -= cell->H() * p.shift.cast<double>();
+  return r;
+}
+
+Mat3 System::stress() const {
+  Mat3 kinetic = Mat3::Zero();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    kinetic += particles.mass[i] * particles.v[i] * particles.v[i].transpose();
+  return (contact_stress_sum_ - kinetic) / volume();
+}
+
+double System::shortest_contact_duration() const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (double m : particles.mass) m_min = std::min(m_min, m);
+  const auto k_of = [](const ContactLaw& law) {
+    // A solid sphere's tangential oscillation is sqrt(7/2) times faster than a normal one
+    // of the same stiffness.
+    return std::max({law.normal.k1, law.normal.k2_max, 3.5 * law.sliding.k});
+  };
+  double tc = std::numbers::pi * std::sqrt(0.5 * m_min / k_of(particle_law));
+  if (walls) tc = std::min(tc, std::numbers::pi * std::sqrt(m_min / k_of(wall_law)));
+  return tc;
+}
+
+void System::begin_stage(const Growth& g, const std::array<WallMotion, WallBox::n_walls>* wall_motion,
+                         const CellControl* cell_control) {
+  growth = g;
+  growing = g.rate != 0 &&
+            (!g.until_volume_fraction || volume_fraction() < *g.until_volume_fraction);
+  if (walls) {
+    for (int w = 0; w < WallBox::n_walls; ++w)
+      walls->wall(w).motion = wall_motion ? (*wall_motion)[w] : WallMotion{};
+    walls->begin_stage(time);
+  }
+  if (cell) cell->begin_stage(time, cell_control ? *cell_control : CellControl{});
+}
+
+void System::initialize() {
+  FE2DEM_CHECK(walls.has_value() != cell.has_value(),
+               "the system needs exactly one boundary: walls or a periodic cell");
+  FE2DEM_CHECK(dt > 0, "time step must be positive, got " << dt);
+  FE2DEM_CHECK(particles.size() > 0, "the system has no particles");
+  rebuild_lists();
+  compute_forces();
+}
+
+void System::wrap_positions() {
+  if (!cell) return;
+  const Mat3& Hi = cell->H_inv();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const Vec3 s = Hi * particles.x[i];
+    const Int3 k(static_cast<int>(std::floor(s[0])), static_cast<int>(std::floor(s[1])),
+                 static_cast<int>(std::floor(s[2])));
+    if (k != Int3::Zero()) {
+      particles.x[i] -= cell->H() * k.cast<double>();
+      particles.image[i] += k;
+    }
+  }
+}
+
+bool System::needs_rebuild() const {
+  double d2 = 0, da = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    d2 = std::max(d2, (particles.x[i] - ref_.x_ref[i]).squaredNorm());
+    da = std::max(da, particles.radius[i] - ref_.a_ref[i]);
+  }
+  double bound = 2.0 * std::sqrt(d2) + 2.0 * da;
+  if (cell) bound += std::sqrt(3.0) * (cell->H() - ref_.H_ref).norm();
+  if (walls) {
+    double dw = 0;
+    for (int w = 0; w < WallBox::n_walls; ++w)
+      dw = std::max(dw, std::abs(walls->wall(w).position - ref_.wall_ref[w]));
+    bound += dw;
+  }
+  return bound > skin;
+}
+
+void System::rebuild_lists() {
+  ++n_rebuilds_;
+  // Histories of the contacts that were touching, keyed before wrapping changes the images.
+  std::unordered_map<PairKey, ContactHistory, PairKeyHash> old;
+  old.reserve(pairs_.size());
+  for (const ParticlePair& p : pairs_) {
+    if (!p.touching) continue;
+    const Int3 K = p.shift + particles.image[p.i] - particles.image[p.j];
+    old.emplace(PairKey{p.i, p.j, K[0], K[1], K[2]}, p.history);
+  }
+  std::unordered_map<PairKey, ContactHistory, PairKeyHash> old_wall;
+  for (const WallPair& p : wall_pairs_)
+    if (p.touching) old_wall.emplace(PairKey{p.i, 0, p.wall, 0, 0}, p.history);
+
+  wrap_positions();
+  const std::size_t n = particles.size();
+  double a_max = 0;
+  for (double a : particles.radius) a_max = std::max(a_max, a);
+  const double reach = 2.0 * a_max + skin;
+
+  // Bins in (fractional) box coordinates.
+  Vec3 origin = Vec3::Zero(), extent;
+  Int3 nb;
+  if (cell) {
+    const Vec3 w = cell->perpendicular_widths();
+    for (int d = 0; d < 3; ++d) {
+      FE2DEM_CHECK(w[d] >= 2.0 * reach,
+                   "periodic cell too small: width " << w[d] << " m along cell vector " << d
+                       << " is below twice the interaction reach " << reach << " m");
+      nb[d] = std::max(1, static_cast<int>(std::floor(w[d] / reach)));
+    }
+  } else {
+    origin = walls->lo();
+    extent = walls->extent();
+    for (int d = 0; d < 3; ++d) {
+      FE2DEM_CHECK(extent[d] > 0, "wall box collapsed along axis " << d);
+      nb[d] = std::max(1, static_cast<int>(std::floor(extent[d] / reach)));
+    }
+  }
+  const auto frac = [&](const Vec3& x) -> Vec3 {
+    if (cell) return cell->H_inv() * x;
+    return (x - origin).cwiseQuotient(extent);
+  };
+  const int n_bins = nb[0] * nb[1] * nb[2];
+  std::vector<int> bin_of(n);
+  std::vector<int> count(n_bins + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 s = frac(particles.x[i]);
+    int b[3];
+    for (int d = 0; d < 3; ++d)
+      b[d] = std::clamp(static_cast<int>(std::floor(s[d] * nb[d])), 0, nb[d] - 1);
+    bin_of[i] = (b[0] * nb[1] + b[1]) * nb[2] + b[2];
+    ++count[bin_of[i] + 1];
+  }
+  for (int b = 0; b < n_bins; ++b) count[b + 1] += count[b];
+  std::vector<std::uint32_t> sorted(n);
+  {
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[bin_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  std::vector<ParticlePair> pairs;
+  pairs.reserve(pairs_.size() + n);
+  for (std::size_t ii = 0; ii < n; ++ii) {
+    const std::uint32_t i = static_cast<std::uint32_t>(ii);
+    const int b = bin_of[i];
+    const int bx = b / (nb[1] * nb[2]), by = (b / nb[2]) % nb[1], bz = b % nb[2];
+    for (int ox = -1; ox <= 1; ++ox)
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int oz = -1; oz <= 1; ++oz) {
+          int c[3] = {bx + ox, by + oy, bz + oz};
+          Int3 shift = Int3::Zero();
+          bool skip = false;
+          for (int d = 0; d < 3; ++d) {
+            if (c[d] < 0 || c[d] >= nb[d]) {
+              if (!cell) { skip = true; break; }
+              shift[d] = c[d] < 0 ? -1 : 1;
+              c[d] -= shift[d] * nb[d];
+            }
+          }
+          if (skip) continue;
+          // With one or two bins along a direction, several offsets reach the same bin
+          // with different shifts; each is a distinct image and is tested on its own.
+          const int nbin = (c[0] * nb[1] + c[1]) * nb[2] + c[2];
+          const Vec3 offset = cell ? Vec3(cell->H() * shift.cast<double>()) : Vec3::Zero();
+          for (int s = count[nbin]; s < count[nbin + 1]; ++s) {
+            const std::uint32_t j = sorted[s];
+            if (j <= i) continue;
+            const Vec3 r = particles.x[i] - particles.x[j] - offset;
+            const double cut = particles.radius[i] + particles.radius[j] + skin;
+            if (r.squaredNorm() >= cut * cut) continue;
+            ParticlePair p;
+            p.i = i;
+            p.j = j;
+            p.shift = shift;
+            const Int3 K = shift + particles.image[i] - particles.image[j];
+            auto it = old.find(PairKey{i, j, K[0], K[1], K[2]});
+            if (it != old.end()) {
+              p.history = it->second;
+              p.touching = true;
+            }
+            pairs.push_back(p);
+          }
+        }
+  }
+  // Deterministic order independent of the binning: by (i, j, shift).
+  std::sort(pairs.begin(), pairs.end(), [](const ParticlePair& a, const ParticlePair& b) {
+    if (a.i != b.i) return a.i < b.i;
+    if (a.j != b.j) return a.j < b.j;
+    return std::lexicographical_compare(a.shift.data(), a.shift.data() + 3, b.shift.data(),
+                                        b.shift.data() + 3);
+  });
+  pairs_ = std::move(pairs);
+
+  wall_pairs_.clear();
+  if (walls) {
+    const Vec3 lo = walls->lo(), hi = walls->hi();
+    for (std::size_t ii = 0; ii < n; ++ii) {
+      const std::uint32_t i = static_cast<std::uint32_t>(ii);
+      const Vec3& x = particles.x[i];
+      const double a = particles.radius[i];
+      for (int d = 0; d < 3; ++d)
+        FE2DEM_CHECK(x[d] > lo[d] - a && x[d] < hi[d] + a,
+                     "particle " << i << " escaped the wall box along axis " << d << " at t = "
+                                 << time << " s (x = " << x[d] << " m, box [" << lo[d] << ", "
+                                 << hi[d] << "]); reduce the time step or the velocities");
+      for (int w = 0; w < WallBox::n_walls; ++w) {
+        const Wall& wl = walls->wall(w);
+        const double gap = wl.inward_normal().dot(x) - (-wl.side) * wl.position - a;
+        if (gap >= skin) continue;
+        WallPair p;
+        p.i = i;
+        p.wall = w;
+        auto it = old_wall.find(PairKey{i, 0, w, 0, 0});
+        if (it != old_wall.end()) {
+          p.history = it->second;
+          p.touching = true;
+        }
+        wall_pairs_.push_back(p);
+      }
+    }
+  }
+
+  ref_.x_ref = particles.x;
+  ref_.a_ref = particles.radius;
+  if (cell) ref_.H_ref = cell->H();
+  if (walls)
+    for (int w = 0; w < WallBox::n_walls; ++w) ref_.wall_ref[w] = walls->wall(w).position;
+}
+
+void System::compute_forces() {
+  Particles& P = particles;
+  const std::size_t n = P.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    P.f[i] = P.mass[i] * gravity - gamma_b * P.v[i];
+    P.torque[i] = -gamma_br * P.radius[i] * P.radius[i] * P.omega[i];
+  }
+  Mat3 sigma = Mat3::Zero();
+  double energy = 0;
+  const Mat3 H = cell ? cell->H() : Mat3::Zero();
+  const Mat3 L = cell ? cell->L() : Mat3::Zero();
+
+  for (ParticlePair& p : pairs_) {
+    Vec3 r = P.x[p.i] - P.x[p.j];
+    if (cell && p.shift != Int3::Zero()) r -= H * p.shift.cast<double>();
+    const double sum = P.radius[p.i] + P.radius[p.j];
+    const double d2 = r.squaredNorm();
+    if (d2 >= sum * sum) {
+      if (p.touching) {
+        p.touching = false;
+        p.history = ContactHistory{};
+        p.delta = p.fn = 0;
+        p.force.setZero();
+      }
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    ContactKinematics k;
+    k.n = r / d;
+    k.delta = sum - d;
+    k.a_i = P.radius[p.i];
+    k.a_j = P.radius[p.j];
+    k.v_ij = P.v[p.i] - P.v[p.j];
+    if (cell) k.v_ij += L * r;
+    k.omega_i = P.omega[p.i];
+    k.omega_j = P.omega[p.j];
+    const ContactForce c = evaluate_contact(particle_law, k, dt, p.history);
+    p.touching = true;
+    p.delta = k.delta;
+    p.fn = c.fn;
+    p.force = c.force;
+    P.f[p.i] += c.force;
+    P.f[p.j] -= c.force;
+    P.torque[p.i] += c.torque_i;
+    P.torque[p.j] += c.torque_j;
+    sigma -= c.force * r.transpose();
+    energy += c.energy;
+  }
+
+  if (walls) {
+    for (int w = 0; w < WallBox::n_walls; ++w) walls->wall(w).force.setZero();
+    for (WallPair& p : wall_pairs_) {
+      Wall& wl = walls->wall(p.wall);
+      const Vec3 nw = wl.inward_normal();
+      const double delta =
+          P.radius[p.i] - (nw.dot(P.x[p.i]) - (-wl.side) * wl.position);
+      if (delta <= 0) {
+        if (p.touching) {
+          p.touching = false;
+          p.history = ContactHistory{};
+          p.delta = p.fn = 0;
+          p.force.setZero();
+        }
+        continue;
+      }
+      ContactKinematics k;
+      k.n = nw;
+      k.delta = delta;
+      k.a_i = P.radius[p.i];
+      k.a_j = std::numeric_limits<double>::infinity();
+      k.v_ij = P.v[p.i];
+      k.v_ij[wl.axis] -= wl.velocity;
+      k.omega_i = P.omega[p.i];
+      k.omega_j = Vec3::Zero();
+      const ContactForce c = evaluate_contact(wall_law, k, dt, p.history);
+      p.touching = true;
+      p.delta = delta;
+      p.fn = c.fn;
+      p.force = c.force;
+      P.f[p.i] += c.force;
+      P.torque[p.i] += c.torque_i;
+      wl.force -= c.force;
+      sigma += c.force * c.branch_i.transpose();
+      energy += c.energy;
+    }
+  }
+  contact_stress_sum_ = sigma;
+  elastic_energy_ = energy;
+}
+
+void System::advance() {
+  Particles& P = particles;
+  const std::size_t n = P.size();
+  const double h = 0.5 * dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    P.v[i] += (h / P.mass[i]) * P.f[i];
+    P.omega[i] += (h / P.inertia[i]) * P.torque[i];
+  }
+  if (cell) {
+    const Mat3 L = cell->advance(time, dt, stress());
+    for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * (P.v[i] + L * P.x[i]);
+  } else {
+    walls->advance(time, dt);
+    for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
+  }
+  if (growing) {
+    const double factor = std::exp(growth.rate * dt);
+    for (std::size_t i = 0; i < n; ++i) P.set_radius(i, P.radius[i] * factor, density);
+    if (growth.until_volume_fraction && volume_fraction() >= *growth.until_volume_fraction)
+      growing = false;
+  }
+  time += dt;
+  ++step;
+  if (needs_rebuild()) rebuild_lists();
+  compute_forces();
+  for (std::size_t i = 0; i < n; ++i) {
+    P.v[i] += (h / P.mass[i]) * P.f[i];
+    P.omega[i] += (h / P.inertia[i]) * P.torque[i];
+  }
+}
+
+void System::restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
+                     ListState ref, const Mat3& contact_stress_sum, double elastic_energy,
+                     std::int64_t n_rebuilds) {
+  pairs_ = std::move(pairs);
+  wall_pairs_ = std::move(wall_pairs);
+  ref_ = std::move(ref);
+  contact_stress_sum_ = contact_stress_sum;
+  elastic_energy_ = elastic_energy;
+  n_rebuilds_ = n_rebuilds;
+}
+
+}  // namespace fe2dem

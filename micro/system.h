@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The DEM system: particles, one boundary (six walls or a periodic cell), the contact
+// laws, the Verlet neighbour lists with their contact histories, and the velocity-Verlet
+// integrator.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "micro/base/types.h"
+#include "micro/cell/periodic_cell.h"
+#include "micro/cell/walls.h"
+#include "micro/contact/contact_law.h"
+#include "micro/particles.h"
+
+namespace fe2dem {
+
+/// A particle-particle entry of the Verlet list: j's image sits at x_j + H shift.
+struct ParticlePair {
+  std::uint32_t i = 0, j = 0;
+  Int3 shift = Int3::Zero();
+  bool touching = false;
+  ContactHistory history;
+  double delta = 0;            ///< last overlap, m
+  double fn = 0;               ///< last normal force, N
+  Vec3 force = Vec3::Zero();   ///< last force on i, N
+};
+
+/// A particle-wall entry of the Verlet list.
+struct WallPair {
+  std::uint32_t i = 0;
+  int wall = 0;
+  bool touching = false;
+  ContactHistory history;
+  double delta = 0;
+  double fn = 0;
+  Vec3 force = Vec3::Zero();   ///< on the particle, N
+};
+
+/// What a stage asks of the system besides the boundary motion.
+struct Growth {
+  double rate = 0;                         ///< g_r of a(t) = a0 exp(g_r t), 1/s
+  std::optional<double> until_volume_fraction;  ///< stop growing once reached
+};
+
+class System {
+ public:
+  // ---- configuration (set before initialize()) ----
+  Particles particles;
+  double density = 0;           ///< kg/m^3
+  ContactLaw particle_law;      ///< particle-particle
+  ContactLaw wall_law;          ///< particle-wall
+  double gamma_b = 0;           ///< background viscosity on translation, kg/s: f -= gamma_b v
+  double gamma_br = 0;          ///< on rotation, kg/s: torque -= gamma_br a^2 omega
+  Vec3 gravity = Vec3::Zero();  ///< m/s^2
+  std::optional<WallBox> walls;
+  std::optional<PeriodicCell> cell;
+  double dt = 0;                ///< s
+  double skin = 0;              ///< Verlet skin, m
+
+  // ---- state ----
+  double time = 0;
+  std::int64_t step = 0;
+  Growth growth;
+  bool growing = false;
+
+  /// Builds the lists and the forces at the current state.
+  void initialize();
+  /// One velocity-Verlet step.
+  void advance();
+  /// Starts a stage: growth and the boundary controls given.
+  void begin_stage(const Growth& g, const std::array<WallMotion, WallBox::n_walls>* wall_motion,
+                   const CellControl* cell_control);
+
+  double volume() const;
+  double volume_fraction() const { return particles.solid_volume() / volume(); }
+  /// Love-Weber Cauchy stress (tension positive), contact + kinetic parts, Pa.
+  Mat3 stress() const;
+  Mat3 contact_stress() const { return contact_stress_sum_ / volume(); }
+  double elastic_energy() const { return elastic_energy_; }
+  /// Contact duration of the stiffest, lightest pair (undamped), s.
+  double shortest_contact_duration() const;
+  /// Number of list rebuilds so far.
+  std::int64_t n_rebuilds() const { return n_rebuilds_; }
+
+  const std::vector<ParticlePair>& pairs() const { return pairs_; }
+  const std::vector<WallPair>& wall_pairs() const { return wall_pairs_; }
+  /// Branch vector r_ij = x_i - (x_j + H shift), m.
+  Vec3 branch(const ParticlePair& p) const;
+
+  // ---- exact state access for checkpoint/restart ----
+  struct ListState {
+    std::vector<Vec3> x_ref;
+    std::vector<double> a_ref;
+    Mat3 H_ref = Mat3::Identity();
+    std::array<double, WallBox::n_walls> wall_ref{};
+  };
+  const ListState& list_state() const { return ref_; }
+  /// Restores lists, references and cached sums exactly as saved (no force evaluation).
+  void restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
+               ListState ref, const Mat3& contact_stress_sum, double elastic_energy,
+               std::int64_t n_rebuilds);
+  const Mat3& contact_stress_sum() const { return contact_stress_sum_; }
+
+ private:
+  bool needs_rebuild() const;
+  void rebuild_lists();
+  void compute_forces();
+  void wrap_positions();
+
+  std::vector<ParticlePair> pairs_;
+  std::vector<WallPair> wall_pairs_;
+  ListState ref_;
+  Mat3 contact_stress_sum_ = Mat3::Zero();  ///< sum of f (x) l over contacts, N m
+  double elastic_energy_ = 0;
+  std::int64_t n_rebuilds_ = 0;
+};
+
+}  // namespace fe2dem

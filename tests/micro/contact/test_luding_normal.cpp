@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+#include "micro/contact/luding_normal.h"
+TEST(LudingNormal, Placeholder) { SUCCEED(); }
