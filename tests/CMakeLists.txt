@@ -1,8 +1,15 @@
 add_executable(fe2dem_tests
   micro/contact/test_luding_normal.cpp
+  micro/contact/test_tangential.cpp
+  micro/test_collisions.cpp
+  micro/test_conservation.cpp
+  micro/cell/test_periodic_cell.cpp
+  micro/cell/test_walls.cpp
 )
+target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro GTest::gtest_main)
 target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>")
+add_dependencies(fe2dem_tests fe2dem)
 include(GoogleTest)
 gtest_discover_tests(fe2dem_tests DISCOVERY_TIMEOUT 60)

@@ -4,8 +4,8 @@
 // Luding, Granular Matter 10 (2008) 235, section 2.2): sliding (force), rolling and torsion
 // (quasi-forces whose torques follow from the contact radius). Each is an elastic spring
 // with history xi, a viscous part and a static/dynamic Coulomb limit:
-//   trial   f0 = -k xi - gamma v,
-//   stick   |f0| <= mu_s f_N (or <= mu_d f_N while sliding):   f = f0,  xi += v dt,
+//   trial   xi += v dt,  f0 = -k xi - gamma v,
+//   stick   |f0| <= mu_s f_N (or <= mu_d f_N while sliding):   f = f0,
 //   slip    f = mu_d f_N f0/|f0|,  xi = -(f + gamma v)/k  (spring consistent with the slip).
 // Before use the spring is kept in the tangent plane (sliding, rolling) or on the normal
 // axis (torsion) as the contact rotates, with its length preserved.
