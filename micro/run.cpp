@@ -120,12 +120,15 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
 
   CsvWriter csv(out.path("timeseries.csv"), columns(s));
   SnapshotWriter snaps(out.path("particles.h5"), out.path("particles.xmf"));
-  const double v0 = s.volume();
+  const double v0 = opt.restart ? pos.reference_volume : s.volume();
   const std::int64_t first_step = s.step;
   const auto t_start = clock::now();
   auto t_last_print = t_start;
   nlohmann::json stages = nlohmann::json::array();
-  double bottom_max = 0, top_max = 0;
+  double bottom_max = pos.stress_bottom_max, top_max = pos.stress_top_max;
+  const auto position = [&](int k, std::int64_t first) {
+    return RunPosition{k, first, v0, bottom_max, top_max};
+  };
 
   const auto record = [&](int stage) {
     const Measurement m = measure(s);
@@ -158,7 +161,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
       if (run.checkpoint_every > 0 && s.step % run.checkpoint_every == 0) {
         std::ostringstream name;
         name << "checkpoint_" << std::setw(10) << std::setfill('0') << s.step << ".h5";
-        save_checkpoint(out.path(name.str()).string(), s, RunPosition{k, stage_first});
+        save_checkpoint(out.path(name.str()).string(), s, position(k, stage_first));
       }
       if (opt.log && (s.step & 255) == 0) {
         const auto now = clock::now();
@@ -185,7 +188,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     csv.flush();
   }
   if (run.snapshot_every == 0 || s.step % run.snapshot_every != 0) snaps.write(s);
-  save_checkpoint(out.path("final.h5").string(), s, RunPosition{n_stages - 1, stage_first});
+  save_checkpoint(out.path("final.h5").string(), s, position(n_stages - 1, stage_first));
   if (run.contact_scatter) write_scatter(out.path("contact_scatter.csv"), s);
 
   const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();

@@ -5,6 +5,8 @@ add_executable(fe2dem_tests
   micro/test_conservation.cpp
   micro/cell/test_periodic_cell.cpp
   micro/cell/test_walls.cpp
+  micro/io/test_deck.cpp
+  micro/io/test_restart_units.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro GTest::gtest_main)

@@ -245,8 +245,12 @@ void save_checkpoint(const std::string& path, const System& s, const RunPosition
     H5Group root = f.root();
     auto g = root.create_group("state");
     write_state(g, s);
-    g.write_scalar("stage", pos.stage);
-    g.write_scalar("stage_first_step", pos.stage_first_step);
+    auto r = g.create_group("run");
+    r.write_scalar("stage", pos.stage);
+    r.write_scalar("stage_first_step", pos.stage_first_step);
+    r.write_scalar("reference_volume", pos.reference_volume);
+    r.write_scalar("stress_bottom_max", pos.stress_bottom_max);
+    r.write_scalar("stress_top_max", pos.stress_top_max);
   }
   std::filesystem::rename(tmp, path);
 }
@@ -256,14 +260,16 @@ RunPosition load_checkpoint(const std::string& path, System& s) {
   H5Group root = f.root();
   auto g = root.open_group("state");
   read_state(g, s, true);
-  return RunPosition{g.read_int("stage"), g.read_int("stage_first_step")};
+  return read_run_position(path);
 }
 
 RunPosition read_run_position(const std::string& path) {
   H5File f(path, H5File::Mode::Read);
   H5Group root = f.root();
-  auto g = root.open_group("state");
-  return RunPosition{g.read_int("stage"), g.read_int("stage_first_step")};
+  auto r = root.open_group("state").open_group("run");
+  return RunPosition{r.read_int("stage"), r.read_int("stage_first_step"),
+                     r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
+                     r.read_double("stress_top_max")};
 }
 
 void load_sample(const std::string& path, bool periodic, System& s) {

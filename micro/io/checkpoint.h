@@ -11,10 +11,14 @@
 
 namespace fe2dem {
 
-/// Where in the deck's stage list a checkpoint was taken.
+/// Where in the deck's stage list a checkpoint was taken, and the run-level records a
+/// continued run needs to report the same numbers.
 struct RunPosition {
   std::int64_t stage = 0;             ///< index of the stage in progress
   std::int64_t stage_first_step = 0;  ///< global step at which that stage began
+  double reference_volume = 0;        ///< volume at the run start (volumetric strain), m^3
+  double stress_bottom_max = 0;       ///< largest bottom-wall stress so far, Pa
+  double stress_top_max = 0;          ///< largest top-wall stress so far, Pa
 };
 
 /// Writes atomically (temporary file, then rename).

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
@@ -43,9 +44,12 @@ void read_normal(InputMap& m, LudingNormalParams& p) {
   }
   p.k1 = m.number("k1", dims::stiffness, Range::positive());
   p.k2_max = m.number("k2_max", dims::stiffness, Range::positive());
-  if (p.k1 > p.k2_max)
-    m.fail("k1", "k1 <= k2_max (the plastic loading stiffness cannot exceed the elastic one; k2_max = " +
-                     std::to_string(p.k2_max) + " N/m)");
+  if (p.k1 > p.k2_max) {
+    std::ostringstream os;
+    os << "k1 <= k2_max (the plastic loading stiffness cannot exceed the elastic one; k2_max = "
+       << p.k2_max / m.units().to_si(dims::stiffness) << ")";
+    m.fail("k1", os.str());
+  }
   p.kc = m.number("kc", dims::stiffness, Range::non_negative(), 0.0);
   p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(), 0.0);
   p.constant_k2 = m.choice("k2", {"luding", "constant"}, "luding") == "constant";
@@ -293,10 +297,11 @@ Deck load_deck(const std::string& file) {
     const double tc = s.shortest_contact_duration();
     if (s.dt > d.run.max_dt_fraction * tc) {
       std::ostringstream os;
-      os << "dt <= " << d.run.max_dt_fraction << " x the shortest contact duration "
-         << tc / d.units.to_si(dims::time) << " (input units; k2_max = " << s.particle_law.normal.k2_max
-         << " N/m, lightest particle " << *std::min_element(s.particles.mass.begin(), s.particles.mass.end())
-         << " kg)";
+      os << "dt <= " << d.run.max_dt_fraction << " x the shortest contact duration, "
+         << d.run.max_dt_fraction * tc / d.units.to_si(dims::time)
+         << " (contact duration " << tc / d.units.to_si(dims::time)
+         << " in input units, for the stiffest law and the lightest particle, "
+         << *std::min_element(s.particles.mass.begin(), s.particles.mass.end()) << " kg)";
       r.fail("dt", os.str());
     }
     r.finish();

@@ -1,0 +1,114 @@
+// Input validation: every error names file, line, key, value and expectation; a failed
+// run leaves earlier outputs untouched.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "micro/base/error.h"
+#include "tests/micro/io/deck_fixture.h"
+
+namespace fe2dem {
+namespace {
+
+using test::DeckTest;
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+class DeckErrors : public DeckTest {
+ protected:
+  // Loads a deck expected to fail; returns the message.
+  std::string error_of(const std::string& text) {
+    const std::string file = write("bad.yaml", text);
+    try {
+      load_deck(file);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "deck was accepted";
+    return "";
+  }
+};
+
+TEST_F(DeckErrors, UnknownKeyNamesFileLineAndValidKeys) {
+  const std::string m = error_of(replace(test::small_deck(), "phi: 0.1,", "phi: 0.1, k3: 5,"));
+  EXPECT_NE(m.find("bad.yaml:5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key 'species.particle.normal.k3'"), std::string::npos) << m;
+  EXPECT_NE(m.find("k2_max"), std::string::npos) << m;  // lists the valid ones
+}
+
+TEST_F(DeckErrors, MissingRequiredKey) {
+  const std::string m = error_of(replace(test::small_deck(), "run: {dt: 1.0e-4, ", "run: {"));
+  EXPECT_NE(m.find("missing required key 'run.dt'"), std::string::npos) << m;
+  EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, WrongType) {
+  const std::string m = error_of(replace(test::small_deck(), "k1: 20,", "k1: twenty,"));
+  EXPECT_NE(m.find("bad.yaml:5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("'species.particle.normal.k1': value 'twenty'"), std::string::npos) << m;
+  EXPECT_NE(m.find("expected a number"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, K1AboveK2Star) {
+  const std::string m = error_of(replace(test::small_deck(), "k1: 20,", "k1: 200,"));
+  EXPECT_NE(m.find("value '200'"), std::string::npos) << m;
+  EXPECT_NE(m.find("k1 <= k2_max"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, PhiOutsideUnitInterval) {
+  const std::string m = error_of(replace(test::small_deck(), "phi: 0.1", "phi: 1.5"));
+  EXPECT_NE(m.find("'species.particle.normal.phi': value '1.5'"), std::string::npos) << m;
+  EXPECT_NE(m.find("(0, 1)"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, NegativeStiffness) {
+  const std::string m = error_of(replace(test::small_deck(), "kc: 20", "kc: -20"));
+  EXPECT_NE(m.find("'species.particle.normal.kc': value '-20'"), std::string::npos) << m;
+  EXPECT_NE(m.find(">= 0"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, TimeStepAboveAFractionOfTheContactDuration) {
+  const std::string m = error_of(replace(test::small_deck(), "dt: 1.0e-4", "dt: 1.0e-3"));
+  EXPECT_NE(m.find("'run.dt': value '1.0e-3'"), std::string::npos) << m;
+  EXPECT_NE(m.find("shortest contact duration"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, MalformedYaml) {
+  const std::string m = error_of("species: [unclosed\n");
+  EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("malformed YAML"), std::string::npos) << m;
+}
+
+TEST_F(DeckTest, FailedRunLeavesEarlierOutputsUntouched) {
+  const std::string good = write("good.yaml", test::small_deck());
+  run(good, "out");
+  const std::string before = slurp(dir_ / "out" / "summary.json");
+  const std::string csv_before = slurp(dir_ / "out" / "timeseries.csv");
+  // Valid input, but particles fly through the walls within the first steps.
+  const std::string bad = write("bad.yaml", replace(test::small_deck(), "speed: 0.1", "speed: 10000"));
+  EXPECT_THROW(run(bad, "out"), Error);
+  EXPECT_EQ(slurp(dir_ / "out" / "summary.json"), before);
+  EXPECT_EQ(slurp(dir_ / "out" / "timeseries.csv"), csv_before);
+}
+
+TEST_F(DeckTest, RunWritesDocumentedOutputs) {
+  const nlohmann::json s = run(write("d.yaml", test::small_deck()), "out");
+  for (const char* f : {"summary.json", "timeseries.csv", "particles.h5", "particles.xmf", "final.h5"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
+  for (const char* k : {"fe2dem_version", "input", "seed", "elapsed_s", "volume_fraction_final",
+                        "stress_bottom_max_Pa", "particle_steps_per_s", "stages"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(s["stages"].size(), 2u);
+  EXPECT_EQ(s["input"]["sample"]["generate"]["count"], 64);
+  EXPECT_GT(s["stress_bottom_max_Pa"].get<double>(), 0.0);
+  // No staging folder is left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir_ / "out"))
+    EXPECT_EQ(e.path().filename().string().rfind(".partial", 0), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fe2dem
