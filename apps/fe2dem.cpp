@@ -17,13 +17,16 @@ const char* kUsage =
     "usage: fe2dem <command> [options]\n"
     "\n"
     "commands:\n"
-    "  dem INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--quiet]\n"
+    "  dem INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY.PATH=VALUE]... [--quiet]\n"
     "      DEM run (preparation, compaction, periodic-cell paths). Writes DIR/summary.json,\n"
     "      DIR/timeseries.csv, DIR/particles.h5 + particles.xmf (ParaView), DIR/final.h5.\n"
+    "      --set overrides one deck value, e.g. --set sample.generate.count=125\n"
+    "      or --set 'stages[2].duration=0.5' (VALUE is YAML).\n"
     "  version\n";
 
 int run_dem_command(const std::vector<std::string>& args) {
   std::string input, out, restart;
+  std::vector<std::string> overrides;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -35,6 +38,8 @@ int run_dem_command(const std::vector<std::string>& args) {
       out = value("--out");
     } else if (a == "--restart") {
       restart = value("--restart");
+    } else if (a == "--set") {
+      overrides.push_back(value("--set"));
     } else if (a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -47,7 +52,7 @@ int run_dem_command(const std::vector<std::string>& args) {
   }
   if (input.empty() || out.empty()) FE2DEM_FAIL("dem needs INPUT.yaml and --out DIR\n" << kUsage);
   // The whole deck is validated before anything is written.
-  fe2dem::Deck deck = fe2dem::load_deck(input);
+  fe2dem::Deck deck = fe2dem::load_deck(input, overrides);
   fe2dem::RunOptions opt;
   opt.out = out;
   if (!restart.empty()) opt.restart = restart;

@@ -8,7 +8,9 @@ namespace fe2dem {
 ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& k, double dt,
                               ContactHistory& h) {
   const bool wall = std::isinf(k.a_j);
-  const double ai = k.a_i - 0.5 * k.delta;
+  // The contact point splits the overlap between two spheres; against a wall it lies on
+  // the wall plane, so that the Love-Weber sum over contact points is the wall traction.
+  const double ai = k.a_i - (wall ? k.delta : 0.5 * k.delta);
   const double aj = wall ? 0.0 : k.a_j - 0.5 * k.delta;
   // Reduced contact radius a'_i a'_j / (a'_i + a'_j), -> a'_i for a wall.
   const double a_red = wall ? ai : ai * aj / (ai + aj);

@@ -4,7 +4,8 @@
 // (design.md, "Contact law"). Conventions: n points from j to i; the force returned acts
 // on i (j receives its opposite); the contact point lies at x_i - a'_i n = x_j + a'_j n
 // with the corrected radii a' = a - delta/2 (Luding 2008), so that forces and torques
-// conserve angular momentum exactly. For a wall, j is the wall (a'_j = 0, a_j = inf).
+// conserve angular momentum exactly. For a wall, j is the wall (a_j = inf) and the contact
+// point lies on the wall plane (a'_i = a_i - delta, a'_j = 0).
 #include "micro/base/types.h"
 #include "micro/contact/luding_normal.h"
 #include "micro/contact/tangential.h"

@@ -212,8 +212,8 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
 
 }  // namespace
 
-Deck load_deck(const std::string& file) {
-  InputMap root = InputMap::load(file);
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
+  InputMap root = InputMap::load(file, overrides);
   Deck d;
   d.file = file;
   d.units = read_units(root);

@@ -45,7 +45,9 @@ struct Deck {
   nlohmann::json as_read;          ///< the deck as understood, defaults filled in
 };
 
-/// Reads and validates a deck; throws fe2dem::Error naming file, line, key and value.
-Deck load_deck(const std::string& file);
+/// Reads and validates a deck, after overrides "KEY.PATH=VALUE" (e.g.
+/// "sample.generate.count=125", "stages[2].duration=0.5"); throws fe2dem::Error naming
+/// file, line, key and value.
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
 
 }  // namespace fe2dem

@@ -31,7 +31,61 @@ std::string Range::describe() const {
   return os.str();
 }
 
-InputMap InputMap::load(const std::string& file) {
+namespace {
+// Sets root[path] = value for a dotted path with optional [index] parts.
+void apply_override(YAML::Node root, const std::string& file, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    FE2DEM_FAIL("override '" << spec << "' for " << file << ": expected KEY.PATH=VALUE");
+  const std::string path = spec.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(spec.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    FE2DEM_FAIL("override '" << spec << "': the value is not valid YAML: " << e.msg);
+  }
+  std::vector<std::pair<std::string, int>> parts;  // key, index (-1: none)
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const auto dot = path.find('.', start);
+    std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    int index = -1;
+    if (const auto br = part.find('['); br != std::string::npos) {
+      index = std::stoi(part.substr(br + 1));
+      part = part.substr(0, br);
+    }
+    parts.emplace_back(part, index);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const auto& [key, index] = parts[k];
+    YAML::Node cur = chain.back();
+    const bool last = k + 1 == parts.size();
+    if (!cur.IsMap() || (!cur[key].IsDefined() && !(last && index < 0)))
+      FE2DEM_FAIL("override '" << spec << "' for " << file << ": key '" << key
+                               << "' does not exist in the deck (only the last key of a path may be new)");
+    if (last && index < 0) {
+      cur[key] = value;  // replaces or adds
+      break;
+    }
+    YAML::Node next = cur[key];
+    if (index >= 0) {
+      if (!next.IsSequence() || index >= static_cast<int>(next.size()))
+        FE2DEM_FAIL("override '" << spec << "': '" << key << "' has no entry [" << index << "]");
+      next.reset(next[index]);  // yaml-cpp: operator= would overwrite the referenced node
+    }
+    if (last) {
+      cur[key][index] = value;
+      break;
+    }
+    chain.push_back(next);
+  }
+}
+}  // namespace
+
+InputMap InputMap::load(const std::string& file, const std::vector<std::string>& overrides) {
   FE2DEM_CHECK(std::filesystem::exists(file), "input file '" << file << "' does not exist");
   YAML::Node root;
   try {
@@ -41,6 +95,7 @@ InputMap InputMap::load(const std::string& file) {
                      << ": malformed YAML: " << e.msg);
   }
   if (!root.IsMap()) FE2DEM_FAIL(file << ": expected a YAML map of keys at the top level");
+  for (const std::string& o : overrides) apply_override(root, file, o);
   auto echo = std::make_shared<nlohmann::json>(nlohmann::json::object());
   InputMap m(root, file, "", echo.get());
   m.root_echo_ = echo;

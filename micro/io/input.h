@@ -32,8 +32,9 @@ struct Range {
 
 class InputMap {
  public:
-  /// Parses `file`; throws fe2dem::Error on unreadable or malformed YAML.
-  static InputMap load(const std::string& file);
+  /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML); throws
+  /// fe2dem::Error on unreadable or malformed YAML or an override that does not fit.
+  static InputMap load(const std::string& file, const std::vector<std::string>& overrides = {});
   InputMap(YAML::Node node, std::string file, std::string path, nlohmann::json* echo);
 
   const std::string& file() const { return file_; }

@@ -91,7 +91,7 @@ TEST(Walls, WallFrictionTurnsSlidingIntoRollingAtFiveSevenths) {
   EXPECT_NEAR((v0 - v_half) / (mu * 9.81 * n_half * s.dt), 1.0, 0.01);
   for (int k = 0; k < 2 * n_half; ++k) s.advance();
   EXPECT_NEAR(s.particles.v[0][0] / (5.0 / 7.0 * v0), 1.0, 0.01);
-  EXPECT_NEAR(s.particles.omega[0][1] * (a - s.wall_pairs()[0].delta / 2) / s.particles.v[0][0], 1.0, 0.01);
+  EXPECT_NEAR(s.particles.omega[0][1] * (a - s.wall_pairs()[0].delta) / s.particles.v[0][0], 1.0, 0.01);
 }
 
 }  // namespace

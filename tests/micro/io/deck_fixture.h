@@ -59,8 +59,9 @@ class DeckTest : public ::testing::Test {
     return p.string();
   }
   nlohmann::json run(const std::string& deck_file, const std::string& out,
-                     const std::string& restart = "") {
-    Deck d = load_deck(deck_file);
+                     const std::string& restart = "",
+                     const std::vector<std::string>& overrides = {}) {
+    Deck d = load_deck(deck_file, overrides);
     RunOptions o;
     o.out = dir_ / out;
     if (!restart.empty()) o.restart = restart;

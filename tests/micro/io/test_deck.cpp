@@ -112,3 +112,24 @@ TEST_F(DeckTest, RunWritesDocumentedOutputs) {
 
 }  // namespace
 }  // namespace fe2dem
+
+namespace fe2dem {
+namespace {
+using test::DeckTest;
+
+// In a static packing the volume-averaged (Love-Weber) stress equals the boundary
+// tractions: with frictionless walls the mean of the six wall normal stresses is the
+// pressure - two independent sums. (With wall friction the tangential wall forces add
+// sum f_t . x_c / 3V to the pressure, and the two differ.)
+TEST_F(DeckTest, RelaxedPackingWallStressEqualsLoveWeberPressure) {
+  const nlohmann::json s = run(write("d.yaml", test::small_deck()), "out", "",
+                               {"stages[0].duration=2.5", "species.wall.sliding={mu: 0}"});
+  const auto& swelled = s["stages"][0];
+  ASSERT_LT(swelled["energy_ratio"].get<double>(), 1e-3);
+  const double p = swelled["pressure_Pa"], walls = swelled["mean_wall_stress_Pa"];
+  EXPECT_GT(p, 0.0);
+  EXPECT_NEAR(walls / p, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace fe2dem
