@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <sstream>
 
 #include "micro/base/error.h"
 #include "tests/micro/io/deck_fixture.h"
@@ -129,6 +130,49 @@ TEST_F(DeckTest, RelaxedPackingWallStressEqualsLoveWeberPressure) {
   const double p = swelled["pressure_Pa"], walls = swelled["mean_wall_stress_Pa"];
   EXPECT_GT(p, 0.0);
   EXPECT_NEAR(walls / p, 1.0, 0.01);
+}
+
+}  // namespace
+}  // namespace fe2dem
+
+namespace fe2dem {
+namespace {
+using test::DeckTest;
+
+// A prepared sample (final.h5 of one run) starts another: same particles and contacts.
+TEST_F(DeckTest, PreparedSampleStartsANewRun) {
+  const nlohmann::json prep = run(write("prep.yaml", test::small_deck()), "prep");
+  std::string deck = test::small_deck();
+  const auto b0 = deck.find("boundary:"), b1 = deck.find("stages:");
+  deck.replace(b0, b1 - b0,
+               "boundary:\n  walls: {}\nsample:\n  from: " + (dir_ / "prep" / "final.h5").string() + "\n");
+  const nlohmann::json next = run(write("next.yaml", deck), "next");
+  const auto rows = [](const std::filesystem::path& csv) {
+    std::ifstream f(csv);
+    std::vector<std::vector<std::string>> out;
+    std::string line;
+    std::getline(f, line);
+    while (std::getline(f, line)) {
+      std::stringstream ls(line);
+      std::vector<std::string> r;
+      for (std::string c; std::getline(ls, c, ',');) r.push_back(c);
+      out.push_back(r);
+    }
+    return out;
+  };
+  const auto a = rows(dir_ / "prep" / "timeseries.csv"), b = rows(dir_ / "next" / "timeseries.csv");
+  // Row 0 of the new run is at time 0 with the previous run's final state: the same
+  // coordination (column 6) and volume fraction (11), digit for digit; the forces are
+  // evaluated afresh with this deck's laws (a test may use other friction than the
+  // preparation), so the pressure (14) agrees to the one-step change of the velocity terms.
+  EXPECT_EQ(b.front()[0], "0");
+  for (int c : {6, 11}) EXPECT_EQ(b.front()[c], a.back()[c]) << "column " << c;
+  EXPECT_NEAR(std::stod(b.front()[14]) / std::stod(a.back()[14]), 1.0, 1e-4);
+  EXPECT_EQ(next["n_particles"].get<int>(), 64);
+  // A boundary that does not match the sample is refused.
+  std::string wrong = deck;
+  wrong.replace(wrong.find("walls: {}"), 9, "periodic: {}");
+  EXPECT_THROW(load_deck(write("wrong.yaml", wrong)), Error);
 }
 
 }  // namespace
