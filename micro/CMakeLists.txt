@@ -1,7 +1,6 @@
 add_library(fe2dem_micro
   particles.cpp
   contact/luding_normal.cpp
-  contact/tangential.cpp
   contact/contact_law.cpp
   cell/walls.cpp
   cell/periodic_cell.cpp

@@ -41,11 +41,37 @@ Vec3 System::branch(const ParticlePair& p) const {
   return r;
 }
 
+Mat3 System::contact_stress() const {
+  // sigma = (1/V) sum over contacts of f (x) (x_contact - x_centre), summed over both
+  // particles of a pair: -f_ij (x) r_ij; against a wall the contact point is on the plane.
+  Mat3 sum = Mat3::Zero();
+  for (const ParticlePair& p : pairs_)
+    if (p.touching) sum -= p.force * branch(p).transpose();
+  if (walls)
+    for (const WallPair& p : wall_pairs_)
+      if (p.touching) {
+        const Vec3 lever = -(particles.radius[p.i] - p.delta) * walls->wall(p.wall).inward_normal();
+        sum += p.force * lever.transpose();
+      }
+  return sum / volume();
+}
+
 Mat3 System::stress() const {
   Mat3 kinetic = Mat3::Zero();
   for (std::size_t i = 0; i < particles.size(); ++i)
     kinetic += particles.mass[i] * particles.v[i] * particles.v[i].transpose();
-  return (contact_stress_sum_ - kinetic) / volume();
+  return contact_stress() - kinetic / volume();
+}
+
+double System::elastic_energy() const {
+  double e = 0;
+  const auto& a = particles.radius;
+  for (const ParticlePair& p : pairs_)
+    if (p.touching) e += contact_energy(particle_law, p.history, p.delta, a[p.i], a[p.j]);
+  for (const WallPair& p : wall_pairs_)
+    if (p.touching)
+      e += contact_energy(wall_law, p.history, p.delta, a[p.i], std::numeric_limits<double>::infinity());
+  return e;
 }
 
 double System::shortest_contact_duration() const {
@@ -271,8 +297,6 @@ void System::compute_forces() {
     P.f[i] = P.mass[i] * gravity - gamma_b * P.v[i];
     P.torque[i] = -gamma_br * P.radius[i] * P.radius[i] * P.omega[i];
   }
-  Mat3 sigma = Mat3::Zero();
-  double energy = 0;
   const Mat3 H = cell ? cell->H() : Mat3::Zero();
   const Mat3 L = cell ? cell->L() : Mat3::Zero();
 
@@ -300,7 +324,7 @@ void System::compute_forces() {
     if (cell) k.v_ij += L * r;
     k.omega_i = P.omega[p.i];
     k.omega_j = P.omega[p.j];
-    const ContactForce c = evaluate_contact(particle_law, k, dt, p.history);
+    const ContactForce c = evaluate_contact<false>(particle_law, k, dt, p.history);
     p.touching = true;
     p.delta = k.delta;
     p.fn = c.fn;
@@ -309,8 +333,6 @@ void System::compute_forces() {
     P.f[p.j] -= c.force;
     P.torque[p.i] += c.torque_i;
     P.torque[p.j] += c.torque_j;
-    sigma -= c.force * r.transpose();
-    energy += c.energy;
   }
 
   if (walls) {
@@ -338,7 +360,7 @@ void System::compute_forces() {
       k.v_ij[wl.axis] -= wl.velocity;
       k.omega_i = P.omega[p.i];
       k.omega_j = Vec3::Zero();
-      const ContactForce c = evaluate_contact(wall_law, k, dt, p.history);
+      const ContactForce c = evaluate_contact<true>(wall_law, k, dt, p.history);
       p.touching = true;
       p.delta = delta;
       p.fn = c.fn;
@@ -346,12 +368,8 @@ void System::compute_forces() {
       P.f[p.i] += c.force;
       P.torque[p.i] += c.torque_i;
       wl.force -= c.force;
-      sigma += c.force * c.branch_i.transpose();
-      energy += c.energy;
     }
   }
-  contact_stress_sum_ = sigma;
-  elastic_energy_ = energy;
 }
 
 void System::advance() {
@@ -363,7 +381,7 @@ void System::advance() {
     P.omega[i] += (h / P.inertia[i]) * P.torque[i];
   }
   if (cell) {
-    const Mat3 L = cell->advance(time, dt, stress());
+    const Mat3 L = cell->advance(time, dt, cell->needs_stress() ? stress() : Mat3::Zero());
     for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * (P.v[i] + L * P.x[i]);
   } else {
     walls->advance(time, dt);
@@ -386,13 +404,10 @@ void System::advance() {
 }
 
 void System::restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
-                     ListState ref, const Mat3& contact_stress_sum, double elastic_energy,
-                     std::int64_t n_rebuilds) {
+                     ListState ref, std::int64_t n_rebuilds) {
   pairs_ = std::move(pairs);
   wall_pairs_ = std::move(wall_pairs);
   ref_ = std::move(ref);
-  contact_stress_sum_ = contact_stress_sum;
-  elastic_energy_ = elastic_energy;
   n_rebuilds_ = n_rebuilds;
 }
 

@@ -77,8 +77,10 @@ class System {
   double volume_fraction() const { return particles.solid_volume() / volume(); }
   /// Love-Weber Cauchy stress (tension positive), contact + kinetic parts, Pa.
   Mat3 stress() const;
-  Mat3 contact_stress() const { return contact_stress_sum_ / volume(); }
-  double elastic_energy() const { return elastic_energy_; }
+  /// Contact part of the Love-Weber stress, from the forces of the last evaluation, Pa.
+  Mat3 contact_stress() const;
+  /// Elastic energy stored in the contacts, J.
+  double elastic_energy() const;
   /// Contact duration of the stiffest, lightest pair (undamped), s.
   double shortest_contact_duration() const;
   /// Number of list rebuilds so far.
@@ -97,11 +99,9 @@ class System {
     std::array<double, WallBox::n_walls> wall_ref{};
   };
   const ListState& list_state() const { return ref_; }
-  /// Restores lists, references and cached sums exactly as saved (no force evaluation).
+  /// Restores lists and references exactly as saved (no force evaluation).
   void restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
-               ListState ref, const Mat3& contact_stress_sum, double elastic_energy,
-               std::int64_t n_rebuilds);
-  const Mat3& contact_stress_sum() const { return contact_stress_sum_; }
+               ListState ref, std::int64_t n_rebuilds);
 
  private:
   bool needs_rebuild() const;
@@ -112,8 +112,6 @@ class System {
   std::vector<ParticlePair> pairs_;
   std::vector<WallPair> wall_pairs_;
   ListState ref_;
-  Mat3 contact_stress_sum_ = Mat3::Zero();  ///< sum of f (x) l over contacts, N m
-  double elastic_energy_ = 0;
   std::int64_t n_rebuilds_ = 0;
 };
 

@@ -33,6 +33,13 @@ void PeriodicCell::begin_stage(double t0, const CellControl& control) {
   H_stage_ = H_;
 }
 
+bool PeriodicCell::needs_stress() const {
+  for (const auto& row : control_.servo)
+    for (bool b : row)
+      if (b) return true;
+  return false;
+}
+
 const Mat3& PeriodicCell::advance(double t, double dt, const Mat3& stress) {
   Mat3 L = control_.velocity_gradient;
   if (control_.target_F) {

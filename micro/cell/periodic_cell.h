@@ -37,6 +37,8 @@ class PeriodicCell {
   Vec3 perpendicular_widths() const;
 
   void begin_stage(double t0, const CellControl& control);
+  /// Whether advance() uses the stress (some component is servo-controlled).
+  bool needs_stress() const;
   /// Sets L for the step t -> t + dt from the control and the current stress, then
   /// advances H. Returns the L used (particles stream with it).
   const Mat3& advance(double t, double dt, const Mat3& stress);

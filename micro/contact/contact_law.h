@@ -6,6 +6,8 @@
 // with the corrected radii a' = a - delta/2 (Luding 2008), so that forces and torques
 // conserve angular momentum exactly. For a wall, j is the wall (a_j = inf) and the contact
 // point lies on the wall plane (a'_i = a_i - delta, a'_j = 0).
+#include <cmath>
+
 #include "micro/base/types.h"
 #include "micro/contact/luding_normal.h"
 #include "micro/contact/tangential.h"
@@ -41,12 +43,73 @@ struct ContactForce {
   Vec3 torque_i;         ///< on i, N m
   Vec3 torque_j;         ///< on j, N m
   double fn = 0;         ///< normal force (elastic + viscous), N
-  double energy = 0;     ///< elastic energy (normal + springs), J
-  Vec3 branch_i;         ///< contact point relative to the centre of i, m
 };
 
-/// Evaluates the contact and updates its history.
-ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& k, double dt,
-                              ContactHistory& h);
+/// Evaluates the contact and updates its history; `wall` tells whether j is a wall
+/// (k.a_j = inf). Forced inline: this is the innermost loop of the engine.
+template <bool wall>
+[[gnu::always_inline]] inline ContactForce evaluate_contact(const ContactLaw& law,
+                                                            const ContactKinematics& k, double dt,
+                                                            ContactHistory& h) {
+  // The contact point splits the overlap between two spheres; against a wall it lies on
+  // the wall plane, so that the Love-Weber sum over contact points is the wall traction.
+  const double ai = k.a_i - (wall ? k.delta : 0.5 * k.delta);
+  const double aj = wall ? 0.0 : k.a_j - 0.5 * k.delta;
+  const Vec3& n = k.n;
+
+  // Relative velocity of the contact point (i minus j).
+  const Vec3 v_c = k.v_ij - (ai * k.omega_i + aj * k.omega_j).cross(n);
+  const double delta_dot = -v_c.dot(n);
+
+  ContactForce out;
+  const NormalForce nf = luding_normal_force(law.normal, k.delta, delta_dot, k.a_i, k.a_j, h.normal);
+  out.fn = nf.total;
+  // Coulomb limits use the normal force shifted by the adhesion, f_n + kc delta, so that
+  // friction acts on adhesive contacts too (Luding 2008).
+  const double f_limit = nf.total + (law.normal.is_linear() ? 0.0 : law.normal.kc * k.delta);
+
+  out.force = nf.total * n;
+  out.torque_i.setZero();
+  out.torque_j.setZero();
+  if (law.sliding.active()) {
+    const Vec3 v_t = v_c + delta_dot * n;  // v_c minus its normal part
+    const Vec3 ft =
+        tangential_force(law.sliding, v_t, f_limit, dt, n, SpringSpace::Plane, h.sliding);
+    out.force += ft;
+    const Vec3 nxf = n.cross(ft);
+    out.torque_i = -ai * nxf;  // (-a'_i n) x ft
+    out.torque_j = -aj * nxf;  // (a'_j n) x (-ft)
+  }
+  const bool rolling = law.rolling.active(), torsion = law.torsion.active();
+  if (rolling || torsion) {
+    // Reduced contact radius a'_i a'_j / (a'_i + a'_j), -> a'_i for a wall.
+    const double a_red = wall ? ai : ai * aj / (ai + aj);
+    const Vec3 w = k.omega_i - k.omega_j;
+    Vec3 q = Vec3::Zero();
+    if (rolling) {
+      const Vec3 v_r = a_red * w.cross(n);  // in the tangent plane
+      q += a_red * n.cross(tangential_force(law.rolling, v_r, f_limit, dt, n, SpringSpace::Plane,
+                                            h.rolling));
+    }
+    if (torsion) {
+      const Vec3 v_o = a_red * w.dot(n) * n;
+      q += a_red * tangential_force(law.torsion, v_o, f_limit, dt, n, SpringSpace::Axis, h.torsion);
+    }
+    out.torque_i += q;
+    out.torque_j -= q;
+  }
+  return out;
+}
+
+/// The same for a contact of unknown kind (decided by k.a_j = inf for a wall).
+inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& k, double dt,
+                                     ContactHistory& h) {
+  return std::isinf(k.a_j) ? evaluate_contact<true>(law, k, dt, h)
+                           : evaluate_contact<false>(law, k, dt, h);
+}
+
+/// Elastic energy stored in a contact (normal branch and the three springs), J.
+double contact_energy(const ContactLaw& law, const ContactHistory& h, double delta, double a_i,
+                      double a_j);
 
 }  // namespace fe2dem

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "micro/contact/luding_normal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,45 +19,36 @@ double LudingNormalParams::k2(double delta_max, double delta_star) const {
   return k1 + (k2_max - k1) * delta_max / delta_star;
 }
 
-NormalForce luding_normal_force(const LudingNormalParams& p, double delta, double delta_dot,
-                                double delta_star, NormalHistory& h) {
-  NormalForce out;
-  if (p.is_linear()) {
-    out.elastic = p.k1 * delta;
-    out.energy = 0.5 * p.k1 * delta * delta;
-    out.total = out.elastic + p.gamma * delta_dot;
-    return out;
-  }
+double luding_hysteretic_force(const LudingNormalParams& p, double delta, double delta_star,
+                               NormalHistory& h) {
   // Loading: the overlap exceeds the largest one so far; the point moves along k1 (or,
   // past delta*_max, along the k2* line that continues it).
   if (delta > h.delta_max) h.delta_max = delta;
-  double dmax = h.delta_max;
-  double k2 = p.k2(dmax, delta_star);
-  const double dmax_eff = std::min(dmax, delta_star);
-  double delta0 = dmax_eff * (1.0 - p.k1 / k2);
-  double f = k2 * (delta - delta0);
-  if (f < -p.kc * delta) {
-    // Adhesive branch. Lower delta_max so that the k2(delta_max) line through the
-    // current point is the reloading line: k2(s) (delta - s (1 - k1/k2(s))) = -kc delta.
-    f = -p.kc * delta;
-    // Below delta*, k2(s) = k1 + c s gives c s^2 - c delta s - (k1 + kc) delta = 0;
-    // at constant k2 = k2* the root is linear in delta.
-    const double s_const = (p.k2_max + p.kc) * delta / (p.k2_max - p.k1);
-    double s = s_const;
-    if (!p.constant_k2) {
-      const double c = (p.k2_max - p.k1) / delta_star;
-      s = 0.5 * (delta + std::sqrt(delta * delta + 4.0 * (p.k1 + p.kc) * delta / c));
-      if (s >= delta_star) s = s_const;
-    }
-    if (s < h.delta_max) h.delta_max = s;
-    dmax = h.delta_max;
-    k2 = p.k2(dmax, delta_star);
-    delta0 = std::min(dmax, delta_star) * (1.0 - p.k1 / k2);
+  const double k2 = p.k2(h.delta_max, delta_star);
+  const double delta0 = std::min(h.delta_max, delta_star) * (1.0 - p.k1 / k2);
+  const double f = k2 * (delta - delta0);
+  if (f >= -p.kc * delta) return f;
+  // Adhesive branch. Lower delta_max so that the k2(delta_max) line through the current
+  // point is the reloading line: k2(s) (delta - s (1 - k1/k2(s))) = -kc delta.
+  // Below delta*, k2(s) = k1 + c s gives c s^2 - c delta s - (k1 + kc) delta = 0;
+  // at constant k2 = k2* the root is linear in delta.
+  const double s_const = (p.k2_max + p.kc) * delta / (p.k2_max - p.k1);
+  double s = s_const;
+  if (!p.constant_k2) {
+    const double c = (p.k2_max - p.k1) / delta_star;
+    s = 0.5 * (delta + std::sqrt(delta * delta + 4.0 * (p.k1 + p.kc) * delta / c));
+    if (s >= delta_star) s = s_const;
   }
-  out.elastic = f;
-  out.energy = 0.5 * k2 * (delta - delta0) * (delta - delta0);
-  out.total = f + p.gamma * delta_dot;
-  return out;
+  if (s < h.delta_max) h.delta_max = s;
+  return -p.kc * delta;
+}
+
+double luding_normal_energy(const LudingNormalParams& p, double delta, double delta_star,
+                            const NormalHistory& h) {
+  if (p.is_linear()) return 0.5 * p.k1 * delta * delta;
+  const double k2 = p.k2(h.delta_max, delta_star);
+  const double d = delta - std::min(h.delta_max, delta_star) * (1.0 - p.k1 / k2);
+  return 0.5 * k2 * d * d;
 }
 
 }  // namespace fe2dem

@@ -36,15 +36,31 @@ struct NormalHistory {
   double delta_max = 0;  ///< m
 };
 
+/// The hysteretic part of the elasto-plastic law (k1 != k2*); updates the history.
+double luding_hysteretic_force(const LudingNormalParams& p, double delta, double delta_star,
+                               NormalHistory& h);
+
 struct NormalForce {
   double elastic = 0;  ///< hysteretic (spring) part, N, positive = repulsive
   double total = 0;    ///< elastic + viscous, N
-  double energy = 0;   ///< elastic energy recoverable along the unloading branch, J
 };
 
-/// Normal force for overlap `delta` > 0 (m) and overlap rate `delta_dot` (m/s);
-/// updates the history.
-NormalForce luding_normal_force(const LudingNormalParams& p, double delta, double delta_dot,
-                                double delta_star, NormalHistory& h);
+/// Normal force for overlap `delta` > 0 (m) and overlap rate `delta_dot` (m/s) between
+/// spheres of radii a_i, a_j (a_j = inf for a wall); updates the history. Inline: it sits
+/// in the innermost loop, and the linear law needs no delta*_max.
+[[gnu::always_inline]] inline NormalForce luding_normal_force(const LudingNormalParams& p,
+                                                              double delta, double delta_dot,
+                                                              double a_i, double a_j,
+                                                              NormalHistory& h) {
+  const double f = p.is_linear()
+                       ? p.k1 * delta
+                       : luding_hysteretic_force(p, delta, p.delta_star(a_i, a_j), h);
+  return {f, f + p.gamma * delta_dot};
+}
+
+/// Elastic energy recoverable along the current unloading branch, 1/2 k2 (delta - delta0)^2
+/// (1/2 k delta^2 for the linear law), J, for the history left by the last force call.
+double luding_normal_energy(const LudingNormalParams& p, double delta, double delta_star,
+                            const NormalHistory& h);
 
 }  // namespace fe2dem

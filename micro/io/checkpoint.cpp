@@ -71,8 +71,6 @@ void write_state(H5Group& g, const System& s) {
   g.write_scalar("step", static_cast<std::int64_t>(s.step));
   g.write_scalar("growing", static_cast<std::int64_t>(s.growing));
   g.write_scalar("n_rebuilds", s.n_rebuilds());
-  g.write_scalar("elastic_energy", s.elastic_energy());
-  g.write("contact_stress_sum", flat(s.contact_stress_sum()), 3);
 
   auto p = g.create_group("particles");
   p.write("position", flat(P.x), 3);
@@ -220,9 +218,7 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
   ref.H_ref = unflat_mat(l.read_doubles("H_ref", 3));
   const auto wr = l.read_doubles("wall_ref");
   for (int k = 0; k < WallBox::n_walls && k < int(wr.size()); ++k) ref.wall_ref[k] = wr[k];
-  s.restore(std::move(pairs), std::move(wpairs), std::move(ref),
-            unflat_mat(g.read_doubles("contact_stress_sum", 3)), g.read_double("elastic_energy"),
-            g.read_int("n_rebuilds"));
+  s.restore(std::move(pairs), std::move(wpairs), std::move(ref), g.read_int("n_rebuilds"));
   if (keep_time) {
     s.time = g.read_double("time");
     s.step = g.read_int("step");

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "micro/io/deck.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -210,6 +214,50 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
   }
 }
 
+// A packing from a CSV file with the header x_m,y_m,z_m,radius_m (SI, any extra columns
+// ignored), relative paths taken from the deck's folder. Particles start at rest.
+void read_particles_csv(InputMap& sample, System& s) {
+  std::filesystem::path path = sample.string("particles");
+  if (path.is_relative()) path = std::filesystem::path(sample.file()).parent_path() / path;
+  std::ifstream f(path);
+  if (!f) sample.fail("particles", "a readable CSV file (" + path.string() + " cannot be opened)");
+  std::string line;
+  std::getline(f, line);
+  std::vector<std::string> cols;
+  {
+    std::stringstream h(line);
+    for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
+  }
+  int ix[4];
+  const char* need[4] = {"x_m", "y_m", "z_m", "radius_m"};
+  for (int k = 0; k < 4; ++k) {
+    const auto it = std::find(cols.begin(), cols.end(), need[k]);
+    if (it == cols.end())
+      sample.fail("particles", "a CSV header with columns x_m, y_m, z_m, radius_m (" + path.string() +
+                                   " has '" + line + "')");
+    ix[k] = static_cast<int>(it - cols.begin());
+  }
+  s.particles = Particles{};
+  int row = 1;
+  while (std::getline(f, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::vector<std::string> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(c);
+    double x[4];
+    for (int k = 0; k < 4; ++k) {
+      char* end = nullptr;
+      x[k] = ix[k] < static_cast<int>(v.size()) ? std::strtod(v[ix[k]].c_str(), &end) : NAN;
+      if (!std::isfinite(x[k]) || (end && *end != '\0') || (k == 3 && x[k] <= 0))
+        FE2DEM_FAIL(path.string() << ":" << row << ": column '" << need[k] << "' must be a "
+                                  << (k == 3 ? "positive " : "") << "number (" << line << ")");
+    }
+    s.particles.add(Vec3(x[0], x[1], x[2]), x[3], s.density);
+  }
+  if (s.particles.size() == 0) sample.fail("particles", "a CSV file with at least one particle");
+}
+
 }  // namespace
 
 Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
@@ -247,7 +295,7 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
 
   // Sample source first: a sample read from a file brings its own boundary geometry.
   auto sample = root.map("sample");
-  const std::string source = sample.one_of({"generate", "from"});
+  const std::string source = sample.one_of({"generate", "from", "particles"});
   auto boundary = root.map("boundary");
   const std::string kind = boundary.one_of({"walls", "periodic"});
   auto bmap = boundary.map(kind);
@@ -272,8 +320,12 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
       }
       s.cell = PeriodicCell(H);
     }
-    auto g = sample.map("generate");
-    generate_sample(g, s, d.seed);
+    if (source == "generate") {
+      auto g = sample.map("generate");
+      generate_sample(g, s, d.seed);
+    } else {
+      read_particles_csv(sample, s);
+    }
   }
   bmap.finish();
   boundary.finish();
