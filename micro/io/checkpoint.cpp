@@ -161,10 +161,14 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
   P.mass = p.read_doubles("mass");
   P.inertia = p.read_doubles("inertia");
   const auto img = p.read_ints("image", 3);
-  for (std::size_t i = 0; i < P.size(); ++i)
-    P.image[i] = Int3(int(img[3 * i]), int(img[3 * i + 1]), int(img[3 * i + 2]));
-  FE2DEM_CHECK(P.v.size() == P.size() && P.radius.size() == P.size() && P.mass.size() == P.size(),
+  const std::size_t n = P.size();
+  FE2DEM_CHECK(P.v.size() == n && P.omega.size() == n && P.f.size() == n && P.torque.size() == n &&
+                   P.radius.size() == n && P.mass.size() == n && P.inertia.size() == n &&
+                   img.size() == 3 * n,
                "inconsistent particle arrays in checkpoint");
+  for (std::size_t i = 0; i < n; ++i) {
+    P.image[i] = Int3(int(img[3 * i]), int(img[3 * i + 1]), int(img[3 * i + 2]));
+  }
 
   if (g.has("walls")) {
     auto w = g.open_group("walls");
