@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # No -march=native and no -ffast-math: results must be bitwise reproducible on every
 # machine of the same architecture (determinism, restart continuity).
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno lets sqrt compile to one instruction; it changes no result.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(FE2DEM_TESTS "Build the GoogleTest suite" ON)

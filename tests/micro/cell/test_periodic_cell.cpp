@@ -103,3 +103,61 @@ TEST(PeriodicCell, MixedControlHoldsLateralStress) {
 
 }  // namespace
 }  // namespace fe2dem
+
+namespace fe2dem {
+namespace {
+
+// A periodic chain of three touching spheres along x (every contact persists: the cell is
+// a little shorter than the chain), with relative tangential motion, carried by a common
+// velocity across the boundaries (so the chain is wrapped and the list rebuilt many
+// times), against the same chain at rest: the tangential springs - the contacts'
+// history - must evolve identically (Galilean invariance).
+TEST(PeriodicCell, ContactHistorySurvivesRebuildsAndWrapping) {
+  const double a = 0.004, overlap = 2e-6;
+  const auto run = [&](const Vec3& drift, int* rebuilds, int* wraps) {
+    System s;
+    s.density = 2000;
+    s.particle_law.normal.k1 = s.particle_law.normal.k2_max = 1e6;
+    s.particle_law.sliding = {2e5, 10.0, 10.0, 0.0};  // always sticks
+    s.wall_law = s.particle_law;
+    const double Lx = 3 * (2 * a - overlap), L = 0.05;
+    s.cell = PeriodicCell(Mat3(Vec3(Lx, L, L).asDiagonal()));
+    for (int k = 0; k < 3; ++k) s.particles.add(Vec3((k + 0.5) * Lx / 3, 0.5 * L, 0.5 * L), a, 2000);
+    s.particles.v[0] = drift + Vec3(0, 0.01, 0);
+    s.particles.v[1] = drift + Vec3(0, -0.01, 0.005);
+    s.particles.v[2] = drift + Vec3(0, 0.0, -0.005);
+    s.dt = 1e-6;
+    s.skin = 0.05 * a;
+    s.initialize();
+    std::vector<std::array<Vec3, 3>> springs;  // by pair (0,1), (0,2), (1,2)
+    for (int k = 0; k < 3000; ++k) {
+      s.advance();
+      std::array<Vec3, 3> now{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      for (const auto& p : s.pairs()) {
+        EXPECT_TRUE(p.touching) << "step " << k;
+        now[p.i + p.j - 1] = p.history.sliding.spring;
+      }
+      springs.push_back(now);
+    }
+    *rebuilds = static_cast<int>(s.n_rebuilds());
+    *wraps = 0;
+    for (const auto& im : s.particles.image) *wraps += im.cwiseAbs().sum();
+    return springs;
+  };
+  int r_rest = 0, r_moving = 0, w_rest = 0, w_moving = 0;
+  const auto rest = run(Vec3::Zero(), &r_rest, &w_rest);
+  const auto moving = run(Vec3(20.0, 15.0, 10.0), &r_moving, &w_moving);
+  EXPECT_GT(r_moving, 100);
+  EXPECT_GT(w_moving, 5);  // image crossings of the three particles
+  ASSERT_EQ(rest.size(), moving.size());
+  double scale = 0;
+  for (const auto& a3 : rest)
+    for (const Vec3& v : a3) scale = std::max(scale, v.norm());
+  EXPECT_GT(scale, 1e-7);
+  for (std::size_t k = 0; k < rest.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      ASSERT_NEAR((rest[k][c] - moving[k][c]).norm(), 0.0, 1e-6 * scale) << "step " << k << " pair " << c;
+}
+
+}  // namespace
+}  // namespace fe2dem
