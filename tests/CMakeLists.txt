@@ -16,3 +16,8 @@ target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOU
 add_dependencies(fe2dem_tests fe2dem)
 include(GoogleTest)
 gtest_discover_tests(fe2dem_tests DISCOVERY_TIMEOUT 60)
+
+# ParaView-readiness of the snapshot files (Debian's python3 with python3-h5py).
+add_test(NAME xdmf_snapshots_open_in_paraview
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:fe2dem>
+          ${PROJECT_SOURCE_DIR}/inputs/examples/periodic_triaxial.yaml)

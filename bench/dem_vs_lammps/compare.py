@@ -1,14 +1,13 @@
 #!/usr/bin/python3
 """Reads the fe2dem and LAMMPS outputs of bench/dem_vs_lammps and prints the pressure of
-both along the compression, the agreement at the end against the band of pressure
-fluctuations, and the throughputs. Usage: compare.py WORK_DIR"""
+both along the compression and their agreement, and the best throughput of each code
+over the repeated rounds. Usage: compare.py WORK_DIR ROUNDS"""
 import csv
 import json
 import re
 import sys
 
-work = sys.argv[1]
-n = 1331
+work, rounds = sys.argv[1], int(sys.argv[2])
 
 
 def lammps(log):
@@ -33,13 +32,20 @@ def lammps(log):
     return rows, loop
 
 
-summary = json.load(open(f"{work}/fe2dem/summary.json"))
-with open(f"{work}/fe2dem/timeseries.csv") as f:
+def rate(loop):
+    seconds, _, steps, atoms = loop
+    return steps * atoms / seconds
+
+
+with open(f"{work}/fe2dem_1/timeseries.csv") as f:
     fe = [(int(float(r["step"])), float(r["pressure_Pa"]), float(r["coordination_number"]),
            float(r["volume_fraction"])) for r in csv.DictReader(f)]
-l1, loop1 = lammps(f"{work}/lammps_1.log")
-l2, loop2 = lammps(f"{work}/lammps_2.log")
+l1, _ = lammps(f"{work}/lammps_1_1.log")
 lp = {int(r[0]): r[2] for r in l1}
+fe_rates = [json.load(open(f"{work}/fe2dem_{r}/summary.json"))["particle_steps_per_s"]
+            for r in range(1, rounds + 1)]
+l1_rates = [rate(lammps(f"{work}/lammps_1_{r}.log")[1]) for r in range(1, rounds + 1)]
+l2_rates = [rate(lammps(f"{work}/lammps_2_{r}.log")[1]) for r in range(1, rounds + 1)]
 
 print("step     fe2dem_p_Pa     lammps_p_Pa     rel_diff   Z_fe2dem  nu")
 diffs = []
@@ -48,25 +54,24 @@ for step, p, z, nu in fe:
         d = (p - lp[step]) / max(abs(lp[step]), 1e-300)
         diffs.append((step, p, lp[step], d))
         print(f"{step:6d} {p:15.6e} {lp[step]:15.6e} {d:+10.2e} {z:9.3f} {nu:7.4f}")
-# Statistical band: the step-to-step scatter of the pressure over the last half (a
-# packing's pressure fluctuates as contacts open and close) plus 1% for the small
-# differences of formulation (LAMMPS: full radii as lever arms, no affine velocity in
-# the dashpots; fe2dem: radii minus half the overlap, affine streaming).
-half = [d for d in diffs if d[0] >= diffs[-1][0] / 2]
-import statistics
-
-rel_scatter = statistics.pstdev([b[1] / a[1] - 1 for a, b in zip(half, half[1:])]) if len(half) > 2 else 0.0
-band = 2 * rel_scatter + 0.01
+# Band: both codes start from the same state with the same law and follow the same
+# trajectory until round-off and the small differences of formulation grow (LAMMPS: full
+# radii as lever arms and no affine velocity in the dashpots; fe2dem: radii less half the
+# overlap, affine streaming); the pressure then differs by the packing's configurational
+# scatter. 1% is the band.
+band = 0.01
+worst = max(abs(d[3]) for d in diffs)
 final = diffs[-1]
-ok = abs(final[3]) <= band
-print(f"final pressure: fe2dem {final[1]:.6e} Pa, LAMMPS {final[2]:.6e} Pa, relative difference {final[3]:+.3e}"
-      f" (band {band:.3e}): {'AGREE' if ok else 'DISAGREE'}")
+ok = worst <= band
+print(f"final pressure: fe2dem {final[1]:.6e} Pa, LAMMPS {final[2]:.6e} Pa, relative difference {final[3]:+.3e}")
+print(f"largest relative difference along the path: {worst:.3e} (band {band:.0e}): {'AGREE' if ok else 'DISAGREE'}")
 print(f"mean coordination number at the end (fe2dem): {fe[-1][2]:.3f}, volume fraction {fe[-1][3]:.4f}")
-fe_rate = summary["particle_steps_per_s"]
-l_rate = loop1[2] * loop1[3] / loop1[0]
-l2_rate = loop2[2] * loop2[3] / loop2[0]
-print(f"fe2dem_particle_steps_per_s: {fe_rate:.4e}")
-print(f"lammps_particle_steps_per_s: {l_rate:.4e}")
-print(f"ratio: {fe_rate / l_rate:.3f}")
-print(f"lammps_2rank_particle_steps_per_s: {l2_rate:.4e}")
+print("rounds (particle-steps/s): fe2dem " + ", ".join(f"{r:.3e}" for r in fe_rates)
+      + "; LAMMPS " + ", ".join(f"{r:.3e}" for r in l1_rates)
+      + "; LAMMPS 2 ranks " + ", ".join(f"{r:.3e}" for r in l2_rates))
+print(f"fe2dem_particle_steps_per_s: {max(fe_rates):.4e}")
+print(f"lammps_particle_steps_per_s: {max(l1_rates):.4e}")
+print(f"ratio: {max(fe_rates) / max(l1_rates):.3f}")
+print(f"lammps_2rank_particle_steps_per_s: {max(l2_rates):.4e}")
+print("fe2dem_2core_particle_steps_per_s: n/a (fe2dem runs one thread in this version)")
 sys.exit(0 if ok else 1)

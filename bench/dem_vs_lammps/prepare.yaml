@@ -1,5 +1,5 @@
 # Benchmark packing for bench/dem_vs_lammps: 1331 polydisperse spheres in a periodic
-# cube, swollen without friction to nu = 0.66 (final diameters about 3-13.5 mm), then
+# cube, swollen without friction to nu = 0.68 (final diameters about 3-13.5 mm), then
 # relaxed. Linear spring-dashpot, k = 1e7 N/m, dt = 2e-7 s (SI units).
 #
 # run: fe2dem dem bench/dem_vs_lammps/prepare.yaml --out WORK/prep
@@ -16,7 +16,7 @@ sample:
 stages:
   - name: swelling
     duration: 0.012
-    growth: {rate: 50, until_volume_fraction: 0.66}
+    growth: {rate: 50, until_volume_fraction: 0.68}
   - name: relaxation
     duration: 0.003
 run: {dt: 2.0e-7, record_every: 2500}
