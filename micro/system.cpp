@@ -267,9 +267,7 @@ void System::rebuild_lists() {
                                  << time << " s (x = " << x[d] << " m, box [" << lo[d] << ", "
                                  << hi[d] << "]); reduce the time step or the velocities");
       for (int w = 0; w < WallBox::n_walls; ++w) {
-        const Wall& wl = walls->wall(w);
-        const double gap = wl.inward_normal().dot(x) - (-wl.side) * wl.position - a;
-        if (gap >= skin) continue;
+        if (walls->wall(w).distance(x) - a >= skin) continue;
         WallPair p;
         p.i = i;
         p.wall = w;
@@ -306,12 +304,7 @@ void System::compute_forces() {
     const double sum = P.radius[p.i] + P.radius[p.j];
     const double d2 = r.squaredNorm();
     if (d2 >= sum * sum) {
-      if (p.touching) {
-        p.touching = false;
-        p.history = ContactHistory{};
-        p.delta = p.fn = 0;
-        p.force.setZero();
-      }
+      p.release();
       continue;
     }
     const double d = std::sqrt(d2);
@@ -325,10 +318,7 @@ void System::compute_forces() {
     k.omega_i = P.omega[p.i];
     k.omega_j = P.omega[p.j];
     const ContactForce c = evaluate_contact<false>(particle_law, k, dt, p.history);
-    p.touching = true;
-    p.delta = k.delta;
-    p.fn = c.fn;
-    p.force = c.force;
+    p.store(k.delta, c);
     P.f[p.i] += c.force;
     P.f[p.j] -= c.force;
     P.torque[p.i] += c.torque_i;
@@ -339,20 +329,13 @@ void System::compute_forces() {
     for (int w = 0; w < WallBox::n_walls; ++w) walls->wall(w).force.setZero();
     for (WallPair& p : wall_pairs_) {
       Wall& wl = walls->wall(p.wall);
-      const Vec3 nw = wl.inward_normal();
-      const double delta =
-          P.radius[p.i] - (nw.dot(P.x[p.i]) - (-wl.side) * wl.position);
+      const double delta = P.radius[p.i] - wl.distance(P.x[p.i]);
       if (delta <= 0) {
-        if (p.touching) {
-          p.touching = false;
-          p.history = ContactHistory{};
-          p.delta = p.fn = 0;
-          p.force.setZero();
-        }
+        p.release();
         continue;
       }
       ContactKinematics k;
-      k.n = nw;
+      k.n = wl.inward_normal();
       k.delta = delta;
       k.a_i = P.radius[p.i];
       k.a_j = std::numeric_limits<double>::infinity();
@@ -361,10 +344,7 @@ void System::compute_forces() {
       k.omega_i = P.omega[p.i];
       k.omega_j = Vec3::Zero();
       const ContactForce c = evaluate_contact<true>(wall_law, k, dt, p.history);
-      p.touching = true;
-      p.delta = delta;
-      p.fn = c.fn;
-      p.force = c.force;
+      p.store(delta, c);
       P.f[p.i] += c.force;
       P.torque[p.i] += c.torque_i;
       wl.force -= c.force;

@@ -16,26 +16,41 @@
 
 namespace fe2dem {
 
-/// A particle-particle entry of the Verlet list: j's image sits at x_j + H shift.
-struct ParticlePair {
-  std::uint32_t i = 0, j = 0;
-  Int3 shift = Int3::Zero();
+/// What a Verlet-list entry carries about its contact: whether it touches, the history,
+/// and the last evaluation (for measurements and outputs).
+struct ContactRecord {
   bool touching = false;
   ContactHistory history;
   double delta = 0;            ///< last overlap, m
   double fn = 0;               ///< last normal force, N
-  Vec3 force = Vec3::Zero();   ///< last force on i, N
+  Vec3 force = Vec3::Zero();   ///< last force on i (on the particle, for a wall), N
+
+  /// The contact opened: its history ends.
+  void release() {
+    if (!touching) return;
+    touching = false;
+    history = ContactHistory{};
+    delta = fn = 0;
+    force.setZero();
+  }
+  void store(double overlap, const ContactForce& c) {
+    touching = true;
+    delta = overlap;
+    fn = c.fn;
+    force = c.force;
+  }
+};
+
+/// A particle-particle entry of the Verlet list: j's image sits at x_j + H shift.
+struct ParticlePair : ContactRecord {
+  std::uint32_t i = 0, j = 0;
+  Int3 shift = Int3::Zero();
 };
 
 /// A particle-wall entry of the Verlet list.
-struct WallPair {
+struct WallPair : ContactRecord {
   std::uint32_t i = 0;
   int wall = 0;
-  bool touching = false;
-  ContactHistory history;
-  double delta = 0;
-  double fn = 0;
-  Vec3 force = Vec3::Zero();   ///< on the particle, N
 };
 
 /// What a stage asks of the system besides the boundary motion.

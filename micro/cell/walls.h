@@ -36,6 +36,8 @@ struct Wall {
     n[axis] = -side;
     return n;
   }
+  /// Distance of point x from the wall plane, positive inside the box, m.
+  double distance(const Vec3& x) const { return side * (position - x[axis]); }
   /// Normal force pushing the wall outward (outward is +axis for side +1), N.
   double normal_force() const { return side * force[axis]; }
 };
