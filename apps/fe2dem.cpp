@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // fe2dem: coupled FEM-DEM multiscale solver for asphalt compaction. One binary, one
 // subcommand per job (docs/design.md).
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -9,6 +10,8 @@
 
 #include "micro/base/error.h"
 #include "micro/io/deck.h"
+#include "micro/io/output.h"
+#include "micro/io/units_check.h"
 #include "micro/run.h"
 
 namespace {
@@ -22,6 +25,10 @@ const char* kUsage =
     "      DIR/timeseries.csv, DIR/particles.h5 + particles.xmf (ParaView), DIR/final.h5.\n"
     "      --set overrides one deck value, e.g. --set sample.generate.count=125\n"
     "      or --set 'stages[2].duration=0.5' (VALUE is YAML).\n"
+    "  units-check TABLE.csv [--out REPORT.json]\n"
+    "      Recomputes every dimensional value of a parameter table (columns property,\n"
+    "      symbol,dimensionless,dimensional,si_unit, e.g. the thesis's Table 6) from its\n"
+    "      non-dimensional value and the table's own units; reports and explains mismatches.\n"
     "  version\n";
 
 int run_dem_command(const std::vector<std::string>& args) {
@@ -69,6 +76,42 @@ int run_dem_command(const std::vector<std::string>& args) {
   return 0;
 }
 
+int run_units_check_command(const std::vector<std::string>& args) {
+  std::string table, out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--out" && i + 1 < args.size()) {
+      out = args[++i];
+    } else if (!args[i].empty() && args[i][0] != '-' && table.empty()) {
+      table = args[i];
+    } else {
+      FE2DEM_FAIL("units-check: unexpected argument '" << args[i] << "'\n" << kUsage);
+    }
+  }
+  if (table.empty()) FE2DEM_FAIL("units-check needs TABLE.csv\n" << kUsage);
+  const fe2dem::UnitsCheck c = fe2dem::check_units_table(table);
+  std::printf("%s: t_u = %.8g s, x_u = %.8g m, m_u = %.8g kg\n", table.c_str(), c.time_unit,
+              c.length_unit, c.mass_unit);
+  std::printf("%-28s %-16s %-14s %-14s %14s %11s  %s\n", "property", "symbol", "dimensionless",
+              "printed", "recomputed", "rel. diff", "");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : c.rows) {
+    std::printf("%-28s %-16s %-14s %-14s %14.6g %11.2e  %s\n", r.property.c_str(), r.symbol.c_str(),
+                r.dimensionless_text.c_str(), r.dimensional_text.c_str(), r.converted.front(),
+                r.worst_relative_error, r.consistent ? "ok" : "INCONSISTENT");
+    rows.push_back({{"property", r.property}, {"symbol", r.symbol}, {"si_unit", r.si_unit},
+                    {"printed", r.printed}, {"recomputed", r.converted},
+                    {"relative_error", r.worst_relative_error}, {"consistent", r.consistent},
+                    {"explanation", r.explanation}});
+  }
+  std::printf("%d of %zu rows inconsistent\n", c.n_inconsistent, c.rows.size());
+  for (const auto& r : c.rows)
+    if (!r.consistent) std::printf("  %s (%s): %s\n", r.property.c_str(), r.symbol.c_str(), r.explanation.c_str());
+  if (!out.empty())
+    fe2dem::write_json(out, {{"table", table}, {"time_unit_s", c.time_unit},
+                             {"n_inconsistent", c.n_inconsistent}, {"rows", rows}});
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,6 +124,7 @@ int main(int argc, char** argv) {
     const std::string cmd = args[0];
     args.erase(args.begin());
     if (cmd == "dem") return run_dem_command(args);
+    if (cmd == "units-check") return run_units_check_command(args);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";
       return 0;

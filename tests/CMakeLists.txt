@@ -7,6 +7,7 @@ add_executable(fe2dem_tests
   micro/cell/test_walls.cpp
   micro/io/test_deck.cpp
   micro/io/test_restart_units.cpp
+  micro/io/test_units_check.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
