@@ -366,6 +366,8 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     if (auto g = st.optional_map("growth")) {
       spec.growth.rate = g->number("rate", dims::rate, Range::any());
       spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
+      if (spec.growth.until_volume_fraction && !(spec.growth.rate > 0))
+        g->fail("rate", "a positive growth rate (until_volume_fraction stops a growing sample)");
       g->finish();
     }
     if (auto w = st.optional_map("walls")) {
