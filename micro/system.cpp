@@ -235,6 +235,7 @@ void System::rebuild_lists() {
             p.i = i;
             p.j = j;
             p.shift = shift;
+            p.image = shift != Int3::Zero();
             const Int3 K = shift + particles.image[i] - particles.image[j];
             auto it = old.find(PairKey{i, j, K[0], K[1], K[2]});
             if (it != old.end()) {
@@ -297,10 +298,11 @@ void System::compute_forces() {
   }
   const Mat3 H = cell ? cell->H() : Mat3::Zero();
   const Mat3 L = cell ? cell->L() : Mat3::Zero();
+  const ContactSwitches on_particle(particle_law), on_wall(wall_law);
 
   for (ParticlePair& p : pairs_) {
     Vec3 r = P.x[p.i] - P.x[p.j];
-    if (cell && p.shift != Int3::Zero()) r -= H * p.shift.cast<double>();
+    if (p.image) r -= H * p.shift.cast<double>();
     const double sum = P.radius[p.i] + P.radius[p.j];
     const double d2 = r.squaredNorm();
     if (d2 >= sum * sum) {
@@ -317,7 +319,7 @@ void System::compute_forces() {
     if (cell) k.v_ij += L * r;
     k.omega_i = P.omega[p.i];
     k.omega_j = P.omega[p.j];
-    const ContactForce c = evaluate_contact<false>(particle_law, k, dt, p.history);
+    const ContactForce c = evaluate_contact<false>(particle_law, on_particle, k, dt, p.history);
     p.store(k.delta, c);
     P.f[p.i] += c.force;
     P.f[p.j] -= c.force;
@@ -343,7 +345,7 @@ void System::compute_forces() {
       k.v_ij[wl.axis] -= wl.velocity;
       k.omega_i = P.omega[p.i];
       k.omega_j = Vec3::Zero();
-      const ContactForce c = evaluate_contact<true>(wall_law, k, dt, p.history);
+      const ContactForce c = evaluate_contact<true>(wall_law, on_wall, k, dt, p.history);
       p.store(delta, c);
       P.f[p.i] += c.force;
       P.torque[p.i] += c.torque_i;
@@ -386,6 +388,7 @@ void System::advance() {
 void System::restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
                      ListState ref, std::int64_t n_rebuilds) {
   pairs_ = std::move(pairs);
+  for (ParticlePair& p : pairs_) p.image = p.shift != Int3::Zero();
   wall_pairs_ = std::move(wall_pairs);
   ref_ = std::move(ref);
   n_rebuilds_ = n_rebuilds;

@@ -45,6 +45,7 @@ struct ContactRecord {
 struct ParticlePair : ContactRecord {
   std::uint32_t i = 0, j = 0;
   Int3 shift = Int3::Zero();
+  bool image = false;  ///< shift != 0 (the partner is a periodic image)
 };
 
 /// A particle-wall entry of the Verlet list.

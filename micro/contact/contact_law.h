@@ -45,10 +45,19 @@ struct ContactForce {
   double fn = 0;         ///< normal force (elastic + viscous), N
 };
 
+/// Which tangential resistances of a law can act, decided once per sweep rather than per
+/// contact.
+struct ContactSwitches {
+  bool sliding, rolling, torsion;
+  explicit ContactSwitches(const ContactLaw& law)
+      : sliding(law.sliding.active()), rolling(law.rolling.active()), torsion(law.torsion.active()) {}
+};
+
 /// Evaluates the contact and updates its history; `wall` tells whether j is a wall
-/// (k.a_j = inf). Forced inline: this is the innermost loop of the engine.
+/// (k.a_j = inf), `on` is ContactSwitches(law). Forced inline: the innermost loop.
 template <bool wall>
 [[gnu::always_inline]] inline ContactForce evaluate_contact(const ContactLaw& law,
+                                                            const ContactSwitches& on,
                                                             const ContactKinematics& k, double dt,
                                                             ContactHistory& h) {
   // The contact point splits the overlap between two spheres; against a wall it lies on
@@ -71,7 +80,7 @@ template <bool wall>
   out.force = nf.total * n;
   out.torque_i.setZero();
   out.torque_j.setZero();
-  if (law.sliding.active()) {
+  if (on.sliding) {
     const Vec3 v_t = v_c + delta_dot * n;  // v_c minus its normal part
     const Vec3 ft =
         tangential_force(law.sliding, v_t, f_limit, dt, n, SpringSpace::Plane, h.sliding);
@@ -80,7 +89,7 @@ template <bool wall>
     out.torque_i = -ai * nxf;  // (-a'_i n) x ft
     out.torque_j = -aj * nxf;  // (a'_j n) x (-ft)
   }
-  const bool rolling = law.rolling.active(), torsion = law.torsion.active();
+  const bool rolling = on.rolling, torsion = on.torsion;
   if (rolling || torsion) {
     // Reduced contact radius a'_i a'_j / (a'_i + a'_j), -> a'_i for a wall.
     const double a_red = wall ? ai : ai * aj / (ai + aj);
@@ -104,8 +113,9 @@ template <bool wall>
 /// The same for a contact of unknown kind (decided by k.a_j = inf for a wall).
 inline ContactForce evaluate_contact(const ContactLaw& law, const ContactKinematics& k, double dt,
                                      ContactHistory& h) {
-  return std::isinf(k.a_j) ? evaluate_contact<true>(law, k, dt, h)
-                           : evaluate_contact<false>(law, k, dt, h);
+  const ContactSwitches on(law);
+  return std::isinf(k.a_j) ? evaluate_contact<true>(law, on, k, dt, h)
+                           : evaluate_contact<false>(law, on, k, dt, h);
 }
 
 /// Elastic energy stored in a contact (normal branch and the three springs), J.
