@@ -41,7 +41,8 @@ inline void rotate_spring(Vec3& xi, const Vec3& n, SpringSpace space) {
   if (len2 == 0.0) return;
   const double along = n.dot(xi);
   const Vec3 projected = space == SpringSpace::Plane ? Vec3(xi - along * n) : Vec3(along * n);
-  const double plen2 = projected.squaredNorm();
+  // |projected|^2 by Pythagoras (n is a unit vector).
+  const double plen2 = space == SpringSpace::Plane ? len2 - along * along : along * along;
   if (plen2 > 1e-30 * len2) {
     xi = projected * std::sqrt(len2 / plen2);
   } else {
