@@ -112,7 +112,12 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
                  "checkpoint '" << *opt.restart << "' is in stage " << pos.stage
                                 << ", the deck has " << n_stages);
     begin(static_cast<int>(pos.stage));
+    const std::size_t n_deck = s.particles.size();
     load_checkpoint(*opt.restart, s);
+    FE2DEM_CHECK(s.particles.size() == n_deck,
+                 "checkpoint '" << *opt.restart << "' holds " << s.particles.size()
+                                << " particles, the deck " << n_deck
+                                << "; restart with the deck that wrote it");
   } else {
     s.initialize();
     begin(0);

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "micro/base/error.h"
 #include "micro/io/hdf5_file.h"
 #include "tests/micro/io/deck_fixture.h"
 
@@ -71,6 +72,10 @@ TEST_F(DeckTest, RestartContinuesBitForBit) {
     ASSERT_LE(b.size(), a.size());
     for (std::size_t k = 0; k < b.size(); ++k) EXPECT_EQ(a[a.size() - b.size() + k], b[k]) << k;
   }
+  // A deck that cannot have written the checkpoint is refused.
+  EXPECT_THROW(run(deck, "wrong", (dir_ / "full" / "checkpoint_0000006000.h5").string(),
+                   {"sample.generate.count=27"}),
+               Error);
 }
 
 // The same deck in the thesis's units with t_u = 1 and with t_u = sqrt(1e-5) s: times
