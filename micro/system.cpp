@@ -37,7 +37,7 @@ double System::volume() const { return cell ? cell->volume() : walls->volume(); 
 
 Vec3 System::branch(const ParticlePair& p) const {
   Vec3 r = particles.x[p.i] - particles.x[p.j];
-  if (cell) r -= cell->H() * p.shift.cast<double>();
+  if (p.image) r -= cell->H() * p.shift.cast<double>();
   return r;
 }
 
@@ -49,10 +49,7 @@ Mat3 System::contact_stress() const {
     if (p.touching) sum -= p.force * branch(p).transpose();
   if (walls)
     for (const WallPair& p : wall_pairs_)
-      if (p.touching) {
-        const Vec3 lever = -(particles.radius[p.i] - p.delta) * walls->wall(p.wall).inward_normal();
-        sum += p.force * lever.transpose();
-      }
+      if (p.touching) sum += p.force * wall_lever(p).transpose();
   return sum / volume();
 }
 

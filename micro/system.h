@@ -106,6 +106,10 @@ class System {
   const std::vector<WallPair>& wall_pairs() const { return wall_pairs_; }
   /// Branch vector r_ij = x_i - (x_j + H shift), m.
   Vec3 branch(const ParticlePair& p) const;
+  /// Contact point minus the particle centre for a wall contact (on the wall plane), m.
+  Vec3 wall_lever(const WallPair& p) const {
+    return -(particles.radius[p.i] - p.delta) * walls->wall(p.wall).inward_normal();
+  }
 
   // ---- exact state access for checkpoint/restart ----
   struct ListState {

@@ -236,6 +236,13 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
   }
 }
 
+RunPosition read_run(const H5Group& state) {
+  auto r = state.open_group("run");
+  return RunPosition{r.read_int("stage"), r.read_int("stage_first_step"),
+                     r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
+                     r.read_double("stress_top_max")};
+}
+
 }  // namespace
 
 void save_checkpoint(const std::string& path, const System& s, const RunPosition& pos) {
@@ -260,16 +267,13 @@ RunPosition load_checkpoint(const std::string& path, System& s) {
   H5Group root = f.root();
   auto g = root.open_group("state");
   read_state(g, s, true);
-  return read_run_position(path);
+  return read_run(g);
 }
 
 RunPosition read_run_position(const std::string& path) {
   H5File f(path, H5File::Mode::Read);
   H5Group root = f.root();
-  auto r = root.open_group("state").open_group("run");
-  return RunPosition{r.read_int("stage"), r.read_int("stage_first_step"),
-                     r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
-                     r.read_double("stress_top_max")};
+  return read_run(root.open_group("state"));
 }
 
 void load_sample(const std::string& path, bool periodic, System& s) {

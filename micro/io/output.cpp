@@ -115,8 +115,7 @@ void SnapshotWriter::write(const System& s) {
   if (s.walls) {
     for (const WallPair& p : s.wall_pairs()) {
       if (!p.touching) continue;
-      const Wall& w = s.walls->wall(p.wall);
-      const Vec3 a = P.x[p.i], b = a - (P.radius[p.i] - p.delta) * w.inward_normal();
+      const Vec3 a = P.x[p.i], b = a + s.wall_lever(p);
       points.insert(points.end(), {a[0], a[1], a[2], b[0], b[1], b[2]});
       conn.insert(conn.end(), {2 * k, 2 * k + 1});
       fn.push_back(p.fn);
