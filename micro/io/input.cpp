@@ -2,6 +2,7 @@
 #include "micro/io/input.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -51,17 +52,19 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     int index = -1;
     if (const auto br = part.find('['); br != std::string::npos) {
-      index = std::stoi(part.substr(br + 1));
+      char* end = nullptr;
+      index = static_cast<int>(std::strtol(part.c_str() + br + 1, &end, 10));
+      if (end == part.c_str() + br + 1 || *end != ']' || index < 0)
+        FE2DEM_FAIL("override '" << spec << "': '" << part << "' is not KEY[INDEX]");
       part = part.substr(0, br);
     }
     parts.emplace_back(part, index);
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  std::vector<YAML::Node> chain{root};
+  YAML::Node cur = root;
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const auto& [key, index] = parts[k];
-    YAML::Node cur = chain.back();
     const bool last = k + 1 == parts.size();
     if (!cur.IsMap() || (!cur[key].IsDefined() && !(last && index < 0)))
       FE2DEM_FAIL("override '" << spec << "' for " << file << ": key '" << key
@@ -74,13 +77,13 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     if (index >= 0) {
       if (!next.IsSequence() || index >= static_cast<int>(next.size()))
         FE2DEM_FAIL("override '" << spec << "': '" << key << "' has no entry [" << index << "]");
+      if (last) {
+        next[index] = value;
+        break;
+      }
       next.reset(next[index]);  // yaml-cpp: operator= would overwrite the referenced node
     }
-    if (last) {
-      cur[key][index] = value;
-      break;
-    }
-    chain.push_back(next);
+    cur.reset(next);
   }
 }
 }  // namespace
