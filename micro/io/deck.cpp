@@ -14,6 +14,7 @@
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/input.h"
+#include "micro/io/output.h"
 
 namespace fe2dem {
 
@@ -223,11 +224,7 @@ void read_particles_csv(InputMap& sample, System& s) {
   if (!f) sample.fail("particles", "a readable CSV file (" + path.string() + " cannot be opened)");
   std::string line;
   std::getline(f, line);
-  std::vector<std::string> cols;
-  {
-    std::stringstream h(line);
-    for (std::string c; std::getline(h, c, ',');) cols.push_back(c);
-  }
+  const std::vector<std::string> cols = split_csv_line(line);
   int ix[4];
   const char* need[4] = {"x_m", "y_m", "z_m", "radius_m"};
   for (int k = 0; k < 4; ++k) {
@@ -242,9 +239,7 @@ void read_particles_csv(InputMap& sample, System& s) {
   while (std::getline(f, line)) {
     ++row;
     if (line.empty()) continue;
-    std::vector<std::string> v;
-    std::stringstream ls(line);
-    for (std::string c; std::getline(ls, c, ',');) v.push_back(c);
+    const std::vector<std::string> v = split_csv_line(line);
     double x[4];
     for (int k = 0; k < 4; ++k) {
       char* end = nullptr;

@@ -69,6 +69,9 @@ class SnapshotWriter {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The fields of one CSV line (plain commas, no quoting: the files fe2dem reads and writes).
+std::vector<std::string> split_csv_line(const std::string& line);
+
 /// Writes JSON atomically (temporary file, then rename).
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
 

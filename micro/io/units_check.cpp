@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "micro/base/error.h"
+#include "micro/io/output.h"
 #include "micro/io/units.h"
 
 namespace fe2dem {
@@ -135,13 +136,6 @@ Dim parse_unit(const std::string& u, const std::string& where) {
   return d;
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
-  return out;
-}
-
 std::string format(double v) {
   std::ostringstream os;
   os.precision(6);
@@ -165,7 +159,7 @@ UnitsCheck check_units_table(const std::string& file, double tolerance) {
   while (std::getline(f, line)) {
     ++line_no;
     if (line.empty() || line[0] == '#') continue;
-    auto cols = split_csv(line);
+    auto cols = split_csv_line(line);
     if (!header) {
       FE2DEM_CHECK(cols.size() >= 5 && cols[0] == "property" && cols[2] == "dimensionless" &&
                        cols[3] == "dimensional" && cols[4] == "si_unit",

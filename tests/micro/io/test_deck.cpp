@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "micro/base/error.h"
+#include "micro/io/output.h"
 #include "tests/micro/io/deck_fixture.h"
 
 namespace fe2dem {
@@ -152,12 +153,7 @@ TEST_F(DeckTest, PreparedSampleStartsANewRun) {
     std::vector<std::vector<std::string>> out;
     std::string line;
     std::getline(f, line);
-    while (std::getline(f, line)) {
-      std::stringstream ls(line);
-      std::vector<std::string> r;
-      for (std::string c; std::getline(ls, c, ',');) r.push_back(c);
-      out.push_back(r);
-    }
+    while (std::getline(f, line)) out.push_back(split_csv_line(line));
     return out;
   };
   const auto a = rows(dir_ / "prep" / "timeseries.csv"), b = rows(dir_ / "next" / "timeseries.csv");

@@ -8,6 +8,7 @@
 
 #include "micro/base/error.h"
 #include "micro/io/hdf5_file.h"
+#include "micro/io/output.h"
 #include "tests/micro/io/deck_fixture.h"
 
 namespace fe2dem {
@@ -20,17 +21,11 @@ std::vector<std::vector<double>> read_csv(const std::filesystem::path& p,
   std::ifstream f(p);
   std::string line;
   std::getline(f, line);
-  if (header) {
-    std::stringstream h(line);
-    std::string c;
-    while (std::getline(h, c, ',')) header->push_back(c);
-  }
+  if (header) *header = split_csv_line(line);
   std::vector<std::vector<double>> rows;
   while (std::getline(f, line)) {
-    std::stringstream ls(line);
-    std::string c;
     std::vector<double> r;
-    while (std::getline(ls, c, ',')) r.push_back(std::stod(c));
+    for (const std::string& c : split_csv_line(line)) r.push_back(std::stod(c));
     rows.push_back(r);
   }
   return rows;
