@@ -89,18 +89,17 @@ template <bool wall>
     out.torque_i = -ai * nxf;  // (-a'_i n) x ft
     out.torque_j = -aj * nxf;  // (a'_j n) x (-ft)
   }
-  const bool rolling = on.rolling, torsion = on.torsion;
-  if (rolling || torsion) {
+  if (on.rolling || on.torsion) {
     // Reduced contact radius a'_i a'_j / (a'_i + a'_j), -> a'_i for a wall.
     const double a_red = wall ? ai : ai * aj / (ai + aj);
     const Vec3 w = k.omega_i - k.omega_j;
     Vec3 q = Vec3::Zero();
-    if (rolling) {
+    if (on.rolling) {
       const Vec3 v_r = a_red * w.cross(n);  // in the tangent plane
       q += a_red * n.cross(tangential_force(law.rolling, v_r, f_limit, dt, n, SpringSpace::Plane,
                                             h.rolling));
     }
-    if (torsion) {
+    if (on.torsion) {
       const Vec3 v_o = a_red * w.dot(n) * n;
       q += a_red * tangential_force(law.torsion, v_o, f_limit, dt, n, SpringSpace::Axis, h.torsion);
     }
