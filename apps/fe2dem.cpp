@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/commands.h"
 #include "micro/base/error.h"
 #include "micro/io/deck.h"
 #include "micro/io/output.h"
@@ -29,6 +30,13 @@ const char* kUsage =
     "      Recomputes every dimensional value of a parameter table (columns property,\n"
     "      symbol,dimensionless,dimensional,si_unit, e.g. the thesis's Table 6) from its\n"
     "      non-dimensional value and the table's own units; reports and explains mismatches.\n"
+    "  mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]\n"
+    "      Mix design (thesis section 2.5): solid density, stone count and radius, mastic\n"
+    "      shell and plasticity range phi, stamp pressure p_ref, strain rate; with --table4\n"
+    "      checks a printed table of rho_solid and phi and explains mismatches.\n"
+    "  mold-check TABLE.csv [--out REPORT.json]\n"
+    "      Mass conservation nu0 l0 = nu_f l_f of compactions in a rigid mold (the form of\n"
+    "      the thesis's Table 1), row by row within the printed digits.\n"
     "  version\n";
 
 int run_dem_command(const std::vector<std::string>& args) {
@@ -125,6 +133,8 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     if (cmd == "dem") return run_dem_command(args);
     if (cmd == "units-check") return run_units_check_command(args);
+    if (cmd == "mix") return fe2dem::cli::mix(args);
+    if (cmd == "mold-check") return fe2dem::cli::mold_check(args);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";
       return 0;

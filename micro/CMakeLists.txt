@@ -14,6 +14,8 @@ add_library(fe2dem_micro
   io/checkpoint.cpp
   io/hdf5_file.cpp
   io/units_check.cpp
+  lab/mix_design.cpp
+  lab/mold_check.cpp
 )
 target_include_directories(fe2dem_micro PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_micro PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json

@@ -8,6 +8,7 @@ add_executable(fe2dem_tests
   micro/io/test_deck.cpp
   micro/io/test_restart_units.cpp
   micro/io/test_units_check.cpp
+  micro/lab/test_mix_design.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,11 +1,14 @@
-// Every deck under inputs/ is a documented use and is run small, through the CLI, with
-// the overrides on its "# test:" line (the way PETSc's /*TEST*/ blocks make each tutorial
-// a regression test). The run must succeed and write its summary.
+// Every input under inputs/ is a documented use and is run small, through the CLI: the
+// subcommand named on its "# run: fe2dem COMMAND ..." line, with the options on its
+// "# test:" line (required for `dem` decks: the overrides that make them small; the way
+// PETSc's /*TEST*/ blocks make each tutorial a regression test). The run must succeed and
+// write its summary.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,11 +16,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string test_options(const fs::path& deck) {
+// The text after "# KEY:" on the first such line of the file ("" if none).
+std::string header_line(const fs::path& deck, const std::string& key) {
   std::ifstream f(deck);
   std::string line;
+  const std::string tag = "# " + key + ":";
   while (std::getline(f, line))
-    if (line.rfind("# test:", 0) == 0) return line.substr(7);
+    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
   return "";
 }
 
@@ -31,18 +36,23 @@ TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
     std::string first;
     std::getline(head, first);
     EXPECT_EQ(first.rfind("# ", 0), 0u) << "each deck starts with a comment saying what it is";
-    const std::string opts = test_options(e.path());
-    EXPECT_FALSE(opts.empty()) << "deck has no '# test:' line";
+    std::istringstream run(header_line(e.path(), "run"));
+    std::string program, command;
+    run >> program >> command;
+    EXPECT_EQ(program, "fe2dem") << "input has no '# run: fe2dem COMMAND ...' line";
+    const std::string opts = header_line(e.path(), "test");
+    if (command == "dem") EXPECT_FALSE(opts.empty()) << "deck has no '# test:' line";
     const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + e.path().stem().string());
     fs::remove_all(out);
-    const std::string cmd = std::string(FE2DEM_BINARY) + " dem '" + e.path().string() + "' --out '" +
-                            out.string() + "' --quiet " + opts + " > '" + out.string() + ".log' 2>&1";
+    const std::string cmd = std::string(FE2DEM_BINARY) + " " + command + " '" + e.path().string() +
+                            "' --out '" + out.string() + "' " + (command == "dem" ? "--quiet " : "") +
+                            opts + " > '" + out.string() + ".log' 2>&1";
     const int rc = std::system(cmd.c_str());
     EXPECT_EQ(rc, 0) << cmd;
     std::ifstream summary(out / "summary.json");
     ASSERT_TRUE(summary.good()) << cmd;
     const nlohmann::json s = nlohmann::json::parse(summary);
-    EXPECT_GT(s["steps"].get<long>(), 0);
+    if (command == "dem") EXPECT_GT(s["steps"].get<long>(), 0);
     fs::remove_all(out);
     fs::remove(out.string() + ".log");
     ++n;

@@ -15,6 +15,7 @@ struct Dim {
 
 namespace dims {
 inline constexpr Dim none{0, 0, 0};
+inline constexpr Dim mass{1, 0, 0};
 inline constexpr Dim length{0, 1, 0};
 inline constexpr Dim time{0, 0, 1};
 inline constexpr Dim rate{0, 0, -1};          // 1/s

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The subcommands of the fe2dem binary besides `dem` (apps/fe2dem.cpp holds main()).
+#include <string>
+#include <vector>
+
+namespace fe2dem::cli {
+
+/// `fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]`
+int mix(const std::vector<std::string>& args);
+/// `fe2dem mold-check TABLE.csv [--out REPORT.json]`
+int mold_check(const std::vector<std::string>& args);
+
+}  // namespace fe2dem::cli

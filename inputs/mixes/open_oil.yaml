@@ -1,0 +1,24 @@
+# Open asphalt with SAE oil ("fake bitumen"): thesis Table 2, oil column; the oil density as printed (944).
+# run: fe2dem mix inputs/mixes/open_oil.yaml --out out/mix_open_oil
+# Masses in kg (the table's grams / 1000), densities in kg/m^3, sieve sizes in m.
+name: open_oil
+source: "thesis Table 2"
+printed_total_mass: 0.999                          # the table's "Total 999 gr"
+mold: {diameter: 0.1125, stamp_mass: 5.277}        # thesis section 2.1
+press: {speed: 0.87e-3, sample_height: 0.0667}      # v_press (section 2.1), l0 (Table 1)
+stone_min_size: 2.0e-3                              # aggregate > 2 mm are DEM particles (section 2.5)
+particle_count: 1331                                # N of section 2.5
+components:
+  - name: SAE oil
+    role: binder
+    mass: 0.05208
+    density: 944
+    density_references: {"thesis Appendix, REGENIS 50 data sheet, density at 15 C (typical)": 994.4}
+  - {name: filler BSH 60, role: filler, mass: 0.04309, density: 2493}
+  - {name: coarse sand, role: filler, mass: 0.08068, density: 2640}
+  - {name: aggregate < 2.0 mm, role: aggregate, sieve: [0, 2.0e-3], mass: 0.00322, density: 2638}
+  - {name: aggregate 2.0-5.6 mm, role: aggregate, sieve: [2.0e-3, 5.6e-3], mass: 0.05861, density: 2638}
+  - {name: aggregate 5.6-8.0 mm, role: aggregate, sieve: [5.6e-3, 8.0e-3], mass: 0.16780, density: 2638}
+  - {name: aggregate 8.0-11.2 mm, role: aggregate, sieve: [8.0e-3, 11.2e-3], mass: 0.33180, density: 2638}
+  - {name: aggregate 11.2-16.0 mm, role: aggregate, sieve: [11.2e-3, 16.0e-3], mass: 0.23976, density: 2638}
+  - {name: aggregate 16.0-22.4 mm, role: aggregate, sieve: [16.0e-3, 22.4e-3], mass: 0.02198, density: 2638}
