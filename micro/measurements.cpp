@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include "micro/measurements.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 #include "micro/system.h"
 
 namespace fe2dem {
+
+double sphere_volume_below(double z, double a, double h) {
+  const double t = std::clamp(h - (z - a), 0.0, 2.0 * a);  // cap height
+  return std::numbers::pi * t * t * (3.0 * a - t) / 3.0;
+}
 
 Measurement measure(const System& s) {
   const Particles& P = s.particles;
@@ -52,6 +59,16 @@ Measurement measure(const System& s) {
       sum += m.wall_stress[w];
     }
     m.mean_wall_stress = sum / WallBox::n_walls;
+    const Vec3 lo = s.walls->lo(), hi = s.walls->hi();
+    const double mid = 0.5 * (lo[2] + hi[2]);
+    double below = 0, total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      below += sphere_volume_below(P.x[i][2], P.radius[i], mid);
+      total += 4.0 / 3.0 * std::numbers::pi * std::pow(P.radius[i], 3);
+    }
+    const double half = 0.5 * m.volume;
+    m.volume_fraction_bottom_half = below / half;
+    m.volume_fraction_top_half = (total - below) / half;
   }
   return m;
 }

@@ -33,7 +33,13 @@ struct Measurement {
   std::array<double, WallBox::n_walls> wall_stress{};    ///< compression positive, Pa
   std::array<double, WallBox::n_walls> wall_position{};  ///< m
   double mean_wall_stress = 0;    ///< average over the six walls, Pa
+  /// Wall box: solid fraction of the lower and upper half of the box (sphere volumes cut
+  /// exactly at the mid-plane), for the thesis's "top half compacts more" (section 4.3.2).
+  double volume_fraction_bottom_half = 0, volume_fraction_top_half = 0;
 };
+
+/// Volume of a sphere (centre height z, radius a) below the plane at height h, m^3.
+double sphere_volume_below(double z, double a, double h);
 
 Measurement measure(const System& s);
 

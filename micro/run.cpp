@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "micro/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -9,6 +10,7 @@
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/output.h"
+#include "micro/lab/protocols.h"
 #include "micro/measurements.h"
 
 namespace fe2dem {
@@ -20,6 +22,7 @@ std::vector<std::string> columns(const System& s) {
                                 "energy_ratio", "coordination_number", "contacts_per_particle",
                                 "contacts_particle", "contacts_wall", "stone_fraction",
                                 "volume_fraction", "volume_m3", "volumetric_strain",
+                                "stage_volumetric_strain", "stage_axial_strain",
                                 "pressure_Pa", "deviatoric_stress_Pa", "stress_xx_Pa",
                                 "stress_yy_Pa", "stress_zz_Pa", "stress_xy_Pa", "stress_xz_Pa",
                                 "stress_yz_Pa", "com_x_m", "com_y_m", "com_z_m"};
@@ -29,6 +32,8 @@ std::vector<std::string> columns(const System& s) {
     for (int w = 0; w < WallBox::n_walls; ++w)
       c.push_back("wall_position_" + std::string(WallBox::name(w)) + "_m");
     c.push_back("mean_wall_stress_Pa");
+    c.push_back("volume_fraction_bottom_half");
+    c.push_back("volume_fraction_top_half");
   } else {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) c.push_back("H" + std::to_string(i) + std::to_string(j) + "_m");
@@ -36,13 +41,20 @@ std::vector<std::string> columns(const System& s) {
   return c;
 }
 
-std::vector<double> row(const System& s, const Measurement& m, int stage, double v0) {
+// Volume and height at the start of the stage in progress (stage-relative strains).
+struct StageReference {
+  double volume = 0, height = 0;
+};
+
+std::vector<double> row(const System& s, const Measurement& m, int stage, double v0,
+                        const StageReference& ref) {
   const Mat3& S = m.stress;
   std::vector<double> r = {m.time, double(s.step), double(stage), m.kinetic_energy,
                            m.elastic_energy, std::isfinite(m.energy_ratio) ? m.energy_ratio : -1.0,
                            m.coordination, m.contacts_per_particle, double(m.contacts_particle),
                            double(m.contacts_wall), m.stone_fraction, m.volume_fraction, m.volume,
-                           1.0 - m.volume / v0, m.pressure, m.deviatoric, S(0, 0), S(1, 1), S(2, 2),
+                           1.0 - m.volume / v0, 1.0 - m.volume / ref.volume,
+                           1.0 - s.height() / ref.height, m.pressure, m.deviatoric, S(0, 0), S(1, 1), S(2, 2),
                            0.5 * (S(0, 1) + S(1, 0)), 0.5 * (S(0, 2) + S(2, 0)),
                            0.5 * (S(1, 2) + S(2, 1)), m.centre_of_mass[0], m.centre_of_mass[1],
                            m.centre_of_mass[2]};
@@ -50,6 +62,8 @@ std::vector<double> row(const System& s, const Measurement& m, int stage, double
     r.insert(r.end(), m.wall_stress.begin(), m.wall_stress.end());
     r.insert(r.end(), m.wall_position.begin(), m.wall_position.end());
     r.push_back(m.mean_wall_stress);
+    r.push_back(m.volume_fraction_bottom_half);
+    r.push_back(m.volume_fraction_top_half);
   } else {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) r.push_back(s.cell->H()(i, j));
@@ -85,6 +99,34 @@ void write_scatter(const std::filesystem::path& path, const System& s) {
   }
 }
 
+// The thesis's "solid" criteria (section 4.2): at rest (E_kin/E_el small) and
+// mechanically stable (enough contacts per particle).
+nlohmann::json solid_json(const Measurement& m, const RunSpec& run) {
+  const bool rest = std::isfinite(m.energy_ratio) && m.energy_ratio < run.solid_energy_ratio;
+  const bool contacts = m.coordination > run.solid_coordination;
+  return {{"solid", rest && contacts}, {"energy_ratio_below", run.solid_energy_ratio},
+          {"coordination_number_above", run.solid_coordination}};
+}
+
+// Output file of a stage analysis: "compaction.csv", or "compaction_STAGE.csv" when
+// several stages run the same analysis.
+std::string analysis_file(const Deck& deck, int k, const std::string& what) {
+  const std::string& a = deck.stages[k].analysis;
+  const auto same = std::count_if(deck.stages.begin(), deck.stages.end(),
+                                  [&](const StageSpec& st) { return st.analysis == a; });
+  return what + (same > 1 ? "_" + deck.stages[k].name : "") + ".csv";
+}
+
+nlohmann::json analyse_stage(const Deck& deck, int k, const StageRecord& rec, const OutputDir& out) {
+  const StageSpec& st = deck.stages[k];
+  if (st.analysis == "compaction") return analyse_compaction(rec, out.path(analysis_file(deck, k, "compaction")));
+  if (st.analysis == "hydrostatic")
+    return analyse_hydrostatic(rec, st.hardening_points, out.path(analysis_file(deck, k, "hydrostatic")),
+                               out.path(analysis_file(deck, k, "hardening")));
+  if (st.analysis == "triaxial") return analyse_triaxial(rec, out.path(analysis_file(deck, k, "triaxial")));
+  return nullptr;
+}
+
 }  // namespace
 
 nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
@@ -99,8 +141,12 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     stage_steps.push_back(std::max<std::int64_t>(1, std::llround(st.duration / s.dt)));
     total_steps += stage_steps.back();
   }
+  StageRecord rec(columns(s));
+  StageReference ref;
   const auto begin = [&](int k) {
     const StageSpec& st = deck.stages[k];
+    s.particle_law = st.particle_law;
+    s.wall_law = st.wall_law;
     s.begin_stage(st.growth, s.walls ? &st.walls : nullptr, s.cell ? &st.cell : nullptr);
   };
 
@@ -118,6 +164,12 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
                  "checkpoint '" << *opt.restart << "' holds " << s.particles.size()
                                 << " particles, the deck " << n_deck
                                 << "; restart with the deck that wrote it");
+    FE2DEM_CHECK(pos.stage_columns == 0 || pos.stage_columns == rec.columns().size(),
+                 "checkpoint '" << *opt.restart << "' records " << pos.stage_columns
+                                << " columns per row, this version " << rec.columns().size());
+    ref = {pos.stage_volume, pos.stage_height};
+    for (std::size_t i = 0; i + rec.columns().size() <= pos.stage_rows.size(); i += rec.columns().size())
+      rec.add({pos.stage_rows.begin() + i, pos.stage_rows.begin() + i + rec.columns().size()});
   } else {
     s.initialize();
     begin(0);
@@ -132,30 +184,47 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
   nlohmann::json stages = nlohmann::json::array();
   double bottom_max = pos.stress_bottom_max, top_max = pos.stress_top_max;
   const auto position = [&](int k, std::int64_t first) {
-    return RunPosition{k, first, v0, bottom_max, top_max};
+    RunPosition p{k, first, v0, bottom_max, top_max};
+    p.stage_volume = ref.volume;
+    p.stage_height = ref.height;
+    p.stage_columns = rec.columns().size();
+    for (const auto& r : rec.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
+    return p;
   };
 
-  const auto record = [&](int stage) {
+  // A row of the time series; `to_csv` false for a stage's opening row, which repeats
+  // the last row of the stage before (same state) with stage-relative strains reset.
+  const auto record = [&](int stage, bool to_csv = true) {
     const Measurement m = measure(s);
     FE2DEM_CHECK(std::isfinite(m.kinetic_energy) && std::isfinite(m.pressure),
                  "the simulation became unstable (non-finite energy or stress) at t = "
                      << s.time << " s, step " << s.step << "; reduce run.dt");
-    csv.row(row(s, m, stage, v0));
+    std::vector<double> r = row(s, m, stage, v0, ref);
+    if (to_csv) csv.row(r);
+    rec.add(std::move(r));
     if (s.walls) {
       bottom_max = std::max(bottom_max, m.wall_stress[4]);
       top_max = std::max(top_max, m.wall_stress[5]);
     }
     return m;
   };
+  const auto open_stage = [&](int k, bool to_csv) {
+    ref = {s.volume(), s.height()};
+    rec.clear();
+    record(k, to_csv);
+  };
 
   if (!opt.restart) {
-    record(0);
+    open_stage(0, true);
     snaps.write(s);
   }
   std::int64_t stage_first = opt.restart ? pos.stage_first_step : s.step;
   for (int k = static_cast<int>(pos.stage); k < n_stages; ++k) {
     if (k != pos.stage || !opt.restart) {
-      if (k != 0 || opt.restart) begin(k);
+      if (k != 0 || opt.restart) {
+        begin(k);
+        open_stage(k, false);
+      }
       stage_first = s.step;
     }
     const std::int64_t stage_end = stage_first + stage_steps[k];
@@ -189,6 +258,8 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     const Measurement m = measure(s);
     nlohmann::json sj = state_json(s, m);
     sj["name"] = deck.stages[k].name;
+    sj["solid"] = solid_json(m, run);
+    if (!deck.stages[k].analysis.empty()) sj[deck.stages[k].analysis] = analyse_stage(deck, k, rec, out);
     stages.push_back(sj);
     csv.flush();
   }

@@ -35,6 +35,15 @@ struct PairKeyHash {
 
 double System::volume() const { return cell ? cell->volume() : walls->volume(); }
 
+double System::boundary_pressure() const {
+  if (cell) return -stress().trace() / 3.0;
+  double sum = 0;
+  for (int w = 0; w < WallBox::n_walls; ++w) sum += walls->normal_stress(w);
+  return sum / WallBox::n_walls;
+}
+
+double System::height() const { return cell ? cell->H()(2, 2) : walls->extent()[2]; }
+
 Vec3 System::branch(const ParticlePair& p) const {
   Vec3 r = particles.x[p.i] - particles.x[p.j];
   if (p.image) r -= cell->H() * p.shift.cast<double>();
@@ -368,7 +377,10 @@ void System::advance() {
     for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
   }
   if (growing) {
-    const double factor = std::exp(growth.rate * dt);
+    double rate = growth.rate;
+    if (growth.until_pressure)
+      rate *= std::clamp((*growth.until_pressure - boundary_pressure()) / *growth.until_pressure, -1.0, 1.0);
+    const double factor = std::exp(rate * dt);
     for (std::size_t i = 0; i < n; ++i) P.set_radius(i, P.radius[i] * factor, density);
     if (growth.until_volume_fraction && volume_fraction() >= *growth.until_volume_fraction)
       growing = false;

@@ -58,6 +58,10 @@ struct WallPair : ContactRecord {
 struct Growth {
   double rate = 0;                         ///< g_r of a(t) = a0 exp(g_r t), 1/s
   std::optional<double> until_volume_fraction;  ///< stop growing once reached
+  /// Pressure-controlled growth (automated swelling 2): the rate becomes
+  /// g_r clamp((p_target - p) / p_target, -1, 1) with p the boundary pressure, so radii
+  /// grow, settle or shrink until the relaxed pressure is p_target, Pa.
+  std::optional<double> until_pressure;
 };
 
 class System {
@@ -90,6 +94,11 @@ class System {
                    const CellControl* cell_control);
 
   double volume() const;
+  /// Pressure on the boundary: the mean normal stress of the six walls, or the
+  /// Love-Weber pressure -tr(sigma)/3 of a periodic cell, Pa.
+  double boundary_pressure() const;
+  /// Extent of the sample along z (wall box height, or the cell's H_zz), m.
+  double height() const;
   double volume_fraction() const { return particles.solid_volume() / volume(); }
   /// Love-Weber Cauchy stress (tension positive), contact + kinetic parts, Pa.
   Mat3 stress() const;

@@ -238,9 +238,14 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
 
 RunPosition read_run(const H5Group& state) {
   auto r = state.open_group("run");
-  return RunPosition{r.read_int("stage"), r.read_int("stage_first_step"),
-                     r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
-                     r.read_double("stress_top_max")};
+  RunPosition p{r.read_int("stage"), r.read_int("stage_first_step"),
+                r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
+                r.read_double("stress_top_max")};
+  p.stage_volume = r.read_double("stage_volume");
+  p.stage_height = r.read_double("stage_height");
+  p.stage_columns = static_cast<std::size_t>(r.read_int("stage_columns"));
+  if (r.has("stage_rows")) p.stage_rows = r.read_doubles("stage_rows", p.stage_columns);
+  return p;
 }
 
 }  // namespace
@@ -258,6 +263,10 @@ void save_checkpoint(const std::string& path, const System& s, const RunPosition
     r.write_scalar("reference_volume", pos.reference_volume);
     r.write_scalar("stress_bottom_max", pos.stress_bottom_max);
     r.write_scalar("stress_top_max", pos.stress_top_max);
+    r.write_scalar("stage_volume", pos.stage_volume);
+    r.write_scalar("stage_height", pos.stage_height);
+    r.write_scalar("stage_columns", static_cast<std::int64_t>(pos.stage_columns));
+    if (!pos.stage_rows.empty()) r.write("stage_rows", pos.stage_rows, pos.stage_columns);
   }
   std::filesystem::rename(tmp, path);
 }

@@ -6,6 +6,7 @@
 // a restarted run continues bit for bit. The same file serves as a prepared sample.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "micro/system.h"
 
@@ -19,6 +20,10 @@ struct RunPosition {
   double reference_volume = 0;        ///< volume at the run start (volumetric strain), m^3
   double stress_bottom_max = 0;       ///< largest bottom-wall stress so far, Pa
   double stress_top_max = 0;          ///< largest top-wall stress so far, Pa
+  double stage_volume = 0;            ///< volume at the start of the stage, m^3
+  double stage_height = 0;            ///< sample height at the start of the stage, m
+  std::size_t stage_columns = 0;      ///< values per recorded row
+  std::vector<double> stage_rows;     ///< the stage's time-series rows so far (for its analysis)
 };
 
 /// Writes atomically (temporary file, then rename).

@@ -91,8 +91,42 @@ void read_law(InputMap& m, ContactLaw& law, bool normal_required) {
     if (auto t = m.optional_map(key)) read_tangential(*t, *target);
 }
 
+WallMotion read_motion(InputMap& w) {
+  WallMotion mo;
+  const std::string kind = w.one_of({"fixed", "sinusoid", "velocity", "servo"});
+  if (kind == "fixed") {
+    w.boolean("fixed", true);
+    mo.kind = WallMotion::Kind::Fixed;
+  } else if (kind == "sinusoid") {
+    auto s = w.map("sinusoid");
+    mo.kind = WallMotion::Kind::Sinusoid;
+    mo.amplitude = s.number("amplitude", dims::length, Range::any());
+    mo.period = s.number("period", dims::time, Range::positive());
+    s.finish();
+  } else if (kind == "velocity") {
+    mo.kind = WallMotion::Kind::Velocity;
+    mo.speed = w.number("velocity", dims::velocity);
+  } else {
+    auto s = w.map("servo");
+    mo.kind = WallMotion::Kind::Servo;
+    mo.stress = s.number("stress", dims::stress, Range::positive());
+    mo.rate = s.number("rate", dims::rate, Range::positive());
+    s.finish();
+  }
+  w.finish();
+  return mo;
+}
+
+// Per wall; the groups `all` (six walls) and `sides` (the four lateral ones) set several
+// at once, and a wall named on its own overrides its group.
 std::array<WallMotion, WallBox::n_walls> read_walls(InputMap& m) {
   std::array<WallMotion, WallBox::n_walls> out{};
+  if (m.has("all") && m.has("sides")) m.fail_here("give either all or sides, not both");
+  if (auto w = m.optional_map("all")) out.fill(read_motion(*w));
+  if (auto w = m.optional_map("sides")) {
+    const WallMotion mo = read_motion(*w);
+    for (int k = 0; k < 4; ++k) out[k] = mo;
+  }
   std::array<bool, WallBox::n_walls> seen{};
   for (const char* name : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max", "bottom", "top"}) {
     auto w = m.optional_map(name);
@@ -100,31 +134,26 @@ std::array<WallMotion, WallBox::n_walls> read_walls(InputMap& m) {
     const int idx = WallBox::index(name);
     if (seen[idx]) w->fail_here("wall given twice (bottom = z_min, top = z_max)");
     seen[idx] = true;
-    WallMotion& mo = out[idx];
-    const std::string kind = w->one_of({"fixed", "sinusoid", "velocity", "servo"});
-    if (kind == "fixed") {
-      w->boolean("fixed", true);
-      mo.kind = WallMotion::Kind::Fixed;
-    } else if (kind == "sinusoid") {
-      auto s = w->map("sinusoid");
-      mo.kind = WallMotion::Kind::Sinusoid;
-      mo.amplitude = s.number("amplitude", dims::length, Range::any());
-      mo.period = s.number("period", dims::time, Range::positive());
-      s.finish();
-    } else if (kind == "velocity") {
-      mo.kind = WallMotion::Kind::Velocity;
-      mo.speed = w->number("velocity", dims::velocity);
-    } else {
-      auto s = w->map("servo");
-      mo.kind = WallMotion::Kind::Servo;
-      mo.stress = s.number("stress", dims::stress, Range::positive());
-      mo.rate = s.number("rate", dims::rate, Range::positive());
-      s.finish();
-    }
-    w->finish();
+    out[idx] = read_motion(*w);
   }
   m.finish();
   return out;
+}
+
+// A stage's friction changes: sliding/rolling/torsion blocks for the particle and wall
+// laws. The normal law cannot change: the contact histories (delta_max) belong to it,
+// and the thesis keeps stiffnesses fixed from preparation to test (section 4.2).
+void read_stage_species(InputMap& m, ContactLaw& particle, ContactLaw& wall) {
+  for (auto [key, law] : {std::pair{"particle", &particle}, std::pair{"wall", &wall}}) {
+    auto l = m.optional_map(key);
+    if (!l) continue;
+    if (l->has("normal"))
+      l->fail("normal", "no normal law in a stage (stiffnesses carry the contact histories; "
+                        "only sliding, rolling and torsion may change between stages)");
+    read_law(*l, *law, false);
+    l->finish();
+  }
+  m.finish();
 }
 
 CellControl read_cell(InputMap& m, double duration) {
@@ -326,6 +355,39 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
   boundary.finish();
   sample.finish();
 
+  for (InputMap& st : root.map_list("stages")) {
+    StageSpec spec;
+    spec.name = st.string("name", "stage" + std::to_string(d.stages.size()));
+    spec.duration = st.number("duration", dims::time, Range::positive());
+    if (auto g = st.optional_map("growth")) {
+      spec.growth.rate = g->number("rate", dims::rate, Range::any());
+      spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
+      spec.growth.until_pressure = g->optional_number("until_pressure", dims::stress, Range::positive());
+      if (spec.growth.until_volume_fraction && spec.growth.until_pressure)
+        g->fail_here("give either until_volume_fraction or until_pressure, not both");
+      if ((spec.growth.until_volume_fraction || spec.growth.until_pressure) && !(spec.growth.rate > 0))
+        g->fail("rate", "a positive growth rate (the target stops or steers a growing sample)");
+      g->finish();
+    }
+    spec.particle_law = s.particle_law;
+    spec.wall_law = s.wall_law;
+    if (auto sp = st.optional_map("species")) read_stage_species(*sp, spec.particle_law, spec.wall_law);
+    spec.analysis = st.choice("analysis", {"none", "compaction", "hydrostatic", "triaxial"}, "none");
+    if (spec.analysis == "none") spec.analysis.clear();
+    if (!spec.analysis.empty() && !s.walls)
+      st.fail("analysis", "none for a periodic cell (the analyses read wall stresses)");
+    if (spec.analysis == "hydrostatic") spec.hardening_points = static_cast<int>(st.integer("hardening_points", 2, 1000, 11));
+    if (auto w = st.optional_map("walls")) {
+      if (!s.walls) w->fail_here("wall motions given for a periodic cell");
+      spec.walls = read_walls(*w);
+    }
+    if (auto c = st.optional_map("cell")) {
+      if (!s.cell) c->fail_here("cell control given for a wall box");
+      spec.cell = read_cell(*c, spec.duration);
+    }
+    st.finish();
+    d.stages.push_back(std::move(spec));
+  }
   // Run controls.
   {
     auto r = root.map("run");
@@ -337,11 +399,25 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     d.run.max_dt_fraction = r.number("max_dt_fraction", dims::none, Range{0, 1, true, false}, 0.2);
     d.run.contact_scatter = r.boolean("contact_scatter", false);
     d.run.progress_interval_s = r.number("progress_interval", dims::none, Range::positive(), 5.0);
+    if (auto sc = r.optional_map("solid")) {
+      d.run.solid_energy_ratio = sc->number("energy_ratio_below", dims::none, Range::positive(), 1e-3);
+      d.run.solid_coordination = sc->number("coordination_above", dims::none, Range::non_negative(), 3.0);
+      sc->finish();
+    }
     double a_mean = 0;
     for (double a : s.particles.radius) a_mean += a;
     a_mean /= static_cast<double>(s.particles.size());
     s.skin = r.number("skin", dims::length, Range::positive(), 0.4 * a_mean / d.units.to_si(dims::length));
-    const double tc = s.shortest_contact_duration();
+    // The stiffest law of any stage (stages may change the tangential springs).
+    double tc = s.shortest_contact_duration();
+    const ContactLaw deck_particle = s.particle_law, deck_wall = s.wall_law;
+    for (const StageSpec& st : d.stages) {
+      s.particle_law = st.particle_law;
+      s.wall_law = st.wall_law;
+      tc = std::min(tc, s.shortest_contact_duration());
+    }
+    s.particle_law = deck_particle;
+    s.wall_law = deck_wall;
     if (s.dt > d.run.max_dt_fraction * tc) {
       std::ostringstream os;
       os << "dt <= " << d.run.max_dt_fraction << " x the shortest contact duration, "
@@ -354,28 +430,6 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     r.finish();
   }
 
-  for (InputMap& st : root.map_list("stages")) {
-    StageSpec spec;
-    spec.name = st.string("name", "stage" + std::to_string(d.stages.size()));
-    spec.duration = st.number("duration", dims::time, Range::positive());
-    if (auto g = st.optional_map("growth")) {
-      spec.growth.rate = g->number("rate", dims::rate, Range::any());
-      spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
-      if (spec.growth.until_volume_fraction && !(spec.growth.rate > 0))
-        g->fail("rate", "a positive growth rate (until_volume_fraction stops a growing sample)");
-      g->finish();
-    }
-    if (auto w = st.optional_map("walls")) {
-      if (!s.walls) w->fail_here("wall motions given for a periodic cell");
-      spec.walls = read_walls(*w);
-    }
-    if (auto c = st.optional_map("cell")) {
-      if (!s.cell) c->fail_here("cell control given for a wall box");
-      spec.cell = read_cell(*c, spec.duration);
-    }
-    st.finish();
-    d.stages.push_back(std::move(spec));
-  }
   root.finish();
   d.as_read = root.echo();
   return d;

@@ -22,6 +22,11 @@ struct StageSpec {
   Growth growth;
   std::array<WallMotion, WallBox::n_walls> walls{};
   CellControl cell;
+  /// The contact laws in force: the deck's, with this stage's friction changes.
+  ContactLaw particle_law, wall_law;
+  /// Post-processing of the stage's records: "", "compaction", "hydrostatic", "triaxial".
+  std::string analysis;
+  int hardening_points = 11;  ///< hydrostatic: rows of the Table-7-form hardening table
 };
 
 struct RunSpec {
@@ -32,6 +37,8 @@ struct RunSpec {
   double max_dt_fraction = 0.2;       ///< dt must not exceed this fraction of the contact duration
   bool contact_scatter = false;       ///< write the (delta, fn) scatter of the final state
   double progress_interval_s = 5;     ///< wall-clock seconds between progress lines
+  double solid_energy_ratio = 1e-3;   ///< "solid" (thesis 4.2): E_kin/E_el below this ...
+  double solid_coordination = 3;      ///< ... and coordination number Z above this
 };
 
 struct Deck {

@@ -2,6 +2,8 @@
 // run leaves earlier outputs untouched.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <regex>
 #include <sstream>
 
@@ -148,22 +150,29 @@ TEST_F(DeckTest, PreparedSampleStartsANewRun) {
   deck.replace(b0, b1 - b0,
                "boundary:\n  walls: {}\nsample:\n  from: " + (dir_ / "prep" / "final.h5").string() + "\n");
   const nlohmann::json next = run(write("next.yaml", deck), "next");
-  const auto rows = [](const std::filesystem::path& csv) {
+  std::vector<std::string> header;
+  const auto rows = [&](const std::filesystem::path& csv) {
     std::ifstream f(csv);
     std::vector<std::vector<std::string>> out;
     std::string line;
     std::getline(f, line);
+    header = split_csv_line(line);
     while (std::getline(f, line)) out.push_back(split_csv_line(line));
     return out;
   };
   const auto a = rows(dir_ / "prep" / "timeseries.csv"), b = rows(dir_ / "next" / "timeseries.csv");
+  const auto col = [&](const std::string& name) {
+    return static_cast<int>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
   // Row 0 of the new run is at time 0 with the previous run's final state: the same
-  // coordination (column 6) and volume fraction (11), digit for digit; the forces are
-  // evaluated afresh with this deck's laws (a test may use other friction than the
-  // preparation), so the pressure (14) agrees to the one-step change of the velocity terms.
+  // coordination and volume fraction, digit for digit; the forces are evaluated afresh
+  // with this deck's laws (a test may use other friction than the preparation), so the
+  // pressure agrees to the one-step change of the velocity terms.
   EXPECT_EQ(b.front()[0], "0");
-  for (int c : {6, 11}) EXPECT_EQ(b.front()[c], a.back()[c]) << "column " << c;
-  EXPECT_NEAR(std::stod(b.front()[14]) / std::stod(a.back()[14]), 1.0, 1e-4);
+  for (const char* c : {"coordination_number", "volume_fraction"})
+    EXPECT_EQ(b.front()[col(c)], a.back()[col(c)]) << c;
+  const int p = col("pressure_Pa");
+  EXPECT_NEAR(std::stod(b.front()[p]) / std::stod(a.back()[p]), 1.0, 1e-4);
   EXPECT_EQ(next["n_particles"].get<int>(), 64);
   // A boundary that does not match the sample is refused.
   std::string wrong = deck;
