@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 #include <limits>
 
 #include "micro/system.h"
@@ -33,14 +34,30 @@ Measurement measure(const System& s) {
   m.energy_ratio = m.elastic_energy > 0 ? m.kinetic_energy / m.elastic_energy
                                         : std::numeric_limits<double>::infinity();
   int stone = 0;
+  std::vector<int> per(n, 0);
   for (const ParticlePair& p : s.pairs()) {
     if (!p.touching) continue;
     ++m.contacts_particle;
+    ++per[p.i];
+    ++per[p.j];
     const double dstar = s.particle_law.normal.delta_star(P.radius[p.i], P.radius[p.j]);
     if (p.delta >= dstar) ++stone;
   }
   for (const WallPair& p : s.wall_pairs())
-    if (p.touching) ++m.contacts_wall;
+    if (p.touching) {
+      ++m.contacts_wall;
+      ++per[p.i];
+    }
+  {
+    long long sum = 0, n0 = 0, n1 = 0;
+    for (int c : per) {
+      sum += c;
+      n0 += c == 0;
+      n1 += c == 1;
+    }
+    const long long kept = static_cast<long long>(n) - n0 - n1;
+    m.coordination_nonrattler = kept > 0 ? double(sum - n1) / double(kept) : 0.0;
+  }
   m.coordination = (2.0 * m.contacts_particle + m.contacts_wall) / static_cast<double>(n);
   m.contacts_per_particle = (m.contacts_particle + m.contacts_wall) / static_cast<double>(n);
   m.stone_fraction = m.contacts_particle > 0 ? stone / static_cast<double>(m.contacts_particle) : 0;

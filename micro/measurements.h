@@ -22,6 +22,9 @@ struct Measurement {
   int contacts_wall = 0;          ///< M_pw
   double coordination = 0;        ///< Z
   double contacts_per_particle = 0;  ///< thesis C = M / N
+  /// Z without rattlers: (sum of contacts - N1) / (N - N0 - N1), N0 and N1 the particles
+  /// with no and with one contact (Goncu, Duran & Luding 2010).
+  double coordination_nonrattler = 0;
   double stone_fraction = 0;      ///< particle contacts with delta >= delta*_max (stone-stone)
   double volume = 0;              ///< m^3
   double volume_fraction = 0;

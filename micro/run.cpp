@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
+#include <map>
 #include <ostream>
 
 #include "micro/base/error.h"
@@ -19,7 +21,7 @@ namespace {
 
 std::vector<std::string> columns(const System& s) {
   std::vector<std::string> c = {"time_s", "step", "stage", "kinetic_energy_J", "elastic_energy_J",
-                                "energy_ratio", "coordination_number", "contacts_per_particle",
+                                "energy_ratio", "coordination_number", "coordination_nonrattler", "contacts_per_particle",
                                 "contacts_particle", "contacts_wall", "stone_fraction",
                                 "volume_fraction", "volume_m3", "volumetric_strain",
                                 "stage_volumetric_strain", "stage_axial_strain",
@@ -51,7 +53,7 @@ std::vector<double> row(const System& s, const Measurement& m, int stage, double
   const Mat3& S = m.stress;
   std::vector<double> r = {m.time, double(s.step), double(stage), m.kinetic_energy,
                            m.elastic_energy, std::isfinite(m.energy_ratio) ? m.energy_ratio : -1.0,
-                           m.coordination, m.contacts_per_particle, double(m.contacts_particle),
+                           m.coordination, m.coordination_nonrattler, m.contacts_per_particle, double(m.contacts_particle),
                            double(m.contacts_wall), m.stone_fraction, m.volume_fraction, m.volume,
                            1.0 - m.volume / v0, 1.0 - m.volume / ref.volume,
                            1.0 - s.height() / ref.height, m.pressure, m.deviatoric, S(0, 0), S(1, 1), S(2, 2),
@@ -77,6 +79,7 @@ nlohmann::json state_json(const System& s, const Measurement& m) {
   j["volume_fraction"] = m.volume_fraction;
   j["energy_ratio"] = std::isfinite(m.energy_ratio) ? nlohmann::json(m.energy_ratio) : nlohmann::json();
   j["coordination_number"] = m.coordination;
+  j["coordination_nonrattler"] = m.coordination_nonrattler;
   j["contacts_per_particle"] = m.contacts_per_particle;
   j["stone_fraction"] = m.stone_fraction;
   j["pressure_Pa"] = m.pressure;
@@ -99,13 +102,13 @@ void write_scatter(const std::filesystem::path& path, const System& s) {
   }
 }
 
-// The thesis's "solid" criteria (section 4.2): at rest (E_kin/E_el small) and
-// mechanically stable (enough contacts per particle).
+// The thesis's "solid" criteria (section 4.2): at rest (E_kin/E_el << 1) and a contact
+// network (the thesis's C > 3, here on the coordination number without rattlers).
 nlohmann::json solid_json(const Measurement& m, const RunSpec& run) {
   const bool rest = std::isfinite(m.energy_ratio) && m.energy_ratio < run.solid_energy_ratio;
-  const bool contacts = m.coordination > run.solid_coordination;
+  const bool contacts = m.coordination_nonrattler > run.solid_coordination;
   return {{"solid", rest && contacts}, {"energy_ratio_below", run.solid_energy_ratio},
-          {"coordination_number_above", run.solid_coordination}};
+          {"coordination_nonrattler_above", run.solid_coordination}};
 }
 
 // Output file of a stage analysis: "compaction.csv", or "compaction_STAGE.csv" when
@@ -115,6 +118,95 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
   const auto same = std::count_if(deck.stages.begin(), deck.stages.end(),
                                   [&](const StageSpec& st) { return st.analysis == a; });
   return what + (same > 1 ? "_" + deck.stages[k].name : "") + ".csv";
+}
+
+// Automated swelling 2 (thesis section 4.2.2): the volume fraction nu* to grow to, so
+// that the sample - grown at the stage's rate until nu*, then relaxed at fixed radii for
+// the rest of the stage - carries the target boundary pressure. Each trial runs the
+// stage on a copy of the system; the growth path is shared (a trial continues from the
+// state where the largest smaller trial stopped growing), so a trial costs its
+// relaxation. Bracketing upward from `search_from`, then regula falsi on log p with
+// bisection safeguards. The stage is then run for real with nu*, reproducing the
+// accepted trial exactly.
+struct PressureSearch {
+  double volume_fraction = 0;
+  nlohmann::json trials = nlohmann::json::array();
+};
+
+PressureSearch search_relaxed_pressure(const System& start, const StageSpec& st, std::int64_t steps,
+                                       std::ostream* log) {
+  const double target = *st.relaxed_pressure;
+  std::map<double, System> grown;  // volume fraction -> state where growth stopped
+  const std::int64_t end = start.step + steps, average_from = end - std::max<std::int64_t>(1, steps / 10);
+  PressureSearch out;
+  const auto trial = [&](double nu) {
+    const auto it = grown.upper_bound(nu);
+    System s = it == grown.begin() ? start : std::prev(it)->second;
+    s.growth = st.growth;
+    s.growth.until_volume_fraction = nu;
+    s.growing = s.volume_fraction() < nu;
+    while (s.growing && s.step < end) s.advance();
+    FE2DEM_CHECK(!s.growing, "stage '" << st.name << "': growing to volume fraction " << nu
+                                       << " takes longer than the stage; lengthen its duration");
+    grown.emplace(nu, s);
+    double sum = 0;
+    int n = 0;
+    while (s.step < end) {
+      s.advance();
+      if (s.step > average_from) {
+        sum += s.boundary_pressure();
+        ++n;
+      }
+    }
+    const double p = n ? sum / n : s.boundary_pressure();
+    out.trials.push_back({{"volume_fraction", nu}, {"relaxed_pressure_Pa", p}});
+    if (log)
+      *log << "[dem] stage '" << st.name << "': grown to nu = " << std::setprecision(5) << nu
+           << ", relaxed pressure " << std::setprecision(4) << p << " Pa (target " << target
+           << " Pa)" << std::defaultfloat << std::endl;
+    return p;
+  };
+  const auto close = [&](double p) { return std::abs(p / target - 1.0) <= st.pressure_tolerance; };
+  double lo = std::max(start.volume_fraction(), st.search_from), p_lo = -1;
+  double hi = lo, p_hi = -1;
+  for (;;) {
+    p_hi = trial(hi);
+    if (close(p_hi)) {
+      out.volume_fraction = hi;
+      return out;
+    }
+    if (p_hi > target) break;
+    lo = hi;
+    p_lo = p_hi;
+    hi += st.search_step;
+    FE2DEM_CHECK(hi < 0.74, "stage '" << st.name << "': no volume fraction below 0.74 carries the "
+                                      << "relaxed pressure " << target << " Pa");
+  }
+  FE2DEM_CHECK(hi > lo, "stage '" << st.name << "': the relaxed pressure at volume fraction " << hi
+                                  << " is already " << p_hi << " Pa, above the target " << target
+                                  << " Pa; lower growth.search_from");
+  double best = hi, best_err = std::abs(p_hi / target - 1);
+  for (int it = 0; it < 40 && hi - lo > 1e-5; ++it) {
+    const double w = hi - lo;
+    double nu = 0.5 * (lo + hi);
+    if (p_lo > 0 && p_hi > 0) {
+      nu = lo + w * std::log(target / p_lo) / std::log(p_hi / p_lo);
+      nu = std::clamp(nu, lo + 0.1 * w, hi - 0.1 * w);
+    }
+    const double p = trial(nu);
+    if (std::abs(p / target - 1) < best_err) {
+      best = nu;
+      best_err = std::abs(p / target - 1);
+    }
+    if (close(p)) break;
+    (p < target ? lo : hi) = nu;
+    (p < target ? p_lo : p_hi) = p;
+  }
+  if (best_err > st.pressure_tolerance && log)
+    *log << "[dem] warning: stage '" << st.name << "': closest relaxed pressure is off by "
+         << 100 * best_err << " % (tolerance " << 100 * st.pressure_tolerance << " %)" << std::endl;
+  out.volume_fraction = best;
+  return out;
 }
 
 nlohmann::json analyse_stage(const Deck& deck, int k, const StageRecord& rec, const OutputDir& out) {
@@ -147,7 +239,26 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     const StageSpec& st = deck.stages[k];
     s.particle_law = st.particle_law;
     s.wall_law = st.wall_law;
+    s.gamma_b = st.gamma_b;
+    s.gamma_br = st.gamma_br;
     s.begin_stage(st.growth, s.walls ? &st.walls : nullptr, s.cell ? &st.cell : nullptr);
+  };
+  // Swelling 2 stages: the volume fraction found by the search becomes the growth target.
+  double growth_target = std::numeric_limits<double>::quiet_NaN();
+  nlohmann::json search_trials;
+  const auto set_growth_target = [&](double nu) {
+    growth_target = nu;
+    s.growth.until_volume_fraction = nu;
+  };
+  const auto search_growth_target = [&](int k) {
+    const StageSpec& st = deck.stages[k];
+    growth_target = std::numeric_limits<double>::quiet_NaN();
+    search_trials = nullptr;
+    if (!st.relaxed_pressure) return;
+    PressureSearch ps = search_relaxed_pressure(s, st, stage_steps[k], opt.log);
+    set_growth_target(ps.volume_fraction);
+    s.growing = s.volume_fraction() < ps.volume_fraction;
+    search_trials = std::move(ps.trials);
   };
 
   RunPosition pos;
@@ -168,11 +279,13 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
                  "checkpoint '" << *opt.restart << "' records " << pos.stage_columns
                                 << " columns per row, this version " << rec.columns().size());
     ref = {pos.stage_volume, pos.stage_height};
+    if (deck.stages[pos.stage].relaxed_pressure) set_growth_target(pos.stage_growth_target);
     for (std::size_t i = 0; i + rec.columns().size() <= pos.stage_rows.size(); i += rec.columns().size())
       rec.add({pos.stage_rows.begin() + i, pos.stage_rows.begin() + i + rec.columns().size()});
   } else {
     s.initialize();
     begin(0);
+    search_growth_target(0);
   }
 
   CsvWriter csv(out.path("timeseries.csv"), columns(s));
@@ -187,6 +300,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     RunPosition p{k, first, v0, bottom_max, top_max};
     p.stage_volume = ref.volume;
     p.stage_height = ref.height;
+    p.stage_growth_target = growth_target;
     p.stage_columns = rec.columns().size();
     for (const auto& r : rec.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
     return p;
@@ -223,6 +337,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     if (k != pos.stage || !opt.restart) {
       if (k != 0 || opt.restart) {
         begin(k);
+        search_growth_target(k);
         open_stage(k, false);
       }
       stage_first = s.step;
@@ -259,6 +374,11 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     nlohmann::json sj = state_json(s, m);
     sj["name"] = deck.stages[k].name;
     sj["solid"] = solid_json(m, run);
+    if (deck.stages[k].relaxed_pressure) {
+      sj["relaxed_pressure_target_Pa"] = *deck.stages[k].relaxed_pressure;
+      sj["grown_to_volume_fraction"] = growth_target;
+      if (!search_trials.is_null()) sj["relaxed_pressure_search"] = search_trials;
+    }
     if (!deck.stages[k].analysis.empty()) sj[deck.stages[k].analysis] = analyse_stage(deck, k, rec, out);
     stages.push_back(sj);
     csv.flush();

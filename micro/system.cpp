@@ -377,10 +377,7 @@ void System::advance() {
     for (std::size_t i = 0; i < n; ++i) P.x[i] += dt * P.v[i];
   }
   if (growing) {
-    double rate = growth.rate;
-    if (growth.until_pressure)
-      rate *= std::clamp((*growth.until_pressure - boundary_pressure()) / *growth.until_pressure, -1.0, 1.0);
-    const double factor = std::exp(rate * dt);
+    const double factor = std::exp(growth.rate * dt);
     for (std::size_t i = 0; i < n; ++i) P.set_radius(i, P.radius[i] * factor, density);
     if (growth.until_volume_fraction && volume_fraction() >= *growth.until_volume_fraction)
       growing = false;

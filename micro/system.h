@@ -58,10 +58,6 @@ struct WallPair : ContactRecord {
 struct Growth {
   double rate = 0;                         ///< g_r of a(t) = a0 exp(g_r t), 1/s
   std::optional<double> until_volume_fraction;  ///< stop growing once reached
-  /// Pressure-controlled growth (automated swelling 2): the rate becomes
-  /// g_r clamp((p_target - p) / p_target, -1, 1) with p the boundary pressure, so radii
-  /// grow, settle or shrink until the relaxed pressure is p_target, Pa.
-  std::optional<double> until_pressure;
 };
 
 class System {

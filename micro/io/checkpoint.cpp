@@ -243,6 +243,7 @@ RunPosition read_run(const H5Group& state) {
                 r.read_double("stress_top_max")};
   p.stage_volume = r.read_double("stage_volume");
   p.stage_height = r.read_double("stage_height");
+  p.stage_growth_target = r.read_double("stage_growth_target");
   p.stage_columns = static_cast<std::size_t>(r.read_int("stage_columns"));
   if (r.has("stage_rows")) p.stage_rows = r.read_doubles("stage_rows", p.stage_columns);
   return p;
@@ -265,6 +266,7 @@ void save_checkpoint(const std::string& path, const System& s, const RunPosition
     r.write_scalar("stress_top_max", pos.stress_top_max);
     r.write_scalar("stage_volume", pos.stage_volume);
     r.write_scalar("stage_height", pos.stage_height);
+    r.write_scalar("stage_growth_target", pos.stage_growth_target);
     r.write_scalar("stage_columns", static_cast<std::int64_t>(pos.stage_columns));
     if (!pos.stage_rows.empty()) r.write("stage_rows", pos.stage_rows, pos.stage_columns);
   }

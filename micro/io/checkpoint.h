@@ -22,6 +22,7 @@ struct RunPosition {
   double stress_top_max = 0;          ///< largest top-wall stress so far, Pa
   double stage_volume = 0;            ///< volume at the start of the stage, m^3
   double stage_height = 0;            ///< sample height at the start of the stage, m
+  double stage_growth_target = 0;     ///< volume fraction found by a swelling-2 search (NaN: none)
   std::size_t stage_columns = 0;      ///< values per recorded row
   std::vector<double> stage_rows;     ///< the stage's time-series rows so far (for its analysis)
 };

@@ -362,16 +362,28 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     if (auto g = st.optional_map("growth")) {
       spec.growth.rate = g->number("rate", dims::rate, Range::any());
       spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
-      spec.growth.until_pressure = g->optional_number("until_pressure", dims::stress, Range::positive());
-      if (spec.growth.until_volume_fraction && spec.growth.until_pressure)
-        g->fail_here("give either until_volume_fraction or until_pressure, not both");
-      if ((spec.growth.until_volume_fraction || spec.growth.until_pressure) && !(spec.growth.rate > 0))
-        g->fail("rate", "a positive growth rate (the target stops or steers a growing sample)");
+      spec.relaxed_pressure = g->optional_number("relaxed_pressure", dims::stress, Range::positive());
+      if (spec.growth.until_volume_fraction && spec.relaxed_pressure)
+        g->fail_here("give either until_volume_fraction or relaxed_pressure, not both");
+      if (spec.relaxed_pressure) {
+        spec.pressure_tolerance = g->number("tolerance", dims::none, Range::open(0, 1), 0.02);
+        spec.search_from = g->number("search_from", dims::none, Range::open(0, 0.74), 0.4);
+        spec.search_step = g->number("search_step", dims::none, Range::open(0, 0.5), 0.02);
+      }
+      if ((spec.growth.until_volume_fraction || spec.relaxed_pressure) && !(spec.growth.rate > 0))
+        g->fail("rate", "a positive growth rate (the target stops a growing sample)");
       g->finish();
     }
     spec.particle_law = s.particle_law;
     spec.wall_law = s.wall_law;
     if (auto sp = st.optional_map("species")) read_stage_species(*sp, spec.particle_law, spec.wall_law);
+    spec.gamma_b = s.gamma_b;
+    spec.gamma_br = s.gamma_br;
+    if (auto b = st.optional_map("background_damping")) {
+      spec.gamma_b = b->number("translation", dims::viscosity, Range::non_negative(), s.gamma_b / d.units.to_si(dims::viscosity));
+      spec.gamma_br = b->number("rotation", dims::viscosity, Range::non_negative(), s.gamma_br / d.units.to_si(dims::viscosity));
+      b->finish();
+    }
     spec.analysis = st.choice("analysis", {"none", "compaction", "hydrostatic", "triaxial"}, "none");
     if (spec.analysis == "none") spec.analysis.clear();
     if (!spec.analysis.empty() && !s.walls)
@@ -400,7 +412,7 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     d.run.contact_scatter = r.boolean("contact_scatter", false);
     d.run.progress_interval_s = r.number("progress_interval", dims::none, Range::positive(), 5.0);
     if (auto sc = r.optional_map("solid")) {
-      d.run.solid_energy_ratio = sc->number("energy_ratio_below", dims::none, Range::positive(), 1e-3);
+      d.run.solid_energy_ratio = sc->number("energy_ratio_below", dims::none, Range::positive(), 1e-2);
       d.run.solid_coordination = sc->number("coordination_above", dims::none, Range::non_negative(), 3.0);
       sc->finish();
     }

@@ -20,10 +20,17 @@ struct StageSpec {
   std::string name;
   double duration = 0;  ///< s
   Growth growth;
+  /// Automated swelling 2: find the volume fraction to grow to such that the sample,
+  /// relaxed for the rest of the stage, carries this boundary pressure (Pa) ...
+  std::optional<double> relaxed_pressure;
+  double pressure_tolerance = 0.02;  ///< ... within this relative tolerance,
+  double search_from = 0.4;          ///< bracketing upward from this volume fraction ...
+  double search_step = 0.02;         ///< ... in steps of this
   std::array<WallMotion, WallBox::n_walls> walls{};
   CellControl cell;
   /// The contact laws in force: the deck's, with this stage's friction changes.
   ContactLaw particle_law, wall_law;
+  double gamma_b = 0, gamma_br = 0;  ///< background damping in force (deck's unless the stage sets it)
   /// Post-processing of the stage's records: "", "compaction", "hydrostatic", "triaxial".
   std::string analysis;
   int hardening_points = 11;  ///< hydrostatic: rows of the Table-7-form hardening table
@@ -37,8 +44,8 @@ struct RunSpec {
   double max_dt_fraction = 0.2;       ///< dt must not exceed this fraction of the contact duration
   bool contact_scatter = false;       ///< write the (delta, fn) scatter of the final state
   double progress_interval_s = 5;     ///< wall-clock seconds between progress lines
-  double solid_energy_ratio = 1e-3;   ///< "solid" (thesis 4.2): E_kin/E_el below this ...
-  double solid_coordination = 3;      ///< ... and coordination number Z above this
+  double solid_energy_ratio = 1e-2;   ///< "solid" (thesis 4.2): E_kin/E_el below this ...
+  double solid_coordination = 3;      ///< ... and Z without rattlers above this
 };
 
 struct Deck {
