@@ -8,6 +8,8 @@ namespace fe2dem::cli {
 
 /// `fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]`
 int mix(const std::vector<std::string>& args);
+/// `fe2dem sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`
+int sweep(const std::vector<std::string>& args);
 /// `fe2dem mold-check TABLE.csv [--out REPORT.json]`
 int mold_check(const std::vector<std::string>& args);
 

@@ -26,6 +26,10 @@ const char* kUsage =
     "      DIR/timeseries.csv, DIR/particles.h5 + particles.xmf (ParaView), DIR/final.h5.\n"
     "      --set overrides one deck value, e.g. --set sample.generate.count=125\n"
     "      or --set 'stages[2].duration=0.5' (VALUE is YAML).\n"
+    "  sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      Parameter sweep: every grid point of the sweep file is a `dem` run (N at a time,\n"
+    "      default all cores) in DIR/cases/NAME; the collected summary values go to\n"
+    "      DIR/sweep.csv. --set applies to every case.\n"
     "  units-check TABLE.csv [--out REPORT.json]\n"
     "      Recomputes every dimensional value of a parameter table (columns property,\n"
     "      symbol,dimensionless,dimensional,si_unit, e.g. the thesis's Table 6) from its\n"
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
     if (cmd == "dem") return run_dem_command(args);
     if (cmd == "units-check") return run_units_check_command(args);
     if (cmd == "mix") return fe2dem::cli::mix(args);
+    if (cmd == "sweep") return fe2dem::cli::sweep(args);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";

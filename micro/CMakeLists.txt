@@ -17,6 +17,7 @@ add_library(fe2dem_micro
   lab/mix_design.cpp
   lab/mold_check.cpp
   lab/protocols.cpp
+  lab/sweep.cpp
 )
 target_include_directories(fe2dem_micro PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_micro PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json

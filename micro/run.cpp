@@ -125,8 +125,8 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
 // the rest of the stage - carries the target boundary pressure. Each trial runs the
 // stage on a copy of the system; the growth path is shared (a trial continues from the
 // state where the largest smaller trial stopped growing), so a trial costs its
-// relaxation. Bracketing upward from `search_from`, then regula falsi on log p with
-// bisection safeguards. The stage is then run for real with nu*, reproducing the
+// relaxation. Bracketing from `search_from` (upward, or downward when already above),
+// then regula falsi on log p with bisection safeguards. The stage is then run for real with nu*, reproducing the
 // accepted trial exactly.
 struct PressureSearch {
   double volume_fraction = 0;
@@ -167,24 +167,43 @@ PressureSearch search_relaxed_pressure(const System& start, const StageSpec& st,
     return p;
   };
   const auto close = [&](double p) { return std::abs(p / target - 1.0) <= st.pressure_tolerance; };
-  double lo = std::max(start.volume_fraction(), st.search_from), p_lo = -1;
-  double hi = lo, p_hi = -1;
-  for (;;) {
-    p_hi = trial(hi);
-    if (close(p_hi)) {
-      out.volume_fraction = hi;
-      return out;
-    }
-    if (p_hi > target) break;
-    lo = hi;
-    p_lo = p_hi;
-    hi += st.search_step;
-    FE2DEM_CHECK(hi < 0.74, "stage '" << st.name << "': no volume fraction below 0.74 carries the "
-                                      << "relaxed pressure " << target << " Pa");
+  const double nu_start = start.volume_fraction();
+  double lo = std::max(nu_start, st.search_from), p_lo = -1;
+  double hi = lo, p_hi = trial(hi);
+  if (close(p_hi)) {
+    out.volume_fraction = hi;
+    return out;
   }
-  FE2DEM_CHECK(hi > lo, "stage '" << st.name << "': the relaxed pressure at volume fraction " << hi
-                                  << " is already " << p_hi << " Pa, above the target " << target
-                                  << " Pa; lower growth.search_from");
+  if (p_hi > target) {
+    // Already above: bracket downward.
+    for (;;) {
+      lo = std::max(nu_start, hi - st.search_step);
+      FE2DEM_CHECK(lo < hi, "stage '" << st.name << "': the relaxed pressure is above the target "
+                                      << target << " Pa already at the stage's start");
+      p_lo = trial(lo);
+      if (close(p_lo)) {
+        out.volume_fraction = lo;
+        return out;
+      }
+      if (p_lo < target) break;
+      hi = lo;
+      p_hi = p_lo;
+    }
+  } else {
+    for (;;) {
+      lo = hi;
+      p_lo = p_hi;
+      hi += st.search_step;
+      FE2DEM_CHECK(hi < 0.74, "stage '" << st.name << "': no volume fraction below 0.74 carries the "
+                                        << "relaxed pressure " << target << " Pa");
+      p_hi = trial(hi);
+      if (close(p_hi)) {
+        out.volume_fraction = hi;
+        return out;
+      }
+      if (p_hi > target) break;
+    }
+  }
   double best = hi, best_err = std::abs(p_hi / target - 1);
   for (int it = 0; it < 40 && hi - lo > 1e-5; ++it) {
     const double w = hi - lo;

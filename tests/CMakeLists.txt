@@ -9,6 +9,8 @@ add_executable(fe2dem_tests
   micro/io/test_restart_units.cpp
   micro/io/test_units_check.cpp
   micro/lab/test_mix_design.cpp
+  micro/lab/test_protocols.cpp
+  micro/lab/test_thesis_lab.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})

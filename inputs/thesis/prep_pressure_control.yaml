@@ -1,7 +1,9 @@
 # Preparation "pressure control" (thesis section 4.2.3, Figs. 17-18, Table 5): swelling to
 # the low volume fraction nu = 0.425 and relaxation, then all six walls are servo-driven
-# inward (outward when above target) to the wall pressure p_ref = 6e3 Pa (eq. 5), held at
-# p_ref by a slower servo while the sample comes to rest, then fixed. As in the thesis
+# inward (outward when above target) to the wall pressure p_ref = 6e3 Pa (eq. 5), then
+# held at p_ref by a slower servo while the sample comes to rest (the prepared state is
+# at rest under p_ref; with the walls fixed instead it would keep losing pressure to
+# slow rearrangements: 5.7e3 -> 1.7e3 Pa in 2 t_u at k1 = 20). As in the thesis
 # ("a slight adaptation in parameters was necessary": the background damping made the
 # sample over-damped), the background damping is lowered 100-fold while the walls
 # travel: with the Table 6 value the viscous drag on the particles pushed by the walls
@@ -12,7 +14,7 @@
 # 1e5 Pa: p_ref = 0.06). The final state (final.h5) is a prepared sample.
 #
 # run: fe2dem dem inputs/thesis/prep_pressure_control.yaml --out out/prep_pressure_control
-# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5 --set stages[4].duration=0.5
+# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:
@@ -36,10 +38,8 @@ stages:
     walls:
       all: {servo: {stress: 0.06, rate: 0.005}}
     background_damping: {translation: 0.0001, rotation: 0.0001}
-  - name: pressure hold
+  - name: relaxation at p_ref
     duration: 4
     walls:
       all: {servo: {stress: 0.06, rate: 0.0005}}
-  - name: relaxation at p_ref
-    duration: 2
 run: {dt: 1.0e-4, record_every: 500}

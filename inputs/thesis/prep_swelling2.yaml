@@ -9,7 +9,7 @@
 # 0.06). The final state (final.h5) is a prepared sample.
 #
 # run: fe2dem dem inputs/thesis/prep_swelling2.yaml --out out/prep_swelling2
-# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=0.5 --set stages[0].growth.search_from=0.3
+# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=0.5
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -39,7 +39,8 @@ void OutputDir::commit() {
   for (const auto& e : fs::directory_iterator(staging_)) {
     const fs::path target = dir_ / e.path().filename();
     std::error_code ec;
-    if (fs::is_directory(target) && !fs::is_directory(e.path())) fs::remove_all(target, ec);
+    // rename() replaces a file but not a non-empty folder: a folder is replaced whole.
+    if (fs::is_directory(target) || fs::is_directory(e.path())) fs::remove_all(target, ec);
     fs::rename(e.path(), target, ec);
     FE2DEM_CHECK(!ec, "cannot move '" << e.path().string() << "' to '" << target.string()
                                       << "': " << ec.message());

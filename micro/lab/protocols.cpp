@@ -93,12 +93,18 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
       break;
     }
 
+  // Centre of mass under homogeneous compaction: every height scaled towards the bottom
+  // wall with the box (from the stage's own start, so a sample that starts uneven is
+  // measured against itself).
+  std::vector<double> com_h(n);
+  for (std::size_t i = 0; i < n; ++i)
+    com_h[i] = zb[i] + (com.front() - zb.front()) * (zt[i] - zb[i]) / (zt.front() - zb.front());
   {
     CsvWriter out(csv, {"volumetric_strain", "stress_bottom_Pa", "stress_top_Pa", "com_z_m",
                         "com_z_homogeneous_m", "volume_fraction_bottom_half",
                         "volume_fraction_top_half", "elastic_energy_J", "unloading"});
     for (std::size_t i = 0; i < n; ++i)
-      out.row({eps[i], sb[i], st[i], com[i], 0.5 * (zb[i] + zt[i]), nb[i], nt[i], energy[i], i > peak ? 1.0 : 0.0});
+      out.row({eps[i], sb[i], st[i], com[i], com_h[i], nb[i], nt[i], energy[i], i > peak ? 1.0 : 0.0});
   }
   nlohmann::json j;
   j["volumetric_strain_max"] = eps_max;
@@ -116,12 +122,13 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
   j["volumetric_strain_residual"] = eps_residual;
   j["elastic_recovery"] = eps_max - eps_residual;
   j["top_wall_separated"] = separated;
-  // Centre of mass against the mid-height it would have under homogeneous compaction:
-  // above it, the upper half holds more solid - the top compacted more (thesis Fig. 23).
+  // Centre of mass against the height it would have under homogeneous compaction: above
+  // it, the upper part compacted more (thesis Fig. 23: 0.042 m against 0.040 m).
   j["com_z_start_m"] = com.front();
   j["com_z_at_max_m"] = com[peak];
   j["com_z_end_m"] = com.back();
-  j["com_z_homogeneous_at_max_m"] = 0.5 * (zb[peak] + zt[peak]);
+  j["com_z_homogeneous_at_max_m"] = com_h[peak];
+  j["com_z_excess_at_max_m"] = com[peak] - com_h[peak];
   j["volume_fraction_bottom_half_start"] = nb.front();
   j["volume_fraction_top_half_start"] = nt.front();
   j["volume_fraction_bottom_half_at_max"] = nb[peak];

@@ -49,6 +49,10 @@ TEST_F(DeckTest, SameInputGivesIdenticalOutput) {
 TEST_F(DeckTest, RestartContinuesBitForBit) {
   std::string text = test::small_deck();
   text.replace(text.find("snapshot_every: 5000"), 20, "snapshot_every: 5000, checkpoint_every: 6000");
+  // The compaction analysis reads the whole stage's records: those before the
+  // checkpoint travel in it.
+  text.replace(text.find("top: {sinusoid: {amplitude: 0.004, period: 0.4}}"), 48,
+               "top: {sinusoid: {amplitude: 0.004, period: 0.4}}\n    analysis: compaction");
   const std::string deck = write("d.yaml", text);
   run(deck, "full");
   // Step 6000 is inside the swelling stage (10000 steps), 12000 inside the compaction.
@@ -66,6 +70,7 @@ TEST_F(DeckTest, RestartContinuesBitForBit) {
     ASSERT_FALSE(b.empty());
     ASSERT_LE(b.size(), a.size());
     for (std::size_t k = 0; k < b.size(); ++k) EXPECT_EQ(a[a.size() - b.size() + k], b[k]) << k;
+    EXPECT_EQ(slurp(dir_ / "full" / "compaction.csv"), slurp(dir_ / out / "compaction.csv"));
   }
   // A deck that cannot have written the checkpoint is refused.
   EXPECT_THROW(run(deck, "wrong", (dir_ / "full" / "checkpoint_0000006000.h5").string(),

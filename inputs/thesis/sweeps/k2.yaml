@@ -1,0 +1,15 @@
+# Fig. 27 of the thesis (section 5.3.3): the reference simulation (k1 = 20e5 N/m, test
+# mu = 0.1) with k2* = 100e5 and 200e5 N/m: doubling k2* raises the final stress only
+# slightly (thesis: x 1.12) and steepens the unloading.
+#
+# run: fe2dem sweep inputs/thesis/sweeps/k2.yaml --out out/k2
+# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=2 --set stages[1].walls.top.sinusoid.amplitude=0.011 --set stages[1].walls.top.sinusoid.period=2
+deck: ../compaction_swelling2.yaml
+set: {run.contact_scatter: false, run.snapshot_every: 0}
+grid:
+  species.particle.normal.k2_max: [100, 200]
+collect:
+  nu0: stages[0].volume_fraction
+  stress_bottom_max_Pa: stages[1].compaction.stress_bottom_max_Pa
+  elastic_recovery: stages[1].compaction.elastic_recovery
+plot: {file: compaction.csv, x: volumetric_strain, y: stress_bottom_Pa}
