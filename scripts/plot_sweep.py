@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""The figure of a parameter sweep: one curve per case from the file, x and y columns
+named in the sweep's plot block (DIR/summary.json), written to DIR/sweep.png.
+Usage: scripts/plot_sweep.py DIR"""
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_columns(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    out = {}
+    for k in rows[0] if rows else []:
+        vals = []
+        for r in rows:
+            try:
+                vals.append(float(r[k]))
+            except ValueError:
+                vals.append(math.nan)
+        out[k] = vals
+    return out
+
+
+def label(params):
+    return ", ".join(f"{k} = {v}" for k, v in params.items())
+
+
+def main(d):
+    with open(os.path.join(d, "summary.json")) as f:
+        s = json.load(f)
+    plot = s.get("plot")
+    if not plot:
+        print(f"{d}: the sweep has no plot block")
+        return
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for c in s["cases"]:
+        path = os.path.join(d, "cases", c["name"], plot["file"])
+        if c["exit_status"] != 0 or not os.path.exists(path):
+            continue
+        cols = read_columns(path)
+        ax.plot(cols[plot["x"]], cols[plot["y"]], lw=1.2, label=label(c["parameters"]))
+    ax.set_xlabel(plot["x"])
+    ax.set_ylabel(plot["y"])
+    if plot.get("logy") == "true":
+        ax.set_yscale("symlog", linthresh=1e3)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(os.path.basename(s["sweep_file"]))
+    fig.tight_layout()
+    out = os.path.join(d, "sweep.png")
+    fig.savefig(out, dpi=120)
+    print(out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
