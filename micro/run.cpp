@@ -2,6 +2,7 @@
 #include "micro/run.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -117,7 +118,10 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
   const std::string& a = deck.stages[k].analysis;
   const auto same = std::count_if(deck.stages.begin(), deck.stages.end(),
                                   [&](const StageSpec& st) { return st.analysis == a; });
-  return what + (same > 1 ? "_" + deck.stages[k].name : "") + ".csv";
+  std::string stage = deck.stages[k].name;
+  for (char& c : stage)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) c = '_';
+  return what + (same > 1 ? "_" + stage : "") + ".csv";
 }
 
 // Automated swelling 2 (thesis section 4.2.2): the volume fraction nu* to grow to, so

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Figures of a `fe2dem dem` run: DIR/state.png (thesis Fig. 14 layout: energy ratio,
-coordination number, pressure, volume fraction vs time), DIR/compaction.png (bottom- and
-top-wall stress vs volumetric strain, thesis Fig. 22 style) for wall boxes, and
-DIR/contact_scatter.png (normal force vs overlap, thesis Fig. 28) when the run wrote
-contact_scatter.csv.  Usage: plot_dem.py DIR"""
+coordination number, pressure, volume fraction vs time); for each stage analysis
+compaction*.png (wall stresses, centre of mass, half-box volume fractions vs volumetric
+strain, thesis Figs. 22-23), hydrostatic.png (p vs eps_vol with the hardening table, Fig.
+36), triaxial.png (q/p, p, q vs axial strain, Fig. 37); without an analysis, compaction.png
+from the time series for wall boxes; and contact_scatter.png (normal force vs overlap,
+thesis Fig. 28) when the run wrote contact_scatter.csv.  Usage: plot_dem.py DIR"""
 import csv
 import os
 import sys
@@ -17,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def read(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+    return {k: [float(r[k]) if r[k] not in ("", "nan") else float("nan") for r in rows] for k in rows[0]} if rows else {}
 
 
 def main(out):
@@ -47,7 +49,56 @@ def main(out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "state.png"), dpi=110)
 
-    if "wall_stress_z_min_Pa" in ts:
+    analysed = sorted(f for f in os.listdir(out) if f.startswith("compaction") and f.endswith(".csv"))
+    for name in analysed:
+        c = read(os.path.join(out, name))
+        fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
+        ax[0].plot(c["volumetric_strain"], c["stress_bottom_Pa"], label="bottom wall")
+        ax[0].plot(c["volumetric_strain"], c["stress_top_Pa"], "--", label="top wall")
+        ax[0].set_xlabel("volumetric strain (stage)")
+        ax[0].set_ylabel("wall stress (Pa, compression > 0)")
+        ax[1].plot(c["volumetric_strain"], c["com_z_m"], label="centre of mass")
+        ax[1].plot(c["volumetric_strain"], c["com_z_homogeneous_m"], ":", label="homogeneous compaction")
+        ax[1].set_xlabel("volumetric strain (stage)")
+        ax[1].set_ylabel("z (m)")
+        ax[2].plot(c["volumetric_strain"], c["volume_fraction_bottom_half"], label="lower half")
+        ax[2].plot(c["volumetric_strain"], c["volume_fraction_top_half"], "--", label="upper half")
+        ax[2].set_xlabel("volumetric strain (stage)")
+        ax[2].set_ylabel("volume fraction")
+        for a in ax:
+            a.grid(alpha=0.3)
+            a.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, name.replace(".csv", ".png")), dpi=110)
+    if os.path.exists(os.path.join(out, "hydrostatic.csv")):
+        h = read(os.path.join(out, "hydrostatic.csv"))
+        hard = read(os.path.join(out, "hardening.csv"))
+        fig, a = plt.subplots(figsize=(6, 4.5))
+        a.semilogy(h["volumetric_strain"], h["pressure_Pa"], label="p vs eps_vol")
+        a.semilogy(hard["eps_vol_pl"], hard["p_c_Pa"], "g*", ms=9, label="hardening table (eps_vol_pl)")
+        a.set_xlabel("volumetric strain")
+        a.set_ylabel("p (Pa)")
+        a.grid(alpha=0.3)
+        a.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "hydrostatic.png"), dpi=110)
+    if os.path.exists(os.path.join(out, "triaxial.csv")):
+        tr = read(os.path.join(out, "triaxial.csv"))
+        fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+        ax[0].plot(tr["axial_strain"], tr["q_over_p"])
+        ax[0].set_ylabel("q / p")
+        ax[1].plot(tr["axial_strain"], tr["p_Pa"], label="p")
+        ax[1].plot(tr["axial_strain"], tr["q_Pa"], label="q")
+        ax[1].plot(tr["axial_strain"], tr["sigma_3_Pa"], ":", label="sigma_3")
+        ax[1].set_ylabel("stress (Pa)")
+        ax[1].legend()
+        for a in ax:
+            a.set_xlabel("axial strain")
+            a.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "triaxial.png"), dpi=110)
+
+    if "wall_stress_z_min_Pa" in ts and not analysed:
         fig, a = plt.subplots(figsize=(6, 4.5))
         a.plot(ts["volumetric_strain"], ts["wall_stress_z_min_Pa"], label="bottom wall")
         a.plot(ts["volumetric_strain"], ts["wall_stress_z_max_Pa"], "--", label="top wall")

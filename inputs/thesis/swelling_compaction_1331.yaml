@@ -31,4 +31,5 @@ stages:
     duration: 10
     walls:
       top: {sinusoid: {amplitude: 0.02, period: 10}}
+    analysis: compaction
 run: {dt: 1.0e-4, record_every: 500, snapshot_every: 20000, contact_scatter: true}
