@@ -108,17 +108,47 @@ def prep_friction(work, figdir, res):
     res["prep_friction"] = out
 
 
+def loading_stress_at(d, eps):
+    """Bottom-wall stress on the loading branch at volumetric strain eps (interpolated)."""
+    x, y, u = d["volumetric_strain"], d["stress_bottom_Pa"], d["unloading"]
+    for i in range(1, len(x)):
+        if u[i] == 0 and x[i - 1] <= eps <= x[i]:
+            w = (eps - x[i - 1]) / (x[i] - x[i - 1]) if x[i] > x[i - 1] else 1.0
+            return y[i - 1] + w * (y[i] - y[i - 1])
+    return math.nan
+
+
+def regions(d):
+    """Secant moduli of the soft (eps_vol < 0.1) and stiff (0.1 .. max) regions of a
+    compaction curve (thesis section 4.3.4), and their ratio."""
+    s0 = d["stress_bottom_Pa"][0]
+    s1 = loading_stress_at(d, 0.1)
+    i = max(range(len(d["volumetric_strain"])), key=lambda k: d["volumetric_strain"][k])
+    emax, smax = d["volumetric_strain"][i], d["stress_bottom_Pa"][i]
+    soft, stiff = (s1 - s0) / 0.1, (smax - s1) / (emax - 0.1)
+    return {"soft_secant_Pa": soft, "stiff_secant_Pa": stiff, "stiff_over_soft": stiff / soft if soft > 0 else math.nan}
+
+
 def compaction_grid(work, figdir, res):
     s = sweep(work, "compaction_k1_mu")
     if not s:
         return
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
     out = []
+    shape = []
     for ax, k1 in zip(axes.flat, (10, 20, 30, 40)):
+        curves_k1 = {}
         for c in sorted((c for c in s["cases"] if c["parameters"]["k1"] == k1), key=lambda c: c["parameters"]["mu"]):
             d = columns(case_file(work, "compaction_k1_mu", c, "compaction.csv"))
+            curves_k1[c["parameters"]["mu"]] = d
             ax.plot(d["volumetric_strain"], [v / 1e6 for v in d["stress_bottom_Pa"]], lw=1.2, label=f"mu = {c['parameters']['mu']}")
-            out.append({"k1_N_per_m": k1 * 1e5, "mu": c["parameters"]["mu"], **c["values"]})
+            out.append({"k1_N_per_m": k1 * 1e5, "mu": c["parameters"]["mu"], **c["values"], **regions(d)})
+        if 0.1 in curves_k1 and 0.4 in curves_k1:
+            # "Friction scales the curve without changing its shape" (section 5.3.5): the
+            # ratio of the mu = 0.4 and mu = 0.1 loading curves along the strain.
+            eps = (0.05, 0.1, 0.15, 0.19)
+            shape.append({"k1_N_per_m": k1 * 1e5, "eps": eps,
+                          "ratio_mu04_mu01": [loading_stress_at(curves_k1[0.4], e) / loading_stress_at(curves_k1[0.1], e) for e in eps]})
         ax.set_title(f"k1 = {k1}e5 N/m")
         ax.grid(alpha=0.3)
         ax.set_ylabel("bottom-wall stress [MPa]")
@@ -128,6 +158,7 @@ def compaction_grid(work, figdir, res):
     fig.suptitle("Figs. 22/26: compaction after swelling 2 (prep mu = 0.2), T = 10 t_u")
     save(fig, figdir, "compaction_k1_mu.png")
     res["compaction_k1_mu"] = out
+    res["friction_shape"] = shape
 
 
 def curves(work, figdir, res, name, key, title, file, legend):
@@ -139,7 +170,7 @@ def curves(work, figdir, res, name, key, title, file, legend):
     for c in sorted(s["cases"], key=lambda c: c["parameters"][key]):
         d = columns(case_file(work, name, c, "compaction.csv"))
         ax.plot(d["volumetric_strain"], [v / 1e6 for v in d["stress_bottom_Pa"]], lw=1.2, label=legend(c["parameters"][key]))
-        out.append({key: c["parameters"][key], **c["values"]})
+        out.append({key: c["parameters"][key], **c["values"], **regions(d)})
     ax.set_xlabel("eps_vol")
     ax.set_ylabel("bottom-wall stress [MPa]")
     ax.grid(alpha=0.3)
@@ -147,6 +178,27 @@ def curves(work, figdir, res, name, key, title, file, legend):
     ax.set_title(title)
     save(fig, figdir, file)
     res[name] = out
+
+
+def k2_same_sample(work, figdir, res):
+    out = []
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for k2 in (100, 200):
+        p = os.path.join(work, "k2_same_sample", f"k2_{k2}", "summary.json")
+        if not os.path.exists(p):
+            return
+        with open(p) as f:
+            c = json.load(f)["stages"][0]["compaction"]
+        d = columns(os.path.join(work, "k2_same_sample", f"k2_{k2}", "compaction.csv"))
+        ax.plot(d["volumetric_strain"], [v / 1e6 for v in d["stress_bottom_Pa"]], lw=1.2, label=f"k2* = {k2}e5 N/m")
+        out.append({"k2_max": k2, "stress_bottom_max_Pa": c["stress_bottom_max_Pa"], "elastic_recovery": c["elastic_recovery"]})
+    ax.set_xlabel("eps_vol")
+    ax.set_ylabel("bottom-wall stress [MPa]")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("Fig. 27 on one prepared sample (k1 = 20e5, mu = 0.1)")
+    save(fig, figdir, "k2_same_sample.png")
+    res["k2_same_sample"] = out
 
 
 def multistep(work, figdir, res):
@@ -254,6 +306,7 @@ def main(work, figdir):
     curves(work, figdir, res, "k2", "k2_max", "Fig. 27: k2* (k1 = 20e5, mu = 0.1)", "k2.png", lambda v: f"k2* = {v}e5 N/m")
     curves(work, figdir, res, "strain_rate", "T", "Fig. 31: period of the compaction (k1 = 30e5, mu = 0.1)",
            "strain_rate.png", lambda v: f"T = {v} t_u")
+    k2_same_sample(work, figdir, res)
     multistep(work, figdir, res)
     hydrostatic(work, figdir, res)
     triaxial(work, figdir, res)

@@ -75,8 +75,10 @@ void WallBox::advance(double t, double dt) {
         break;
       case WallMotion::Kind::Servo: {
         // First-order servo: inward speed proportional to the stress deficit, saturating
-        // at rate * box length (so an empty start does not fling the wall).
-        const double err = std::clamp((m.stress - normal_stress(i)) / m.stress, -1.0, 1.0);
+        // at rate * box length (so an empty start does not fling the wall) once the deficit
+        // reaches stress_scale (default: the target).
+        const double scale = m.stress_scale > 0 ? m.stress_scale : m.stress;
+        const double err = std::clamp((m.stress - normal_stress(i)) / scale, -1.0, 1.0);
         w.velocity = inward * m.rate * e[w.axis] * err;
         break;
       }

@@ -20,6 +20,7 @@ struct WallMotion {
   double speed = 0;      ///< Velocity: inward speed, m/s
   double stress = 0;     ///< Servo: target normal stress (compression positive), Pa
   double rate = 0;       ///< Servo: largest inward strain rate of the box, 1/s
+  double stress_scale = 0;  ///< Servo: stress error at which the speed saturates, Pa (0: the target)
 };
 
 struct Wall {

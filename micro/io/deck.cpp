@@ -111,6 +111,7 @@ WallMotion read_motion(InputMap& w) {
     mo.kind = WallMotion::Kind::Servo;
     mo.stress = s.number("stress", dims::stress, Range::positive());
     mo.rate = s.number("rate", dims::rate, Range::positive());
+    mo.stress_scale = s.number("stress_scale", dims::stress, Range::positive(), mo.stress / w.units().to_si(dims::stress));
     s.finish();
   }
   w.finish();

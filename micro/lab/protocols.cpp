@@ -112,12 +112,14 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
   j["stress_top_max_Pa"] = st_max;
   j["stress_bottom_over_top_at_max"] = st[peak] > 0 ? sb[peak] / st[peak] : kNaN;
   j["stress_bottom_start_Pa"] = sb.front();
-  // Soft and stiff regions (thesis section 4.3.4): secant moduli below and above 0.1.
+  // Soft and stiff regions (thesis section 4.3.4): secant moduli below and above the
+  // region boundary eps_vol = 0.1. (Key names hold no dots: sweeps address them by path.)
   if (eps_max > 0.12) {
     const double s01 = interpolate(eps, sb, peak + 1, 0.1);
-    j["stress_bottom_at_0.1_Pa"] = number(s01);
-    j["secant_modulus_below_0.1_Pa"] = number((s01 - sb.front()) / 0.1);
-    j["secant_modulus_above_0.1_Pa"] = number((sb[peak] - s01) / (eps_max - 0.1));
+    j["region_boundary_volumetric_strain"] = 0.1;
+    j["stress_bottom_at_region_boundary_Pa"] = number(s01);
+    j["soft_region_secant_modulus_Pa"] = number((s01 - sb.front()) / 0.1);
+    j["stiff_region_secant_modulus_Pa"] = number((sb[peak] - s01) / (eps_max - 0.1));
   }
   j["volumetric_strain_residual"] = eps_residual;
   j["elastic_recovery"] = eps_max - eps_residual;
@@ -216,22 +218,29 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
   std::vector<std::vector<double>> side;
   for (const char* w : {"x_min", "x_max", "y_min", "y_max"})
     side.push_back(r.column(std::string("wall_stress_") + w + "_Pa"));
+  const auto lxx = r.column("stress_xx_Pa"), lyy = r.column("stress_yy_Pa"), lzz = r.column("stress_zz_Pa");
   const std::size_t n = ea.size();
-  std::vector<double> s1(n), s3(n), p(n), q(n), ratio(n);
+  std::vector<double> s1(n), s3(n), p(n), q(n), ratio(n), ratio_lw(n);
   for (std::size_t i = 0; i < n; ++i) {
     s1[i] = 0.5 * (sb[i] + st[i]);
     s3[i] = 0.25 * (side[0][i] + side[1][i] + side[2][i] + side[3][i]);
     p[i] = (s1[i] + 2.0 * s3[i]) / 3.0;  // eq. 40
     q[i] = s1[i] - s3[i];                // eq. 41
     ratio[i] = p[i] > 0 ? q[i] / p[i] : kNaN;
+    // The same from the Love-Weber stress of the particles (compression positive): free
+    // of what the walls add (friction and adhesion at the walls, the drag of the
+    // background damping that makes the top and bottom wall stresses differ).
+    const double pl = -(lxx[i] + lyy[i] + lzz[i]) / 3.0, ql = -lzz[i] + 0.5 * (lxx[i] + lyy[i]);
+    ratio_lw[i] = pl > 0 ? ql / pl : kNaN;
   }
   {
-    CsvWriter out(csv, {"axial_strain", "volumetric_strain", "sigma_1_Pa", "sigma_3_Pa", "p_Pa", "q_Pa", "q_over_p"});
-    for (std::size_t i = 0; i < n; ++i) out.row({ea[i], ev[i], s1[i], s3[i], p[i], q[i], ratio[i]});
+    CsvWriter out(csv, {"axial_strain", "volumetric_strain", "sigma_1_Pa", "sigma_3_Pa", "p_Pa", "q_Pa",
+                        "q_over_p", "q_over_p_love_weber"});
+    for (std::size_t i = 0; i < n; ++i) out.row({ea[i], ev[i], s1[i], s3[i], p[i], q[i], ratio[i], ratio_lw[i]});
   }
   // Critical state: the last quarter of the axial strain.
   const double ea_max = *std::max_element(ea.begin(), ea.end());
-  double sum = 0, sum2 = 0, s3sum = 0, s3sum2 = 0, psum = 0;
+  double sum = 0, sum2 = 0, s3sum = 0, s3sum2 = 0, psum = 0, lwsum = 0, topsum = 0, botsum = 0;
   int m = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (ea[i] >= 0.75 * ea_max && std::isfinite(ratio[i])) {
@@ -240,6 +249,9 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
       s3sum += s3[i];
       s3sum2 += s3[i] * s3[i];
       psum += p[i];
+      lwsum += ratio_lw[i];
+      topsum += st[i];
+      botsum += sb[i];
       ++m;
     }
   FE2DEM_CHECK(m >= 2, "the triaxial analysis needs records over the last quarter of the axial strain; lower run.record_every");
@@ -252,6 +264,8 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
   j["axial_strain_max"] = ea_max;
   j["M_critical_state"] = mean;
   j["M_critical_state_std"] = sd;
+  j["M_critical_state_love_weber"] = lwsum / m;
+  j["stress_top_over_bottom_critical_state"] = number(topsum / botsum);
   j["q_over_p_peak"] = number(ratio[ipk]);
   j["axial_strain_at_peak"] = ea[ipk];
   j["p_critical_state_Pa"] = psum / m;

@@ -13,9 +13,9 @@ labels: {"stages[1].species.particle.sliding.mu,stages[1].species.wall.sliding.m
 collect:
   nu0: stages[0].volume_fraction
   stress_bottom_max_Pa: stages[1].compaction.stress_bottom_max_Pa
-  stress_bottom_at_0.1_Pa: stages[1].compaction.stress_bottom_at_0.1_Pa
-  secant_below_0.1_Pa: stages[1].compaction.secant_modulus_below_0.1_Pa
-  secant_above_0.1_Pa: stages[1].compaction.secant_modulus_above_0.1_Pa
+  stress_bottom_at_region_boundary_Pa: stages[1].compaction.stress_bottom_at_region_boundary_Pa
+  soft_region_secant_Pa: stages[1].compaction.soft_region_secant_modulus_Pa
+  stiff_region_secant_Pa: stages[1].compaction.stiff_region_secant_modulus_Pa
   elastic_recovery: stages[1].compaction.elastic_recovery
   com_z_excess_at_max_m: stages[1].compaction.com_z_excess_at_max_m
   compaction_top_half: stages[1].compaction.compaction_top_half_at_max

@@ -12,6 +12,6 @@ grid:
 labels: {"stages[1].duration,stages[1].walls.top.sinusoid.period": T}
 collect:
   stress_bottom_max_Pa: stages[1].compaction.stress_bottom_max_Pa
-  stress_bottom_at_0.1_Pa: stages[1].compaction.stress_bottom_at_0.1_Pa
+  stress_bottom_at_region_boundary_Pa: stages[1].compaction.stress_bottom_at_region_boundary_Pa
   elastic_recovery: stages[1].compaction.elastic_recovery
 plot: {file: compaction.csv, x: volumetric_strain, y: stress_bottom_Pa, logy: "true"}

@@ -3,7 +3,7 @@
 # p_ref: M = q/p at the critical state (thesis eq. 42: M ~ 0.6).
 #
 # run: fe2dem sweep inputs/thesis/sweeps/triaxial_pressures.yaml --out out/triaxial_pressures
-# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5 --set stages[4].duration=4
+# test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5 --set stages[4].duration=4 --set stages[4].walls.top.velocity=0.001
 deck: ../triaxial.yaml
 grid:
   stages[2].walls.all.servo.stress,stages[3].walls.all.servo.stress,stages[4].walls.sides.servo.stress: [0.06, 0.6, 6]
@@ -11,6 +11,8 @@ labels: {"stages[2].walls.all.servo.stress,stages[3].walls.all.servo.stress,stag
 collect:
   nu0: stages[3].volume_fraction
   M_critical_state: stages[4].triaxial.M_critical_state
+  M_love_weber: stages[4].triaxial.M_critical_state_love_weber
+  top_over_bottom: stages[4].triaxial.stress_top_over_bottom_critical_state
   M_std: stages[4].triaxial.M_critical_state_std
   q_over_p_peak: stages[4].triaxial.q_over_p_peak
   sigma_3_relative_std: stages[4].triaxial.sigma_3_critical_state_relative_std

@@ -103,8 +103,8 @@ TEST(Protocols, CompactionPeakResidualAndRecovery) {
   EXPECT_NEAR(j["elastic_recovery"].get<double>(), smax / S, 0.2 / 100 + 1e-12);
   EXPECT_TRUE(j["top_wall_separated"].get<bool>());
   // On the bottom stress 0.9 A eps^2: secant below 0.1 = 0.9 A 0.1, above 0.9 A 0.3.
-  EXPECT_NEAR(j["secant_modulus_below_0.1_Pa"].get<double>(), 0.9 * A * 0.1, 1e-6 * A);
-  EXPECT_NEAR(j["secant_modulus_above_0.1_Pa"].get<double>(), 0.9 * A * 0.3, 1e-6 * A);
+  EXPECT_NEAR(j["soft_region_secant_modulus_Pa"].get<double>(), 0.9 * A * 0.1, 1e-6 * A);
+  EXPECT_NEAR(j["stiff_region_secant_modulus_Pa"].get<double>(), 0.9 * A * 0.3, 1e-6 * A);
   // The centre of mass sits 0.01 eps above the homogeneous one.
   EXPECT_NEAR(j["com_z_excess_at_max_m"].get<double>(), 0.002, 1e-12);
 }
@@ -113,16 +113,18 @@ TEST(Protocols, CompactionPeakResidualAndRecovery) {
 TEST(Protocols, TriaxialCriticalStateRatio) {
   StageRecord r({"stage_axial_strain", "stage_volumetric_strain", "wall_stress_z_min_Pa",
                  "wall_stress_z_max_Pa", "wall_stress_x_min_Pa", "wall_stress_x_max_Pa",
-                 "wall_stress_y_min_Pa", "wall_stress_y_max_Pa"});
+                 "wall_stress_y_min_Pa", "wall_stress_y_max_Pa", "stress_xx_Pa", "stress_yy_Pa",
+                 "stress_zz_Pa"});
   const double s3 = 6e4, M = 0.6;
   const double s1_cs = s3 * (3 + 2 * M) / (3 - M);  // q = M p with sigma_3 fixed
   for (int i = 0; i <= 100; ++i) {
     const double ea = 0.2 * i / 100.0;
     const double s1 = s3 + (s1_cs - s3) * (1 - std::exp(-ea / 0.02));
-    r.add({ea, 0.1 * ea, s1, s1, s3, s3, s3, s3});
+    r.add({ea, 0.1 * ea, s1, s1, s3, s3, s3, s3, -s3, -s3, -s1});
   }
   const nlohmann::json j = analyse_triaxial(r, scratch("triaxial.csv"));
   EXPECT_NEAR(j["M_critical_state"].get<double>(), M, 1e-3);
+  EXPECT_NEAR(j["M_critical_state_love_weber"].get<double>(), M, 1e-3);
   EXPECT_NEAR(j["sigma_3_critical_state_Pa"].get<double>(), s3, 1e-9);
   EXPECT_NEAR(j["p_critical_state_Pa"].get<double>(), (s1_cs + 2 * s3) / 3, 1e-3 * s3);
 }

@@ -81,7 +81,7 @@ TEST_F(DeckTest, CompactionRegionsFrictionAndTopHalf) {
   }
   for (const nlohmann::json& r : c) {
     EXPECT_NEAR(r["volumetric_strain_max"].get<double>(), 0.2, 1e-3);
-    EXPECT_GT(r["secant_modulus_above_0.1_Pa"].get<double>(), 3 * r["secant_modulus_below_0.1_Pa"].get<double>());
+    EXPECT_GT(r["stiff_region_secant_modulus_Pa"].get<double>(), 3 * r["soft_region_secant_modulus_Pa"].get<double>());
     EXPECT_GT(r["com_z_excess_at_max_m"].get<double>(), 0.0);
   }
   // Thesis Fig. 19/30: friction scales the curve up; Fig. 20: more recovery. Here x2.7
