@@ -16,6 +16,7 @@ add_library(fe2dem_micro
   io/units_check.cpp
   lab/mix_design.cpp
   lab/mold_check.cpp
+  lab/preparation.cpp
   lab/protocols.cpp
   lab/sweep.cpp
 )
