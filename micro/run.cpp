@@ -215,7 +215,12 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
   nlohmann::json stages = nlohmann::json::array();
   double bottom_max = pos.stress_bottom_max, top_max = pos.stress_top_max;
   const auto position = [&](int k, std::int64_t first) {
-    RunPosition p{k, first, v0, bottom_max, top_max};
+    RunPosition p;
+    p.stage = k;
+    p.stage_first_step = first;
+    p.reference_volume = v0;
+    p.stress_bottom_max = bottom_max;
+    p.stress_top_max = top_max;
     p.stage_volume = ref.volume;
     p.stage_height = ref.height;
     p.stage_growth_target = growth_target;

@@ -238,9 +238,12 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
 
 RunPosition read_run(const H5Group& state) {
   auto r = state.open_group("run");
-  RunPosition p{r.read_int("stage"), r.read_int("stage_first_step"),
-                r.read_double("reference_volume"), r.read_double("stress_bottom_max"),
-                r.read_double("stress_top_max")};
+  RunPosition p;
+  p.stage = r.read_int("stage");
+  p.stage_first_step = r.read_int("stage_first_step");
+  p.reference_volume = r.read_double("reference_volume");
+  p.stress_bottom_max = r.read_double("stress_bottom_max");
+  p.stress_top_max = r.read_double("stress_top_max");
   p.stage_volume = r.read_double("stage_volume");
   p.stage_height = r.read_double("stage_height");
   p.stage_growth_target = r.read_double("stage_growth_target");
