@@ -111,7 +111,8 @@ WallMotion read_motion(InputMap& w) {
     mo.kind = WallMotion::Kind::Servo;
     mo.stress = s.number("stress", dims::stress, Range::positive());
     mo.rate = s.number("rate", dims::rate, Range::positive());
-    mo.stress_scale = s.number("stress_scale", dims::stress, Range::positive(), mo.stress / w.units().to_si(dims::stress));
+    mo.stress_scale = s.number("stress_scale", dims::stress, Range::positive(),
+                               mo.stress / w.units().to_si(dims::stress));
     s.finish();
   }
   w.finish();
@@ -362,7 +363,8 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     spec.duration = st.number("duration", dims::time, Range::positive());
     if (auto g = st.optional_map("growth")) {
       spec.growth.rate = g->number("rate", dims::rate, Range::any());
-      spec.growth.until_volume_fraction = g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
+      spec.growth.until_volume_fraction =
+          g->optional_number("until_volume_fraction", dims::none, Range::open(0, 1));
       spec.relaxed_pressure = g->optional_number("relaxed_pressure", dims::stress, Range::positive());
       if (spec.growth.until_volume_fraction && spec.relaxed_pressure)
         g->fail_here("give either until_volume_fraction or relaxed_pressure, not both");
@@ -377,19 +379,22 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     }
     spec.particle_law = s.particle_law;
     spec.wall_law = s.wall_law;
-    if (auto sp = st.optional_map("species")) read_stage_species(*sp, spec.particle_law, spec.wall_law);
+    if (auto sp = st.optional_map("species"))
+      read_stage_species(*sp, spec.particle_law, spec.wall_law);
     spec.gamma_b = s.gamma_b;
     spec.gamma_br = s.gamma_br;
     if (auto b = st.optional_map("background_damping")) {
-      spec.gamma_b = b->number("translation", dims::viscosity, Range::non_negative(), s.gamma_b / d.units.to_si(dims::viscosity));
-      spec.gamma_br = b->number("rotation", dims::viscosity, Range::non_negative(), s.gamma_br / d.units.to_si(dims::viscosity));
+      const double unit = d.units.to_si(dims::viscosity);
+      spec.gamma_b = b->number("translation", dims::viscosity, Range::non_negative(), s.gamma_b / unit);
+      spec.gamma_br = b->number("rotation", dims::viscosity, Range::non_negative(), s.gamma_br / unit);
       b->finish();
     }
     spec.analysis = st.choice("analysis", {"none", "compaction", "hydrostatic", "triaxial"}, "none");
     if (spec.analysis == "none") spec.analysis.clear();
     if (!spec.analysis.empty() && !s.walls)
       st.fail("analysis", "none for a periodic cell (the analyses read wall stresses)");
-    if (spec.analysis == "hydrostatic") spec.hardening_points = static_cast<int>(st.integer("hardening_points", 2, 1000, 11));
+    if (spec.analysis == "hydrostatic")
+      spec.hardening_points = static_cast<int>(st.integer("hardening_points", 2, 1000, 11));
     if (auto w = st.optional_map("walls")) {
       if (!s.walls) w->fail_here("wall motions given for a periodic cell");
       spec.walls = read_walls(*w);
