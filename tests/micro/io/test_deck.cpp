@@ -81,6 +81,28 @@ TEST_F(DeckErrors, TimeStepAboveAFractionOfTheContactDuration) {
   EXPECT_NE(m.find("shortest contact duration"), std::string::npos) << m;
 }
 
+// Stage controls of the thesis protocols: a stage may change friction, not the normal
+// law; a growth has one target; analyses need walls.
+TEST_F(DeckErrors, StageCannotChangeTheNormalLaw) {
+  const std::string m = error_of(replace(test::small_deck(), "  - name: compaction\n",
+                                         "  - name: compaction\n    species: {particle: {normal: {k1: 10}}}\n"));
+  EXPECT_NE(m.find("stages[1].species.particle.normal"), std::string::npos) << m;
+  EXPECT_NE(m.find("only sliding, rolling and torsion"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, GrowthHasOneTarget) {
+  const std::string m = error_of(replace(test::small_deck(), "until_volume_fraction: 0.45",
+                                         "until_volume_fraction: 0.45, relaxed_pressure: 0.06"));
+  EXPECT_NE(m.find("either until_volume_fraction or relaxed_pressure"), std::string::npos) << m;
+}
+
+TEST_F(DeckErrors, UnknownAnalysis) {
+  const std::string m = error_of(replace(test::small_deck(), "  - name: compaction\n",
+                                         "  - name: compaction\n    analysis: shear\n"));
+  EXPECT_NE(m.find("'stages[1].analysis': value 'shear'"), std::string::npos) << m;
+  EXPECT_NE(m.find("triaxial"), std::string::npos) << m;
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
