@@ -264,22 +264,27 @@ def triaxial(work, figdir, res):
         return
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     out = []
-    for c in sorted(s["cases"], key=lambda c: c["parameters"]["p_ref"]):
+    styles = {"with_adhesion": "-", "repulsive": "--"}
+    for c in sorted(s["cases"], key=lambda c: (c["parameters"].get("coulomb", ""), c["parameters"]["p_ref"])):
         d = columns(case_file(work, "triaxial_pressures", c, "triaxial.csv"))
-        lab = f"p_ref = {c['parameters']['p_ref'] * 1e5:.0e} Pa"
-        ax[0].plot(d["axial_strain"], d["q_over_p"], lw=1.2, label=lab)
-        ax[1].plot(d["p_Pa"], d["q_Pa"], lw=1.2, label=lab)
-        out.append({"p_ref_Pa": c["parameters"]["p_ref"] * 1e5, **c["values"]})
-    ax[0].axhline(0.6, color="k", ls="--", lw=1, label="thesis M = 0.6")
+        coulomb = c["parameters"].get("coulomb", "with_adhesion")
+        lab = f"p_ref = {c['parameters']['p_ref'] * 1e5:.0e} Pa, {coulomb}"
+        ax[0].plot(d["axial_strain"], d["q_over_p"], styles[coulomb], lw=1.2, label=lab)
+        out.append({"p_ref_Pa": c["parameters"]["p_ref"] * 1e5, "coulomb_limit": coulomb, **c["values"]})
+    for coulomb, mk in (("with_adhesion", "o-"), ("repulsive", "s--")):
+        pts = sorted((r["p_ref_Pa"], r["M_critical_state"], r["M_love_weber"]) for r in out if r["coulomb_limit"] == coulomb)
+        if pts:
+            ax[1].plot([p[0] for p in pts], [p[1] for p in pts], mk, label=f"{coulomb}: walls")
+            ax[1].plot([p[0] for p in pts], [p[2] for p in pts], mk, mfc="none", label=f"{coulomb}: Love-Weber")
+    for a in ax:
+        a.axhline(0.6, color="k", ls=":", lw=1, label="thesis M = 0.6")
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
     ax[0].set_xlabel("axial strain")
     ax[0].set_ylabel("q/p")
     ax[1].set_xscale("log")
-    ax[1].set_yscale("log")
-    ax[1].set_xlabel("p [Pa]")
-    ax[1].set_ylabel("q [Pa]")
-    for a in ax:
-        a.grid(alpha=0.3)
-        a.legend(fontsize=8)
+    ax[1].set_xlabel("p_ref [Pa]")
+    ax[1].set_ylabel("M = q/p at the critical state")
     fig.suptitle("Section 6.3: triaxial, sides servo-held at p_ref, k1 = 30e5, mu = 0.1")
     save(fig, figdir, "triaxial.png")
     res["triaxial"] = out

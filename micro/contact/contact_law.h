@@ -20,6 +20,9 @@ struct ContactLaw {
   TangentialParams sliding;  ///< kt, mu_s, mu_d, gamma_t
   TangentialParams rolling;  ///< kr, mu_r, gamma_r (quasi-force, N)
   TangentialParams torsion;  ///< ko, mu_o, gamma_o (quasi-force, N)
+  /// Coulomb limits on f_n + kc delta (Luding 2008: friction acts on adhesive contacts
+  /// too; default) or on f_n alone (adhesion does not add frictional strength).
+  bool adhesion_in_friction = true;
 };
 
 struct ContactHistory {
@@ -74,8 +77,9 @@ template <bool wall>
   const NormalForce nf = luding_normal_force(law.normal, k.delta, delta_dot, k.a_i, k.a_j, h.normal);
   out.fn = nf.total;
   // Coulomb limits use the normal force shifted by the adhesion, f_n + kc delta, so that
-  // friction acts on adhesive contacts too (Luding 2008).
-  const double f_limit = nf.total + (law.normal.is_linear() ? 0.0 : law.normal.kc * k.delta);
+  // friction acts on adhesive contacts too (Luding 2008), unless switched off.
+  const bool shifted = law.adhesion_in_friction && !law.normal.is_linear();
+  const double f_limit = nf.total + (shifted ? law.normal.kc * k.delta : 0.0);
 
   out.force = nf.total * n;
   out.torque_i.setZero();

@@ -86,6 +86,9 @@ void read_law(InputMap& m, ContactLaw& law, bool normal_required) {
     auto n = m.map("normal");
     read_normal(n, law.normal);
   }
+  const std::string limit = m.choice("coulomb_limit", {"with_adhesion", "repulsive"},
+                                     law.adhesion_in_friction ? "with_adhesion" : "repulsive");
+  law.adhesion_in_friction = limit == "with_adhesion";
   for (auto [key, target] : {std::pair{"sliding", &law.sliding}, std::pair{"rolling", &law.rolling},
                              std::pair{"torsion", &law.torsion}})
     if (auto t = m.optional_map(key)) read_tangential(*t, *target);
