@@ -84,5 +84,32 @@ TEST(Tangential, RollingAndTorsionTorquesAreCapped) {
   EXPECT_NEAR((c.torque_i + c.torque_j).norm(), 0.0, 1e-15);
 }
 
+// Sliding on an adhesive contact: the Coulomb limit is mu (f_n + kc delta) by default
+// (Luding 2008), mu f_n with coulomb_limit: repulsive.
+TEST(Tangential, CoulombLimitWithAndWithoutAdhesion) {
+  for (bool with_adhesion : {true, false}) {
+    ContactLaw law;
+    law.normal.k1 = 2e6;
+    law.normal.k2_max = 1e7;
+    law.normal.kc = 2e6;
+    law.normal.phi = 0.1;
+    law.sliding = {2e6, 0.2, 0.2, 0};
+    law.adhesion_in_friction = with_adhesion;
+    ContactKinematics k;
+    k.n = Vec3(0, 0, 1);
+    k.delta = 1e-5;
+    k.a_i = k.a_j = 0.004;
+    k.v_ij = Vec3(0.1, 0, 0);  // steady sliding along x
+    k.omega_i = k.omega_j = Vec3::Zero();
+    ContactHistory h;
+    ContactForce c;
+    for (int s = 0; s < 2000; ++s) c = evaluate_contact(law, k, 1e-6, h);
+    const double fn = c.fn;  // on the loading branch: k1 delta
+    EXPECT_NEAR(fn, 2e6 * 1e-5, 1e-9);
+    const Vec3 ft = c.force - fn * k.n;
+    EXPECT_NEAR(ft.norm(), 0.2 * (fn + (with_adhesion ? 2e6 * 1e-5 : 0.0)), 1e-9) << with_adhesion;
+  }
+}
+
 }  // namespace
 }  // namespace fe2dem
