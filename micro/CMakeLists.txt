@@ -14,6 +14,7 @@ add_library(fe2dem_micro
   io/checkpoint.cpp
   io/hdf5_file.cpp
   io/units_check.cpp
+  io/csv_table.cpp
   lab/mix_design.cpp
   lab/mold_check.cpp
   lab/preparation.cpp

@@ -3,11 +3,10 @@
 
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "micro/base/error.h"
-#include "micro/io/output.h"
+#include "micro/io/csv_table.h"
 #include "micro/io/units.h"
 
 namespace fe2dem {
@@ -148,28 +147,17 @@ std::string format(double v) {
 double evaluate_expression(const std::string& text) { return Parser(text).parse(); }
 
 UnitsCheck check_units_table(const std::string& file, double tolerance) {
-  std::ifstream f(file);
-  FE2DEM_CHECK(f, "cannot read '" << file << "'");
+  const CsvTable table = CsvTable::read(file);
+  const std::vector<std::string>& h = table.header();
+  FE2DEM_CHECK(h.size() >= 5 && h[0] == "property" && h[2] == "dimensionless" && h[3] == "dimensional" &&
+                   h[4] == "si_unit",
+               file << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
   UnitsCheck out;
   out.file = file;
-  std::string line;
-  bool header = false;
-  int line_no = 0;
   std::vector<std::pair<int, std::vector<std::string>>> raw;
-  while (std::getline(f, line)) {
-    ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    auto cols = split_csv_line(line);
-    if (!header) {
-      FE2DEM_CHECK(cols.size() >= 5 && cols[0] == "property" && cols[2] == "dimensionless" &&
-                       cols[3] == "dimensional" && cols[4] == "si_unit",
-                   file << ":" << line_no
-                        << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
-      header = true;
-      continue;
-    }
-    FE2DEM_CHECK(cols.size() >= 5, file << ":" << line_no << ": expected 5 columns, found " << cols.size());
-    raw.emplace_back(line_no, cols);
+  for (const CsvTable::Row& r : table.rows()) {
+    FE2DEM_CHECK(r.cells.size() >= 5, file << ":" << r.line << ": expected 5 columns, found " << r.cells.size());
+    raw.emplace_back(r.line, r.cells);
   }
   // The table's own fundamental units.
   for (const auto& [no, c] : raw) {

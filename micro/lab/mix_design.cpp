@@ -4,13 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "micro/base/error.h"
+#include "micro/io/csv_table.h"
 #include "micro/io/input.h"
-#include "micro/io/output.h"
 
 namespace fe2dem {
 
@@ -30,16 +29,9 @@ double mean_cube(double d1, double d2) {
   return (std::pow(d2, 4) - std::pow(d1, 4)) / (4.0 * (d2 - d1));
 }
 
-// The rounding interval of a printed value with `decimals` decimals.
+// The rounding interval of a printed value with `decimals` decimals (with a hair of slack
+// so that a value exactly on the boundary counts as inside).
 double half_unit(int decimals) { return 0.5 * std::pow(10.0, -decimals) * (1 + 1e-9); }
-
-int decimals_of(const std::string& text) {
-  const auto dot = text.find('.');
-  if (dot == std::string::npos) return 0;
-  std::size_t end = text.find_first_not_of("0123456789", dot + 1);
-  if (end == std::string::npos) end = text.size();
-  return static_cast<int>(end - dot - 1);
-}
 
 std::string fmt(double v, int prec = 5) {
   std::ostringstream os;
@@ -156,43 +148,16 @@ MixDesign design_mix(const MixRecipe& r) {
 }
 
 std::vector<PrintedMixRow> read_mix_table(const std::string& file) {
-  std::ifstream f(file);
-  FE2DEM_CHECK(f, "cannot open mix table '" << file << "'");
-  std::string line;
-  std::vector<std::string> header;
+  const CsvTable t = CsvTable::read(file);
+  const int im = t.column("mixture"), ir = t.column("rho_solid_kg_m3"), ip = t.column("phi");
   std::vector<PrintedMixRow> rows;
-  int lineno = 0;
-  int im = -1, ir = -1, ip = -1;
-  while (std::getline(f, line)) {
-    ++lineno;
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> v = split_csv_line(line);
-    if (header.empty()) {
-      header = v;
-      for (int k = 0; k < static_cast<int>(v.size()); ++k) {
-        if (v[k] == "mixture") im = k;
-        if (v[k] == "rho_solid_kg_m3") ir = k;
-        if (v[k] == "phi") ip = k;
-      }
-      FE2DEM_CHECK(im >= 0 && ir >= 0 && ip >= 0,
-                   file << ":" << lineno << ": expected the columns mixture,rho_solid_kg_m3,phi, got '"
-                        << line << "'");
-      continue;
-    }
-    const int need = std::max({im, ir, ip});
-    FE2DEM_CHECK(static_cast<int>(v.size()) > need,
-                 file << ":" << lineno << ": expected " << header.size() << " columns, got '" << line << "'");
+  for (const CsvTable::Row& r : t.rows()) {
     PrintedMixRow row;
-    row.mixture = v[im];
-    char* end = nullptr;
-    row.rho_solid = std::strtod(v[ir].c_str(), &end);
-    FE2DEM_CHECK(end != v[ir].c_str() && *end == '\0' && row.rho_solid > 0,
-                 file << ":" << lineno << ": rho_solid_kg_m3 = '" << v[ir] << "': expected a positive number");
-    row.phi = std::strtod(v[ip].c_str(), &end);
-    FE2DEM_CHECK(end != v[ip].c_str() && *end == '\0' && row.phi > 0 && row.phi < 1,
-                 file << ":" << lineno << ": phi = '" << v[ip] << "': expected a number in (0, 1)");
-    row.rho_decimals = decimals_of(v[ir]);
-    row.phi_decimals = decimals_of(v[ip]);
+    row.mixture = t.cell(r, im);
+    row.rho_solid = t.number(r, ir, 0, 1e5);
+    row.phi = t.number(r, ip, 0, 1);
+    row.rho_decimals = printed_decimals(t.cell(r, ir));
+    row.phi_decimals = printed_decimals(t.cell(r, ip));
     rows.push_back(row);
   }
   return rows;

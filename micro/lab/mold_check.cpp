@@ -1,26 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "micro/lab/mold_check.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <map>
 #include <sstream>
 
 #include "micro/base/error.h"
-#include "micro/io/output.h"
+#include "micro/io/csv_table.h"
 
 namespace fe2dem {
 
 namespace {
 
 double half_unit(int decimals) { return 0.5 * std::pow(10.0, -decimals); }
-
-int decimals_of(const std::string& text) {
-  const auto dot = text.find('.');
-  if (dot == std::string::npos) return 0;
-  return static_cast<int>(text.size() - dot - 1);
-}
 
 }  // namespace
 
@@ -63,47 +55,22 @@ MoldRowCheck check_mold_row(const MoldRow& r) {
 }
 
 MoldCheck check_mold_table(const std::string& file) {
-  std::ifstream f(file);
-  FE2DEM_CHECK(f, "cannot open compaction table '" << file << "'");
+  const CsvTable t = CsvTable::read(file);
+  const int im = t.column("mixture"), il0 = t.column("l0_mm"), inu0 = t.column("nu0"),
+            inuf = t.column("nu_final"), ilf = t.column("l_final_mm"), ic = t.column("compaction_percent");
   MoldCheck out;
   out.file = file;
-  std::string line;
-  std::map<std::string, int> col;
-  const char* need[] = {"mixture", "l0_mm", "nu0", "nu_final", "l_final_mm", "compaction_percent"};
-  int lineno = 0;
-  while (std::getline(f, line)) {
-    ++lineno;
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> v = split_csv_line(line);
-    if (col.empty()) {
-      for (int k = 0; k < static_cast<int>(v.size()); ++k) col[v[k]] = k;
-      for (const char* n : need)
-        FE2DEM_CHECK(col.count(n), file << ":" << lineno << ": expected a column '" << n
-                                        << "' (columns mixture,l0_mm,nu0,nu_final,l_final_mm,"
-                                           "compaction_percent), got '" << line << "'");
-      continue;
-    }
-    FE2DEM_CHECK(v.size() >= col.size(),
-                 file << ":" << lineno << ": expected " << col.size() << " columns, got '" << line << "'");
+  for (const CsvTable::Row& row : t.rows()) {
     MoldRow r;
-    r.mixture = v[col["mixture"]];
-    const auto num = [&](const char* name, double lo, double hi) {
-      const std::string& t = v[col[name]];
-      char* end = nullptr;
-      const double x = std::strtod(t.c_str(), &end);
-      FE2DEM_CHECK(end != t.c_str() && *end == '\0' && x > lo && x < hi,
-                   file << ":" << lineno << ": " << name << " = '" << t << "': expected a number in ("
-                        << lo << ", " << hi << ")");
-      return x;
-    };
-    r.l0 = num("l0_mm", 0, 1e6);
-    r.nu0 = num("nu0", 0, 1);
-    r.nu_final = num("nu_final", 0, 1);
-    r.l_final = num("l_final_mm", 0, 1e6);
-    r.compaction_percent = num("compaction_percent", -100, 100);
-    r.l_decimals = std::min(decimals_of(v[col["l0_mm"]]), decimals_of(v[col["l_final_mm"]]));
-    r.nu_decimals = std::min(decimals_of(v[col["nu0"]]), decimals_of(v[col["nu_final"]]));
-    r.compaction_decimals = decimals_of(v[col["compaction_percent"]]);
+    r.mixture = t.cell(row, im);
+    r.l0 = t.number(row, il0, 0, 1e6);
+    r.nu0 = t.number(row, inu0, 0, 1);
+    r.nu_final = t.number(row, inuf, 0, 1);
+    r.l_final = t.number(row, ilf, 0, 1e6);
+    r.compaction_percent = t.number(row, ic, -100, 100);
+    r.l_decimals = std::min(printed_decimals(t.cell(row, il0)), printed_decimals(t.cell(row, ilf)));
+    r.nu_decimals = std::min(printed_decimals(t.cell(row, inu0)), printed_decimals(t.cell(row, inuf)));
+    r.compaction_decimals = printed_decimals(t.cell(row, ic));
     out.rows.push_back(check_mold_row(r));
     if (!out.rows.back().consistent) ++out.n_inconsistent;
   }
