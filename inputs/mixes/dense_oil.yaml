@@ -13,7 +13,8 @@ components:
     role: binder
     mass: 0.08510
     density: 944
-    density_references: {"thesis Appendix, REGENIS 50 data sheet, density at 15 C (typical)": 994.4}
+    density_references:
+      - {source: "thesis Appendix, REGENIS 50 data sheet, density at 15 C (typical)", density: 994.4}
   - {name: filler BSH 40, role: filler, mass: 0.1063, density: 2700}
   - {name: coarse sand, role: filler, mass: 0.1384, density: 2640}
   - {name: aggregate < 2.0 mm, role: aggregate, sieve: [0, 2.0e-3], mass: 0.0245, density: 2638}

@@ -13,7 +13,8 @@ components:
     role: binder
     mass: 0.05208
     density: 944
-    density_references: {"thesis Appendix, REGENIS 50 data sheet, density at 15 C (typical)": 994.4}
+    density_references:
+      - {source: "thesis Appendix, REGENIS 50 data sheet, density at 15 C (typical)", density: 994.4}
   - {name: filler BSH 60, role: filler, mass: 0.04309, density: 2493}
   - {name: coarse sand, role: filler, mass: 0.08068, density: 2640}
   - {name: aggregate < 2.0 mm, role: aggregate, sieve: [0, 2.0e-3], mass: 0.00322, density: 2638}

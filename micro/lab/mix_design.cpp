@@ -78,34 +78,16 @@ MixRecipe read_recipe(const std::string& file) {
     } else if (mc.role == "aggregate") {
       c.fail("sieve", "the size class [d_min, d_max] (m) of an aggregate component");
     }
-    if (auto refs = c.optional_map("density_references")) {
-      // Not a list of maps: source -> value, read generically below.
-      (void)refs;
-    }
+    if (c.has("density_references"))
+      for (InputMap& ref : c.map_list("density_references")) {
+        mc.density_references.push_back(
+            {ref.string("source"), ref.number("density", dims::density, Range::positive())});
+        ref.finish();
+      }
     c.finish();
     r.components.push_back(std::move(mc));
   }
   root.finish();
-  // density_references: a map source -> value per component, read with yaml-cpp
-  // directly (free-text keys cannot be asked for one by one).
-  const YAML::Node doc = YAML::LoadFile(file);
-  for (std::size_t k = 0; k < r.components.size(); ++k) {
-    const YAML::Node refs = doc["components"][k]["density_references"];
-    if (!refs) continue;
-    if (!refs.IsMap())
-      FE2DEM_FAIL(file << ": components[" << k << "].density_references: expected a map "
-                       "'source: density (kg/m^3)'");
-    for (const auto& kv : refs) {
-      char* end = nullptr;
-      const std::string text = kv.second.as<std::string>();
-      const double v = std::strtod(text.c_str(), &end);
-      if (end == text.c_str() || *end != '\0' || !(v > 0))
-        FE2DEM_FAIL(file << ":" << kv.second.Mark().line + 1 << ": components[" << k
-                         << "].density_references." << kv.first.as<std::string>() << " = '"
-                         << text << "': expected a positive density in kg/m^3");
-      r.components[k].density_references.push_back({kv.first.as<std::string>(), v});
-    }
-  }
   FE2DEM_CHECK(!r.components.empty(), file << ": components: expected at least one component");
   return r;
 }
