@@ -13,6 +13,7 @@
 
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
+#include "micro/io/csv_table.h"
 #include "micro/io/input.h"
 #include "micro/io/output.h"
 
@@ -254,35 +255,15 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
 void read_particles_csv(InputMap& sample, System& s) {
   std::filesystem::path path = sample.string("particles");
   if (path.is_relative()) path = std::filesystem::path(sample.file()).parent_path() / path;
-  std::ifstream f(path);
-  if (!f) sample.fail("particles", "a readable CSV file (" + path.string() + " cannot be opened)");
-  std::string line;
-  std::getline(f, line);
-  const std::vector<std::string> cols = split_csv_line(line);
-  int ix[4];
-  const char* need[4] = {"x_m", "y_m", "z_m", "radius_m"};
-  for (int k = 0; k < 4; ++k) {
-    const auto it = std::find(cols.begin(), cols.end(), need[k]);
-    if (it == cols.end())
-      sample.fail("particles", "a CSV header with columns x_m, y_m, z_m, radius_m (" + path.string() +
-                                   " has '" + line + "')");
-    ix[k] = static_cast<int>(it - cols.begin());
-  }
+  if (!std::ifstream(path))
+    sample.fail("particles", "a readable CSV file (" + path.string() + " cannot be opened)");
+  const CsvTable t = CsvTable::read(path.string());
+  const int ix[4] = {t.column("x_m"), t.column("y_m"), t.column("z_m"), t.column("radius_m")};
   s.particles = Particles{};
-  int row = 1;
-  while (std::getline(f, line)) {
-    ++row;
-    if (line.empty()) continue;
-    const std::vector<std::string> v = split_csv_line(line);
-    double x[4];
-    for (int k = 0; k < 4; ++k) {
-      char* end = nullptr;
-      x[k] = ix[k] < static_cast<int>(v.size()) ? std::strtod(v[ix[k]].c_str(), &end) : NAN;
-      if (!std::isfinite(x[k]) || (end && *end != '\0') || (k == 3 && x[k] <= 0))
-        FE2DEM_FAIL(path.string() << ":" << row << ": column '" << need[k] << "' must be a "
-                                  << (k == 3 ? "positive " : "") << "number (" << line << ")");
-    }
-    s.particles.add(Vec3(x[0], x[1], x[2]), x[3], s.density);
+  for (const CsvTable::Row& row : t.rows()) {
+    const double x = t.number(row, ix[0], -1e300, 1e300), y = t.number(row, ix[1], -1e300, 1e300),
+                 z = t.number(row, ix[2], -1e300, 1e300), a = t.number(row, ix[3], 0, 1e300);
+    s.particles.add(Vec3(x, y, z), a, s.density);
   }
   if (s.particles.size() == 0) sample.fail("particles", "a CSV file with at least one particle");
 }

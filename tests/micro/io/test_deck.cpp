@@ -103,6 +103,18 @@ TEST_F(DeckErrors, UnknownAnalysis) {
   EXPECT_NE(m.find("triaxial"), std::string::npos) << m;
 }
 
+// A packing read from CSV: columns by name (extra ones ignored); a bad cell is an error
+// naming the file, the line and the column.
+TEST_F(DeckErrors, ParticlesFromCsv) {
+  write("packing.csv", "id,radius_m,x_m,y_m,z_m\n1,0.003,0.01,0.01,0.01\n2,0.003,0.02,0.01,0.01\n");
+  std::string deck = replace(test::small_deck(), "generate: {count: 64, radius: {uniform: [0.002, 0.004]}, speed: 0.1, seed: 3}",
+                             "particles: packing.csv");
+  EXPECT_EQ(load_deck(write("ok.yaml", deck)).system.particles.size(), 2u);
+  write("packing.csv", "id,radius_m,x_m,y_m,z_m\n1,0.003,0.01,0.01,0.01\n2,-1,0.02,0.01,0.01\n");
+  const std::string m = error_of(deck);
+  EXPECT_NE(m.find("packing.csv:3: radius_m = '-1'"), std::string::npos) << m;
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
