@@ -129,11 +129,11 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
 
 nlohmann::json analyse_stage(const Deck& deck, int k, const StageRecord& rec, const OutputDir& out) {
   const StageSpec& st = deck.stages[k];
-  if (st.analysis == "compaction") return analyse_compaction(rec, out.path(analysis_file(deck, k, "compaction")));
+  const auto file = [&](const char* what) { return out.path(analysis_file(deck, k, what)); };
+  if (st.analysis == "compaction") return analyse_compaction(rec, file("compaction"));
   if (st.analysis == "hydrostatic")
-    return analyse_hydrostatic(rec, st.hardening_points, out.path(analysis_file(deck, k, "hydrostatic")),
-                               out.path(analysis_file(deck, k, "hardening")));
-  if (st.analysis == "triaxial") return analyse_triaxial(rec, out.path(analysis_file(deck, k, "triaxial")));
+    return analyse_hydrostatic(rec, st.hardening_points, file("hydrostatic"), file("hardening"));
+  if (st.analysis == "triaxial") return analyse_triaxial(rec, file("triaxial"));
   return nullptr;
 }
 
@@ -206,7 +206,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     search_growth_target(0);
   }
 
-  CsvWriter csv(out.path("timeseries.csv"), columns(s));
+  CsvWriter csv(out.path("timeseries.csv"), rec.columns());
   SnapshotWriter snaps(out.path("particles.h5"), out.path("particles.xmf"));
   const double v0 = opt.restart ? pos.reference_volume : s.volume();
   const std::int64_t first_step = s.step;
