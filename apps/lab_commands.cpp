@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `fe2dem mix` (thesis section 2.5: recipe -> DEM parameters, Table 4 check) and
 // `fe2dem mold-check` (Table 1: mass conservation in the rigid mold).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -59,6 +60,9 @@ int mix(const std::vector<std::string>& args) {
       classes.push_back({{"name", c.name}, {"mass_kg", c.mass}, {"count", c.count}});
     j["stone_classes"] = classes;
     for (const std::string& f : d.findings) std::printf("  finding: %s\n", f.c_str());
+    const bool listed = std::any_of(printed.begin(), printed.end(),
+                                    [&](const PrintedMixRow& p) { return p.mixture == r.name; });
+    if (!table.empty() && !listed) std::printf("  table: %s has no row for '%s'\n", table.c_str(), r.name.c_str());
     for (const PrintedMixRow& p : printed) {
       if (p.mixture != r.name) continue;
       const MixTableCheck c = check_mix_row(r, p);
