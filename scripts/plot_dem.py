@@ -58,7 +58,9 @@ def main(out):
         ax[0].set_xlabel("volumetric strain (stage)")
         ax[0].set_ylabel("wall stress (Pa, compression > 0)")
         ax[1].plot(c["volumetric_strain"], c["com_z_m"], label="centre of mass")
-        ax[1].plot(c["volumetric_strain"], c["com_z_homogeneous_m"], ":", label="homogeneous compaction")
+        load = [i for i, u in enumerate(c["unloading"]) if u == 0]
+        ax[1].plot([c["volumetric_strain"][i] for i in load], [c["com_z_homogeneous_m"][i] for i in load], ":",
+                   label="homogeneous compaction (loading)")
         ax[1].set_xlabel("volumetric strain (stage)")
         ax[1].set_ylabel("z (m)")
         ax[2].plot(c["volumetric_strain"], c["volume_fraction_bottom_half"], label="lower half")
