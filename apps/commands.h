@@ -6,6 +6,14 @@
 
 namespace fe2dem::cli {
 
+/// The arguments of a table check, `COMMAND TABLE.csv [--out REPORT.json]`; throws
+/// fe2dem::Error with `usage` on anything else.
+struct TableArgs {
+  std::string table, out;
+};
+TableArgs parse_table_args(const std::vector<std::string>& args, const std::string& command,
+                           const std::string& usage);
+
 /// `fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]`
 int mix(const std::vector<std::string>& args);
 /// `fe2dem sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`

@@ -89,17 +89,7 @@ int run_dem_command(const std::vector<std::string>& args) {
 }
 
 int run_units_check_command(const std::vector<std::string>& args) {
-  std::string table, out;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (!args[i].empty() && args[i][0] != '-' && table.empty()) {
-      table = args[i];
-    } else {
-      FE2DEM_FAIL("units-check: unexpected argument '" << args[i] << "'\n" << kUsage);
-    }
-  }
-  if (table.empty()) FE2DEM_FAIL("units-check needs TABLE.csv\n" << kUsage);
+  const auto [table, out] = fe2dem::cli::parse_table_args(args, "units-check", kUsage);
   const fe2dem::UnitsCheck c = fe2dem::check_units_table(table);
   std::printf("%s: t_u = %.8g s, x_u = %.8g m, m_u = %.8g kg\n", table.c_str(), c.time_unit,
               c.length_unit, c.mass_unit);

@@ -103,19 +103,25 @@ int mix(const std::vector<std::string>& args) {
   return 0;
 }
 
-int mold_check(const std::vector<std::string>& args) {
-  std::string table, out;
+TableArgs parse_table_args(const std::vector<std::string>& args, const std::string& command,
+                           const std::string& usage) {
+  TableArgs a;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size()) {
-      out = args[++i];
-    } else if (!args[i].empty() && args[i][0] != '-' && table.empty()) {
-      table = args[i];
+      a.out = args[++i];
+    } else if (!args[i].empty() && args[i][0] != '-' && a.table.empty()) {
+      a.table = args[i];
     } else {
-      FE2DEM_FAIL("mold-check: unexpected argument '" << args[i]
-                  << "'\nusage: fe2dem mold-check TABLE.csv [--out REPORT.json]");
+      FE2DEM_FAIL(command << ": unexpected argument '" << args[i] << "'\n" << usage);
     }
   }
-  if (table.empty()) FE2DEM_FAIL("mold-check needs TABLE.csv");
+  if (a.table.empty()) FE2DEM_FAIL(command << " needs TABLE.csv\n" << usage);
+  return a;
+}
+
+int mold_check(const std::vector<std::string>& args) {
+  const auto [table, out] =
+      parse_table_args(args, "mold-check", "usage: fe2dem mold-check TABLE.csv [--out REPORT.json]");
   const MoldCheck c = check_mold_table(table);
   std::printf("%-26s %9s %9s %9s  %-12s %9s %9s %9s  %s\n", "mixture", "nu0*l0", "nuf*lf",
               "change%", "", "nuf(l)", "C%(l)", "C%(nu)", "printed C% follows");
