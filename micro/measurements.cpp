@@ -62,7 +62,8 @@ Measurement measure(const System& s) {
   m.contacts_per_particle = (m.contacts_particle + m.contacts_wall) / static_cast<double>(n);
   m.stone_fraction = m.contacts_particle > 0 ? stone / static_cast<double>(m.contacts_particle) : 0;
   m.volume = s.volume();
-  m.volume_fraction = P.solid_volume() / m.volume;
+  const double solid = P.solid_volume();
+  m.volume_fraction = solid / m.volume;
   m.stress = s.stress();
   m.pressure = -m.stress.trace() / 3.0;
   const Mat3 sym = 0.5 * (m.stress + m.stress.transpose());
@@ -78,14 +79,11 @@ Measurement measure(const System& s) {
     m.mean_wall_stress = sum / WallBox::n_walls;
     const Vec3 lo = s.walls->lo(), hi = s.walls->hi();
     const double mid = 0.5 * (lo[2] + hi[2]);
-    double below = 0, total = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      below += sphere_volume_below(P.x[i][2], P.radius[i], mid);
-      total += 4.0 / 3.0 * std::numbers::pi * std::pow(P.radius[i], 3);
-    }
+    double below = 0;
+    for (std::size_t i = 0; i < n; ++i) below += sphere_volume_below(P.x[i][2], P.radius[i], mid);
     const double half = 0.5 * m.volume;
     m.volume_fraction_bottom_half = below / half;
-    m.volume_fraction_top_half = (total - below) / half;
+    m.volume_fraction_top_half = (solid - below) / half;
   }
   return m;
 }

@@ -16,10 +16,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return float("nan")
+
+
 def read(path):
+    """A CSV written by fe2dem as {column: [values]}; empty or non-numeric cells are NaN."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) if r[k] not in ("", "nan") else float("nan") for r in rows] for k in rows[0]} if rows else {}
+    return {k: [number(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
 def main(out):

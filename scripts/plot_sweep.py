@@ -2,9 +2,7 @@
 """The figure of a parameter sweep: one curve per case from the file, x and y columns
 named in the sweep's plot block (DIR/summary.json), written to DIR/sweep.png.
 Usage: scripts/plot_sweep.py DIR"""
-import csv
 import json
-import math
 import os
 import sys
 
@@ -13,20 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_columns(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    out = {}
-    for k in rows[0] if rows else []:
-        vals = []
-        for r in rows:
-            try:
-                vals.append(float(r[k]))
-            except ValueError:
-                vals.append(math.nan)
-        out[k] = vals
-    return out
+from plot_dem import read  # noqa: E402
 
 
 def label(params):
@@ -45,7 +30,7 @@ def main(d):
         path = os.path.join(d, "cases", c["name"], plot["file"])
         if c["exit_status"] != 0 or not os.path.exists(path):
             continue
-        cols = read_columns(path)
+        cols = read(path)
         ax.plot(cols[plot["x"]], cols[plot["y"]], lw=1.2, label=label(c["parameters"]))
     ax.set_xlabel(plot["x"])
     ax.set_ylabel(plot["y"])
