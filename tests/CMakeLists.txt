@@ -11,10 +11,11 @@ add_executable(fe2dem_tests
   micro/lab/test_mix_design.cpp
   micro/lab/test_protocols.cpp
   micro/lab/test_thesis_lab.cpp
+  macro/material/test_cam_clay.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro GTest::gtest_main)
+target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_macro GTest::gtest_main)
 target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>")
 add_dependencies(fe2dem_tests fe2dem)

@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The material-point interface (docs/design.md, "The interfaces that matter"): the one seam
+// between the scales. Cam Clay, Hencky elasticity and the DEM RVE all implement it.
+//
+// Newton iterations call trial() repeatedly from the same committed state; commit() adopts
+// the last trial once the macro step has converged; a rejected (cut-back) step never
+// commits, so the committed state is exactly the one of the last accepted step.
+#include <Eigen/Core>
+#include <memory>
+
+#include "micro/io/hdf5_file.h"
+
+namespace fe2dem {
+
+using Mat9 = Eigen::Matrix<double, 9, 9>;
+
+/// Index of component (i, J) of a 3x3 tensor flattened row by row: 3 i + J.
+inline constexpr int voigt9(int i, int J) { return 3 * i + J; }
+
+struct MaterialResponse {
+  Eigen::Matrix3d P = Eigen::Matrix3d::Zero();  ///< first Piola-Kirchhoff stress (Pa)
+  Mat9 dPdF = Mat9::Zero();                     ///< dP_iJ / dF_kL at (voigt9(i,J), voigt9(k,L))
+  // Diagnostics (NaN where a material has no such quantity).
+  double plastic_volumetric_strain = 0;  ///< compaction positive
+  double yield_size = 0;                 ///< hydrostatic yield stress p_c (Pa)
+  bool plastic = false;                  ///< the step left the elastic domain
+};
+
+class MaterialPoint {
+ public:
+  virtual ~MaterialPoint() = default;
+  /// Response at deformation gradient F_new, from the committed state; does not change it.
+  virtual MaterialResponse trial(const Eigen::Matrix3d& F_new, double dt) = 0;
+  /// Adopts the state of the last trial.
+  virtual void commit() = 0;
+  virtual void save(H5Group& g) const = 0;
+  virtual void load(const H5Group& g) = 0;
+  virtual std::unique_ptr<MaterialPoint> clone() const = 0;
+};
+
+}  // namespace fe2dem

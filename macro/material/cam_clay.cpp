@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: MIT
+#include "macro/material/cam_clay.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "micro/base/error.h"
+
+namespace fe2dem {
+
+void CamClayParams::validate(const std::string& where) const {
+  if (!(E > 0)) FE2DEM_FAIL(where << ": E = " << E << ", expected > 0");
+  if (!(nu > -1 && nu < 0.5)) FE2DEM_FAIL(where << ": nu = " << nu << ", expected in (-1, 0.5)");
+  if (!plastic) return;
+  if (!(M > 0)) FE2DEM_FAIL(where << ": M = " << M << ", expected > 0");
+  if (!(beta > 0)) FE2DEM_FAIL(where << ": beta = " << beta << ", expected > 0");
+  if (!(K >= 0.778 && K <= 1))
+    FE2DEM_FAIL(where << ": K = " << K
+                      << ", expected in [0.778, 1] (below 0.778 the yield surface's deviatoric "
+                         "section is not convex)");
+  if (!(initial_plastic_strain >= 0))
+    FE2DEM_FAIL(where << ": initial_plastic_strain = " << initial_plastic_strain
+                      << ", expected >= 0");
+  if (hardening.strains().empty()) FE2DEM_FAIL(where << ": no hardening table");
+}
+
+namespace {
+
+using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
+using AD2 = Eigen::AutoDiffScalar<Eigen::Matrix<AD1, 4, 1>>;
+
+double val(const AD2& x) { return x.value().value(); }
+
+/// Phi(tau_1, tau_2, tau_3, a) for any scalar type (x[3] = a).
+template <class T>
+T yield_function(const CamClayParams& c, const T* x) {
+  const T p = -(x[0] + x[1] + x[2]) / 3.0;
+  const T s0 = x[0] + p, s1 = x[1] + p, s2 = x[2] + p;
+  const T q2 = 1.5 * (s0 * s0 + s1 * s1 + s2 * s2);
+  T t2;
+  if (c.K == 1.0) {
+    t2 = q2;
+  } else {
+    const double scale = val(p) * val(p) + val(x[3]) * val(x[3]);
+    if (val(q2) <= 1e-24 * scale) {
+      // On the hydrostatic axis the Lode angle is undefined; q^2 / g^2 is C1 there with
+      // zero gradient whatever g, so any g in [K, 1] gives the same derivatives to O(q^2).
+      const double g = 2 * c.K / (1 + c.K);
+      t2 = q2 / (g * g);
+    } else {
+      using std::sqrt;
+      const T q = sqrt(q2);
+      // (r/q)^3 = (27/2) det(S) / q^3 = cos(3 theta), in [-1, 1].
+      const T xi = 13.5 * s0 * s1 * s2 / (q2 * q);
+      const T h = (1 + c.K) + (1 - c.K) * xi;
+      t2 = q2 * h * h / (4 * c.K * c.K);
+    }
+  }
+  const double b = val(p) > val(x[3]) ? c.beta : 1.0;
+  const T d = p - x[3];
+  using std::sqrt;
+  return sqrt(d * d / (b * b) + t2 / (c.M * c.M)) - x[3];
+}
+
+}  // namespace
+
+YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a) {
+  AD2 x[4];
+  const double v[4] = {tau[0], tau[1], tau[2], a};
+  for (int i = 0; i < 4; ++i) {
+    x[i].value() = AD1(v[i], Eigen::Matrix<double, 4, 1>::Unit(i));
+    for (int j = 0; j < 4; ++j)
+      x[i].derivatives()(j) = AD1(i == j ? 1.0 : 0.0, Eigen::Matrix<double, 4, 1>::Zero());
+  }
+  const AD2 F = yield_function(c, x);
+  YieldDerivatives y;
+  y.F = F.value().value();
+  for (int i = 0; i < 3; ++i) {
+    y.n[i] = F.value().derivatives()(i);
+    for (int j = 0; j < 3; ++j) y.H(i, j) = F.derivatives()(i).derivatives()(j);
+    y.h[i] = F.derivatives()(i).derivatives()(3);
+  }
+  y.F_a = F.value().derivatives()(3);
+  return y;
+}
+
+PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double kappa_n) {
+  const double lam = c.lame_lambda(), mu = c.shear_modulus();
+  const Mat3 C = lam * Mat3::Ones() + 2 * mu * Mat3::Identity();
+  PrincipalReturn r;
+  r.e_elastic = e_trial;
+  r.tau = C * e_trial;
+  r.D = C;
+  r.kappa = kappa_n;
+  if (!c.plastic) return r;
+  const double a_n = c.a(kappa_n);
+  const double s = a_n;  // scale of Phi
+  if (cam_clay_yield(c, r.tau, a_n).F <= 1e-12 * s) return r;
+
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+  Vec3 e = e_trial;
+  double dl = 0, kappa = kappa_n;
+  const Vec3 one = Vec3::Ones();
+  Mat5 J;
+  for (int it = 0; it < 60; ++it) {
+    const double a = c.a(kappa);
+    const double ap = c.hardening.slope(kappa) / (1 + c.beta);
+    const Vec3 tau = C * e;
+    const YieldDerivatives y = cam_clay_yield(c, tau, a);
+    Vec5 R;
+    R.head<3>() = e - e_trial + dl * y.n;
+    R[3] = y.F / s;
+    R[4] = kappa - kappa_n + dl * y.n.sum();
+    J.setZero();
+    J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * y.H * C;
+    J.block<3, 1>(0, 3) = y.n;
+    J.block<3, 1>(0, 4) = dl * y.h * ap;
+    J.block<1, 3>(3, 0) = (y.n.transpose() * C) / s;
+    J(3, 4) = y.F_a * ap / s;
+    J.block<1, 3>(4, 0) = dl * one.transpose() * y.H * C;
+    J(4, 3) = y.n.sum();
+    J(4, 4) = 1 + dl * one.dot(y.h) * ap;
+    const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
+    if (R.head<3>().cwiseAbs().maxCoeff() < strain_tol && std::abs(R[3]) < 1e-12 &&
+        std::abs(R[4]) < strain_tol) {
+      r.iterations = it;
+      r.plastic = true;
+      r.e_elastic = e;
+      r.tau = tau;
+      r.kappa = kappa;
+      r.dlambda = dl;
+      // Algorithmic tangent: J dx = [I; 0; 0] de_trial.
+      Eigen::Matrix<double, 5, 3> rhs = Eigen::Matrix<double, 5, 3>::Zero();
+      rhs.topRows<3>() = Mat3::Identity();
+      const Eigen::Matrix<double, 5, 3> dx = J.partialPivLu().solve(rhs);
+      r.D = C * dx.topRows<3>();
+      return r;
+    }
+    // Newton step with backtracking on the residual norm (the trial may lie far outside
+    // a small surface, and the hardening table has kinks).
+    const Vec5 dx = J.partialPivLu().solve(-R);
+    const auto residual_norm = [&](const Vec3& e1, double dl1, double k1) {
+      const YieldDerivatives y1 = cam_clay_yield(c, C * e1, c.a(k1));
+      Vec5 R1;
+      R1.head<3>() = e1 - e_trial + dl1 * y1.n;
+      R1[3] = y1.F / s;
+      R1[4] = k1 - kappa_n + dl1 * y1.n.sum();
+      return R1.norm();
+    };
+    const double r0 = R.norm();
+    double step = 1;
+    for (int ls = 0; ls < 12; ++ls, step *= 0.5) {
+      const double dl1 = std::max(0.0, dl + step * dx[3]);
+      if (residual_norm(e + step * dx.head<3>(), dl1, kappa + step * dx[4]) < (1 - 1e-4 * step) * r0)
+        break;
+    }
+    e += step * dx.head<3>();
+    dl = std::max(0.0, dl + step * dx[3]);  // the consistency parameter is non-negative
+    kappa += step * dx[4];
+  }
+  FE2DEM_FAIL("Cam Clay return mapping did not converge in 60 iterations (trial elastic log "
+              "strains "
+              << e_trial.transpose() << ", plastic volumetric strain " << kappa_n << ")");
+}
+
+double pressure(const Mat3& s) { return -s.trace() / 3; }
+
+double mises(const Mat3& s) {
+  const Mat3 d = s - s.trace() / 3 * Mat3::Identity();
+  return std::sqrt(1.5 * (d.array() * d.array()).sum());
+}
+
+namespace {
+
+/// (ln x - ln y)/(x - y), stable as x -> y (limit 1/y).
+double log_divided_difference(double x, double y) {
+  const double z = x / y - 1;
+  if (std::abs(z) < 1e-4) return (1 - z / 2 + z * z / 3 - z * z * z / 4) / y;
+  return std::log(x / y) / (x - y);
+}
+
+}  // namespace
+
+HenckyCamClay::HenckyCamClay(std::shared_ptr<const CamClayParams> p)
+    : p_(std::move(p)), kappa_(p_->initial_plastic_strain), kappa_trial_(kappa_) {}
+
+MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
+  const double detF = F.determinant();
+  FE2DEM_CHECK(detF > 0 && std::isfinite(detF),
+               "deformation gradient with det F = " << detF << " (element inverted)");
+  Mat3 b = F * Cp_inv_ * F.transpose();
+  b = 0.5 * (b + b.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Mat3> es(b);
+  const Vec3 lb = es.eigenvalues();
+  const Mat3 Q = es.eigenvectors();
+  Vec3 e_tr;
+  for (int i = 0; i < 3; ++i) e_tr[i] = 0.5 * std::log(lb[i]);
+  const PrincipalReturn ret = cam_clay_return(*p_, e_tr, kappa_);
+
+  const Mat3 tau = Q * ret.tau.asDiagonal() * Q.transpose();
+  const Mat3 FinvT = F.inverse().transpose();
+  MaterialResponse out;
+  out.P = tau * FinvT;
+  out.plastic = ret.plastic;
+  out.plastic_volumetric_strain = ret.kappa;
+  out.yield_size = p_->plastic ? p_->hardening.p_c(ret.kappa) : NAN;
+
+  // Tangent. d(ln b) in the eigenbasis of b is Gamma o (Q^T db Q) (Daleckii-Krein); the
+  // isotropic function tau(e) acts with D on the diagonal and with the divided differences
+  // (tau_A - tau_B)/(e_A - e_B) on the off-diagonal entries.
+  Mat3 Gam, Theta;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Gam(i, j) = i == j ? 1 / lb[i] : log_divided_difference(lb[i], lb[j]);
+      if (i == j) continue;
+      const double de = e_tr[i] - e_tr[j];
+      Theta(i, j) = std::abs(de) < 1e-7
+                        ? 0.5 * (ret.D(i, i) - ret.D(i, j) + ret.D(j, j) - ret.D(j, i))
+                        : (ret.tau[i] - ret.tau[j]) / de;
+    }
+  const Mat3 A = Cp_inv_ * F.transpose();  // db = dF A + A^T dF^T
+  for (int k = 0; k < 3; ++k)
+    for (int L = 0; L < 3; ++L) {
+      Mat3 dF = Mat3::Zero();
+      dF(k, L) = 1;
+      const Mat3 dFA = dF * A;
+      const Mat3 db = dFA + dFA.transpose();
+      const Mat3 dep = 0.5 * Gam.cwiseProduct(Q.transpose() * db * Q);
+      Mat3 dtp = Theta.cwiseProduct(dep);
+      const Vec3 dd = ret.D * dep.diagonal();
+      for (int i = 0; i < 3; ++i) dtp(i, i) = dd[i];
+      const Mat3 dtau = Q * dtp * Q.transpose();
+      const Mat3 dP = dtau * FinvT - tau * FinvT * dF.transpose() * FinvT;
+      for (int i = 0; i < 3; ++i)
+        for (int J = 0; J < 3; ++J) out.dPdF(voigt9(i, J), voigt9(k, L)) = dP(i, J);
+    }
+
+  Vec3 be;
+  for (int i = 0; i < 3; ++i) be[i] = std::exp(2 * ret.e_elastic[i]);
+  const Mat3 Finv = F.inverse();
+  Cp_inv_trial_ = Finv * (Q * be.asDiagonal() * Q.transpose()) * Finv.transpose();
+  Cp_inv_trial_ = 0.5 * (Cp_inv_trial_ + Cp_inv_trial_.transpose()).eval();
+  kappa_trial_ = ret.kappa;
+  has_trial_ = true;
+  return out;
+}
+
+void HenckyCamClay::commit() {
+  FE2DEM_CHECK(has_trial_, "commit() without a trial");
+  Cp_inv_ = Cp_inv_trial_;
+  kappa_ = kappa_trial_;
+}
+
+void HenckyCamClay::save(H5Group& g) const {
+  g.write("Cp_inv", std::vector<double>(Cp_inv_.data(), Cp_inv_.data() + 9), 3);
+  g.write_scalar("plastic_volumetric_strain", kappa_);
+}
+
+void HenckyCamClay::load(const H5Group& g) {
+  const std::vector<double> c = g.read_doubles("Cp_inv", 3);
+  FE2DEM_CHECK(c.size() == 9, "Cp_inv has " << c.size() << " values, expected 9");
+  Cp_inv_ = Eigen::Map<const Mat3>(c.data());
+  kappa_ = g.read_double("plastic_volumetric_strain");
+  has_trial_ = false;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Modified Cam Clay in the form of Abaqus's "critical state (clay) plasticity" (thesis
+// section 6.1): yield surface of eq. 33 in the p-t plane,
+//     (1/b^2) (p/a - 1)^2 + (t/(M a))^2 - 1 = 0,  b = beta for p > a (wet side), 1 otherwise,
+// t = q/g with g = 2K / (1 + K + (1 - K)(r/q)^3) (eq. 36), a = p_c / (1 + beta) (eq. 39),
+// associated flow, p_c tabulated against the plastic volumetric strain, linear elasticity.
+//
+// Finite strain (Simo's exponential map): Hencky elastic strain e = 1/2 ln b_e with the
+// Kirchhoff stress tau = lambda tr(e) I + 2 mu e; the plastic flow is integrated with the
+// exponential map, so the return mapping is the small-strain one on the principal values of
+// the trial elastic log strain (backward Euler, local Newton). The stresses p, q, r of the
+// yield function are the Kirchhoff ones; p is compression positive, the plastic volumetric
+// strain compaction positive. The tangent is the algorithmic (consistent) one.
+#include <memory>
+#include <string>
+
+#include "coupling/material_point.h"
+#include "macro/material/hardening.h"
+#include "micro/base/types.h"
+
+namespace fe2dem {
+
+struct CamClayParams {
+  double E = 0, nu = 0;
+  bool plastic = true;  ///< false: Hencky elasticity only
+  double M = 1, beta = 1, K = 1;
+  double initial_plastic_strain = 0;  ///< Abaqus's eps_in^pl: where on the table a sample starts
+  HardeningTable hardening;
+
+  /// Throws fe2dem::Error (prefixed by `where`) on values outside the model's domain:
+  /// E > 0, -1 < nu < 0.5, M > 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
+  /// section).
+  void validate(const std::string& where) const;
+  double lame_lambda() const { return E * nu / ((1 + nu) * (1 - 2 * nu)); }
+  double shear_modulus() const { return E / (2 * (1 + nu)); }
+  /// Size a of the yield surface at plastic volumetric strain kappa.
+  double a(double kappa) const { return hardening.p_c(kappa) / (1 + beta); }
+};
+
+/// Yield function in the degree-one form F = sqrt(((p - a)/b)^2 + (t/M)^2) - a (the same
+/// surface as eq. 33 and the same flow direction, but a stress-like value, which keeps the
+/// local Newton well scaled far outside the surface) and its derivatives with respect to
+/// the principal Kirchhoff stresses and a.
+struct YieldDerivatives {
+  double F = 0, F_a = 0;
+  Vec3 n = Vec3::Zero();  ///< dF/dtau_A
+  Mat3 H = Mat3::Zero();  ///< d2F/dtau_A dtau_B
+  Vec3 h = Vec3::Zero();  ///< d2F/dtau_A da
+};
+YieldDerivatives cam_clay_yield(const CamClayParams& p, const Vec3& tau, double a);
+
+/// Backward-Euler return on principal values (small strain in log strains).
+struct PrincipalReturn {
+  Vec3 tau = Vec3::Zero();        ///< principal Kirchhoff stresses
+  Vec3 e_elastic = Vec3::Zero();  ///< principal elastic log strains
+  Mat3 D = Mat3::Zero();          ///< dtau_A / de_trial_B (algorithmic)
+  double kappa = 0;               ///< plastic volumetric strain after the step
+  double dlambda = 0;
+  bool plastic = false;
+  int iterations = 0;
+};
+/// Throws fe2dem::Error when the local Newton does not converge.
+PrincipalReturn cam_clay_return(const CamClayParams& p, const Vec3& e_trial, double kappa_n);
+
+/// Mean stress and equivalent stresses of a (Kirchhoff or Cauchy) stress tensor,
+/// tension-positive: p = -tr/3, q = Mises, t = q/g.
+double pressure(const Mat3& s);
+double mises(const Mat3& s);
+
+/// The finite-strain material point (Hencky elasticity + Cam Clay by the exponential map).
+class HenckyCamClay final : public MaterialPoint {
+ public:
+  explicit HenckyCamClay(std::shared_ptr<const CamClayParams> p);
+  MaterialResponse trial(const Mat3& F_new, double dt) override;
+  void commit() override;
+  void save(H5Group& g) const override;
+  void load(const H5Group& g) override;
+  std::unique_ptr<MaterialPoint> clone() const override {
+    return std::make_unique<HenckyCamClay>(*this);
+  }
+  double plastic_volumetric_strain() const { return kappa_; }
+
+ private:
+  std::shared_ptr<const CamClayParams> p_;
+  Mat3 Cp_inv_ = Mat3::Identity();  ///< committed inverse plastic right Cauchy-Green tensor
+  double kappa_ = 0;                ///< committed plastic volumetric strain
+  Mat3 Cp_inv_trial_ = Mat3::Identity();
+  double kappa_trial_ = 0;
+  bool has_trial_ = false;
+};
+
+}  // namespace fe2dem

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Tabulated Cam Clay hardening: the hydrostatic yield stress p_c as a piecewise linear
+// function of the plastic volumetric strain (compaction positive), as Abaqus takes it
+// ("Critical state (clay) plasticity", tabular hardening) and as the thesis's Table 7
+// gives it. Beyond the last point the last segment is extended; below zero plastic strain
+// (dilation on the dry side) the first segment is extended, with p_c kept above a floor of
+// 1e-6 p_c(0) so that the surface never collapses to a point.
+#include <string>
+#include <vector>
+
+namespace fe2dem {
+
+class HardeningTable {
+ public:
+  HardeningTable() = default;
+  /// Throws fe2dem::Error (prefixed by `where`) unless the strains start at 0 and increase
+  /// strictly and every p_c is positive.
+  HardeningTable(std::vector<double> eps_pl, std::vector<double> p_c, const std::string& where);
+
+  /// p_c and dp_c/deps at plastic volumetric strain `eps`.
+  double p_c(double eps) const;
+  double slope(double eps) const;
+  const std::vector<double>& strains() const { return eps_; }
+  const std::vector<double>& stresses() const { return pc_; }
+
+  /// The table a DEM hydrostatic test gives (engineering volumetric strain 1 - V/V0 and
+  /// Cauchy pressure) turned into the model's measures (logarithmic strain -ln(V/V0) and
+  /// Kirchhoff pressure J p), assuming the elastic part of the deformation is negligible,
+  /// as the thesis does (section 6.2).
+  static HardeningTable from_engineering_cauchy(const std::vector<double>& eps_eng,
+                                                const std::vector<double>& p_cauchy,
+                                                const std::string& where);
+
+ private:
+  std::size_t segment(double eps) const;
+  std::vector<double> eps_, pc_;
+};
+
+}  // namespace fe2dem

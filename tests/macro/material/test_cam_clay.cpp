@@ -1,0 +1,282 @@
+// SPDX-License-Identifier: MIT
+// Cam Clay (Abaqus form) at one material point: consistent tangent against central finite
+// differences, the hydrostatic test returning the hardening table, the drained triaxial
+// critical state, and oedometric compaction against an independent p-q stress-path ODE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "macro/material/cam_clay.h"
+#include "micro/base/error.h"
+
+namespace fe2dem {
+namespace {
+
+// Table 7 of the thesis (engineering volumetric strain, Cauchy pressure in Pa).
+const std::vector<double> kTable7Eps = {0.000, 0.007, 0.028, 0.061, 0.100, 0.143,
+                                        0.184, 0.220, 0.248, 0.265, 0.271};
+const std::vector<double> kTable7Pc = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161e6, 4.586e6,
+                                       8.934e6, 1.411e7, 1.907e7, 2.278e7, 2.418e7};
+
+std::shared_ptr<CamClayParams> params(double E, double nu, double M, double beta, double K) {
+  auto p = std::make_shared<CamClayParams>();
+  p->E = E;
+  p->nu = nu;
+  p->M = M;
+  p->beta = beta;
+  p->K = K;
+  p->hardening = HardeningTable(kTable7Eps, kTable7Pc, "table 7");
+  p->validate("test");
+  return p;
+}
+
+Mat3 kirchhoff(const MaterialResponse& r, const Mat3& F) { return r.P * F.transpose(); }
+
+double tangent_error(HenckyCamClay m, const Mat3& F) {
+  const MaterialResponse r = m.trial(F, 1);
+  Mat9 fd;
+  for (int k = 0; k < 3; ++k)
+    for (int L = 0; L < 3; ++L) {
+      const double h = 1e-7;
+      Mat3 Fp = F, Fm = F;
+      Fp(k, L) += h;
+      Fm(k, L) -= h;
+      const Mat3 dP = (m.trial(Fp, 1).P - m.trial(Fm, 1).P) / (2 * h);
+      for (int i = 0; i < 3; ++i)
+        for (int J = 0; J < 3; ++J) fd(voigt9(i, J), voigt9(k, L)) = dP(i, J);
+    }
+  return (r.dPdF - fd).norm() / fd.norm();
+}
+
+Mat3 deformation(double vol, double shear, double rot) {
+  // A compaction, a non-axisymmetric stretch and a rotation: no two principal values equal.
+  Mat3 U;
+  U << std::exp(-vol / 3 + shear), 0.3 * shear, 0, 0.3 * shear, std::exp(-vol / 3 - 0.4 * shear),
+      0.1 * shear, 0, 0.1 * shear, std::exp(-vol / 3 - 0.6 * shear);
+  const Mat3 R = Eigen::AngleAxisd(rot, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  return R * U;
+}
+
+TEST(CamClay, TangentMatchesFiniteDifferencesElasticAndPlastic) {
+  struct Case {
+    double M, beta, K;
+  };
+  for (const Case c : {Case{1.0, 1.0, 1.0}, Case{0.6, 0.5, 0.8}, Case{1.2, 2.0, 0.9}}) {
+    auto p = params(1e8, 0.3, c.M, c.beta, c.K);
+    SCOPED_TRACE(testing::Message() << "M " << c.M << " beta " << c.beta << " K " << c.K);
+    HenckyCamClay m(p);
+    // Elastic: a small strain from the virgin state (compaction stays inside the surface).
+    const Mat3 F_el = deformation(1e-5, 2e-7, 0.3);
+    EXPECT_FALSE(m.trial(F_el, 1).plastic);
+    EXPECT_LT(tangent_error(m, F_el), 1e-6);
+    // Wet side: compaction well beyond the committed surface, with shear.
+    const Mat3 F1 = deformation(0.05, 0.0, 0.0);
+    m.trial(F1, 1);
+    m.commit();
+    const Mat3 F_wet = deformation(0.08, 0.004, 0.5);
+    const MaterialResponse rw = m.trial(F_wet, 1);
+    ASSERT_TRUE(rw.plastic);
+    const Mat3 tw = kirchhoff(rw, F_wet);
+    EXPECT_GT(pressure(tw), p->a(rw.plastic_volumetric_strain));
+    EXPECT_LT(tangent_error(m, F_wet), 1e-6);
+    // Dry side: unload the compacted sample to a low pressure, then shear it.
+    HenckyCamClay d(p);
+    d.trial(deformation(0.12, 0, 0), 1);
+    d.commit();
+    const double J_unload = std::exp(-0.12 + 2.2e-2);  // elastic unloading to p << a
+    const Mat3 F_un = std::cbrt(J_unload) * Mat3::Identity();
+    ASSERT_FALSE(d.trial(F_un, 1).plastic);
+    d.commit();
+    const Mat3 F_dry = F_un * deformation(0.0, 0.02, 0.2);
+    const MaterialResponse rd = d.trial(F_dry, 1);
+    ASSERT_TRUE(rd.plastic);
+    const Mat3 td = kirchhoff(rd, F_dry);
+    EXPECT_LT(pressure(td), p->a(rd.plastic_volumetric_strain));
+    EXPECT_LT(rd.plastic_volumetric_strain, d.plastic_volumetric_strain());  // dilation
+    EXPECT_LT(tangent_error(d, F_dry), 1e-6);
+  }
+}
+
+TEST(CamClay, TangentWithEqualPrincipalStretches) {
+  // Oedometric and hydrostatic states have repeated principal values: the divided
+  // differences take their limits there.
+  // On the hydrostatic axis itself the surface is C1 but, for K < 1, not C2 (the
+  // deviatoric section's shape depends on the Lode angle of the perturbation), so the
+  // hydrostatic point is checked with K = 1.
+  for (const double K : {1.0, 0.85}) {
+    HenckyCamClay m(params(1e8, 0.3, 1.0, 1.0, K));
+    const Mat3 F_oed = Vec3(1, 1, std::exp(-0.06)).asDiagonal();
+    EXPECT_LT(tangent_error(m, F_oed), 1e-6) << "K " << K;
+  }
+  HenckyCamClay m(params(1e8, 0.3, 1.0, 1.0, 1.0));
+  const Mat3 F_hyd = std::exp(-0.02) * Mat3::Identity();
+  EXPECT_LT(tangent_error(m, F_hyd), 1e-6);
+}
+
+TEST(CamClay, HydrostaticCompressionReturnsTheHardeningTable) {
+  // With stiff elasticity the plastic strain is the whole volumetric log strain and the
+  // Kirchhoff pressure the table's p_c; on the yield surface p = p_c exactly, whatever E.
+  auto p = params(1e13, 0.3, 1.0, 1.0, 1.0);
+  p->hardening = HardeningTable::from_engineering_cauchy(kTable7Eps, kTable7Pc, "table 7");
+  HenckyCamClay m(p);
+  const auto& eps = p->hardening.strains();
+  const auto& pc = p->hardening.stresses();
+  for (int step = 1; step <= 400; ++step) {
+    const double ev = 0.33 * step / 400;
+    const Mat3 F = std::exp(-ev / 3) * Mat3::Identity();
+    const MaterialResponse r = m.trial(F, 1);
+    m.commit();
+    const double pk = pressure(kirchhoff(r, F));
+    ASSERT_TRUE(r.plastic);
+    EXPECT_NEAR(pk, p->hardening.p_c(r.plastic_volumetric_strain), 1e-9 * pk);
+    EXPECT_NEAR(r.plastic_volumetric_strain, ev, 1e-5);
+  }
+  // Compare with the table's points (the table in the model's measures).
+  for (std::size_t i = 1; i < eps.size(); ++i) {
+    HenckyCamClay h(p);
+    const Mat3 F = std::exp(-eps[i] / 3) * Mat3::Identity();
+    const MaterialResponse r = h.trial(F, 1);
+    EXPECT_NEAR(pressure(kirchhoff(r, F)), pc[i], 2e-3 * pc[i]) << "point " << i + 1;
+    // ... and back in the table's own measures (engineering strain, Cauchy pressure).
+    const double J = F.determinant();
+    EXPECT_NEAR(1 - J, kTable7Eps[i], 1e-12);
+    EXPECT_NEAR(pressure(kirchhoff(r, F)) / J, kTable7Pc[i], 2e-3 * kTable7Pc[i]);
+  }
+}
+
+TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
+  // Constant lateral stress sigma3 = p0 after isotropic consolidation to p0; K = beta = 1.
+  // Critical state: p_f = 3 p0 / (3 - M), q_f = M p_f (Kirchhoff stresses).
+  for (const double M : {0.6, 1.0, 1.4}) {
+    auto p = params(1e9, 0.3, M, 1.0, 1.0);
+    HenckyCamClay m(p);
+    const double p0 = 1e6;
+    // Isotropic consolidation to p0 (Newton on the volume).
+    double lam = 1;
+    for (int it = 0; it < 50; ++it) {
+      const Mat3 F = lam * Mat3::Identity();
+      const MaterialResponse r = m.trial(F, 1);
+      const double pk = pressure(kirchhoff(r, F));
+      if (std::abs(pk - p0) < 1e-10 * p0) break;
+      // dp/dlam from the tangent: d tau = dP F^T + P dF^T
+      double dp = 0;
+      for (int i = 0; i < 3; ++i) {
+        dp -= r.P(i, i) / 3;
+        for (int k = 0; k < 3; ++k) dp -= r.dPdF(voigt9(i, i), voigt9(k, k)) * lam / 3;
+      }
+      lam -= (pk - p0) / dp;
+    }
+    m.commit();
+    double lat = lam, ax = lam;
+    double pf = 0, qf = 0;
+    for (int step = 0; step < 2000; ++step) {
+      ax *= std::exp(-4e-4);
+      for (int it = 0; it < 30; ++it) {  // lateral stretch holding tau_11 = tau_22 = -p0
+        const Mat3 F = Vec3(lat, lat, ax).asDiagonal();
+        const MaterialResponse r = m.trial(F, 1);
+        const double t11 = r.P(0, 0) * lat;
+        const double dt =
+            (r.dPdF(voigt9(0, 0), voigt9(0, 0)) + r.dPdF(voigt9(0, 0), voigt9(1, 1))) * lat +
+            r.P(0, 0);
+        if (std::abs(t11 + p0) < 1e-10 * p0) break;
+        lat -= (t11 + p0) / dt;
+      }
+      const Mat3 F = Vec3(lat, lat, ax).asDiagonal();
+      const MaterialResponse r = m.trial(F, 1);
+      m.commit();
+      const Mat3 t = kirchhoff(r, F);
+      ASSERT_NEAR(t(0, 0), -p0, 1e-8 * p0);
+      pf = pressure(t);
+      qf = mises(t);
+    }
+    const double p_expected = 3 * p0 / (3 - M);
+    EXPECT_NEAR(pf, p_expected, 1e-3 * p_expected) << "M " << M;
+    EXPECT_NEAR(qf, M * p_expected, 1e-3 * M * p_expected) << "M " << M;
+  }
+}
+
+/// Oedometric compaction integrated as an ODE in the p-q plane (K = 1), written from the
+/// rate equations and independent of the return mapping: elastic rates with bulk modulus
+/// Kb and shear modulus G, associated flow in (p, q), consistency condition for the
+/// plastic multiplier; classical RK4 in the axial log strain.
+struct PQState {
+  double p = 0, q = 0, kappa = 0;
+};
+PQState oedometric_ode(const CamClayParams& c, double eps_end, int n) {
+  const double Kb = c.E / (3 * (1 - 2 * c.nu)), G = c.E / (2 * (1 + c.nu));
+  const auto rate = [&](const PQState& s) {
+    const double a = c.a(s.kappa), ap = c.hardening.slope(s.kappa) / (1 + c.beta);
+    const double b = s.p > a ? c.beta : 1.0;
+    const double F = (s.p - a) * (s.p - a) / (b * b) + s.q * s.q / (c.M * c.M) - a * a;
+    const double Fp = 2 * (s.p - a) / (b * b), Fq = 2 * s.q / (c.M * c.M);
+    const double Fa = -2 * (s.p - a) / (b * b) - 2 * a;
+    const double ev = 1, eq = 2.0 / 3.0;  // per unit axial compression
+    double dl = 0;
+    if (F >= -1e-9 * a * a) {
+      dl = (Fp * Kb * ev + Fq * 3 * G * eq) / (Kb * Fp * Fp + 3 * G * Fq * Fq - Fa * ap * Fp);
+      dl = std::max(dl, 0.0);
+    }
+    return PQState{Kb * (ev - dl * Fp), 3 * G * (eq - dl * Fq), dl * Fp};
+  };
+  PQState s{0, 0, c.initial_plastic_strain};
+  const double h = eps_end / n;
+  const auto axpy = [](const PQState& x, double t, const PQState& d) {
+    return PQState{x.p + t * d.p, x.q + t * d.q, x.kappa + t * d.kappa};
+  };
+  for (int i = 0; i < n; ++i) {
+    const PQState k1 = rate(s), k2 = rate(axpy(s, h / 2, k1)), k3 = rate(axpy(s, h / 2, k2)),
+                  k4 = rate(axpy(s, h, k3));
+    s.p += h / 6 * (k1.p + 2 * k2.p + 2 * k3.p + k4.p);
+    s.q += h / 6 * (k1.q + 2 * k2.q + 2 * k3.q + k4.q);
+    s.kappa += h / 6 * (k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa);
+  }
+  return s;
+}
+
+TEST(CamClay, OedometricCompactionMatchesStressPathOde) {
+  for (const double beta : {1.0, 0.5}) {
+    auto p = params(1e9, 0.3, 1.0, beta, 1.0);
+    p->initial_plastic_strain = 1e-5;
+    HenckyCamClay m(p);
+    const int steps = 1000;
+    const double eps_end = 0.25;
+    for (int i = 1; i <= steps; ++i) {
+      const double e = eps_end * i / steps;
+      const Mat3 F = Vec3(1, 1, std::exp(-e)).asDiagonal();
+      const MaterialResponse r = m.trial(F, 1);
+      m.commit();
+      if (i % 250 != 0) continue;
+      const Mat3 t = kirchhoff(r, F);
+      const PQState ode = oedometric_ode(*p, e, 20000);
+      SCOPED_TRACE(testing::Message() << "beta " << beta << " eps " << e);
+      EXPECT_NEAR(pressure(t), ode.p, 2e-3 * ode.p);
+      EXPECT_NEAR(mises(t), ode.q, 2e-3 * ode.p);
+      EXPECT_NEAR(r.plastic_volumetric_strain, ode.kappa, 2e-3 * ode.kappa);
+    }
+  }
+}
+
+TEST(CamClay, InvalidParametersAreRefused) {
+  auto p = params(1e9, 0.3, 1.0, 1.0, 1.0);
+  const auto refuses = [&](auto edit, const char* what) {
+    CamClayParams q = *p;
+    edit(q);
+    try {
+      q.validate("deck.yaml: material");
+      ADD_FAILURE() << "accepted " << what;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  refuses([](CamClayParams& q) { q.K = 0.7; }, "K = 0.7");
+  refuses([](CamClayParams& q) { q.M = 0; }, "M = 0");
+  refuses([](CamClayParams& q) { q.beta = -1; }, "beta = -1");
+  refuses([](CamClayParams& q) { q.nu = 0.5; }, "nu = 0.5");
+  EXPECT_THROW(HardeningTable({0.01, 0.02}, {1, 2}, "t"), Error);
+  EXPECT_THROW(HardeningTable({0.0, 0.02, 0.02}, {1, 2, 3}, "t"), Error);
+  EXPECT_THROW(HardeningTable({0.0, 0.02}, {1, -2}, "t"), Error);
+}
+
+}  // namespace
+}  // namespace fe2dem
