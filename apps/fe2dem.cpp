@@ -26,6 +26,10 @@ const char* kUsage =
     "      DIR/timeseries.csv, DIR/particles.h5 + particles.xmf (ParaView), DIR/final.h5.\n"
     "      --set overrides one deck value, e.g. --set sample.generate.count=125\n"
     "      or --set 'stages[2].duration=0.5' (VALUE is YAML).\n"
+    "  macro INPUT.yaml --out DIR [--set KEY.PATH=VALUE]... [--petsc OPTIONS] [--quiet]\n"
+    "      Finite-strain FE solid (Cam Clay or elastic; PETSc SNES, runs under mpirun).\n"
+    "      Writes DIR/curve.csv, DIR/newton.csv, DIR/fields.h5 + fields.xmf (ParaView),\n"
+    "      DIR/summary.json. --petsc passes PETSc options, e.g. --petsc '-snes_monitor'.\n"
     "  sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY.PATH=VALUE]... [--quiet]\n"
     "      Parameter sweep: every grid point of the sweep file is a `dem` run (N at a time,\n"
     "      default all cores) in DIR/cases/NAME; the collected summary values go to\n"
@@ -129,6 +133,7 @@ int main(int argc, char** argv) {
     if (cmd == "units-check") return run_units_check_command(args);
     if (cmd == "mix") return fe2dem::cli::mix(args);
     if (cmd == "sweep") return fe2dem::cli::sweep(args);
+    if (cmd == "macro") return fe2dem::cli::macro(args, kUsage);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";

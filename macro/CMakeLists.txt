@@ -1,6 +1,11 @@
 add_library(fe2dem_macro
   material/hardening.cpp
   material/cam_clay.cpp
+  fe/element.cpp
+  fe/deck.cpp
+  fe/solid.cpp
+  fe/fields.cpp
+  fe/run.cpp
 )
 target_include_directories(fe2dem_macro PUBLIC ${PROJECT_SOURCE_DIR})
 # fe2dem_micro provides the shared I/O layer (HDF5, input maps, output folders).

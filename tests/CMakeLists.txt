@@ -12,6 +12,7 @@ add_executable(fe2dem_tests
   micro/lab/test_protocols.cpp
   micro/lab/test_thesis_lab.cpp
   macro/material/test_cam_clay.cpp
+  macro/fe/test_solid.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})

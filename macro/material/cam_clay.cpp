@@ -95,8 +95,10 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   r.kappa = kappa_n;
   if (!c.plastic) return r;
   const double a_n = c.a(kappa_n);
-  const double s = a_n;  // scale of Phi
-  if (cam_clay_yield(c, r.tau, a_n).F <= 1e-12 * s) return r;
+  if (cam_clay_yield(c, r.tau, a_n).F <= 1e-12 * a_n) return r;
+  // Phi is divided by the P-wave modulus so that every residual is a strain: the line
+  // search's merit function then weighs them alike.
+  const double s = lam + 2 * mu;
 
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
@@ -123,7 +125,10 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     J(4, 3) = y.n.sum();
     J(4, 4) = 1 + dl * one.dot(y.h) * ap;
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
-    if (R.head<3>().cwiseAbs().maxCoeff() < strain_tol && std::abs(R[3]) < 1e-12 &&
+    // Phi cannot be resolved better than the round-off of the stress computed from
+    // e = e_trial - dlambda n, i.e. (lam + 2 mu) eps |e_trial|.
+    const double phi_tol = 1e-12 * a + 8e-16 * s * e_trial.cwiseAbs().maxCoeff();
+    if (R.head<3>().cwiseAbs().maxCoeff() < strain_tol && std::abs(y.F) < phi_tol &&
         std::abs(R[4]) < strain_tol) {
       r.iterations = it;
       r.plastic = true;

@@ -306,6 +306,38 @@ std::vector<double> InputMap::numbers(const std::string& key, std::size_t n, Dim
   return out;
 }
 
+std::vector<std::vector<double>> InputMap::rows(const std::string& key,
+                                                const std::vector<Dim>& dims) {
+  const YAML::Node c = child(key);
+  const std::string exp =
+      "a non-empty list of rows of " + std::to_string(dims.size()) + " numbers, e.g. [[0, 1], [2, 3]]";
+  if (!c.IsSequence() || c.size() == 0) fail(key, exp);
+  std::vector<std::vector<double>> out;
+  nlohmann::json echo = nlohmann::json::array();
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c[i].IsSequence() || c[i].size() != dims.size())
+      fail(key, exp + " (row " + std::to_string(i + 1) + " is not)");
+    std::vector<double> row;
+    for (std::size_t j = 0; j < dims.size(); ++j) {
+      if (!c[i][j].IsScalar()) fail(key, exp);
+      double v;
+      try {
+        v = c[i][j].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, exp + " (row " + std::to_string(i + 1) + " has a non-number)");
+      }
+      row.push_back(v);
+    }
+    echo.push_back(row);
+    for (std::size_t j = 0; j < dims.size(); ++j) row[j] *= units_->to_si(dims[j]);
+    out.push_back(std::move(row));
+  }
+  if (echo_) (*echo_)[key] = echo;
+  return out;
+}
+
+bool InputMap::is_scalar(const std::string& key) const { return child(key).IsScalar(); }
+
 Mat3 InputMap::matrix(const std::string& key, Dim d) {
   const YAML::Node c = child(key);
   const std::string exp = "a 3x3 matrix written as [[a, b, c], [d, e, f], [g, h, i]]";

@@ -62,6 +62,10 @@ class InputMap {
   /// A list of exactly n numbers.
   std::vector<double> numbers(const std::string& key, std::size_t n, Dim d,
                               Range r = Range::any());
+  /// A table: a non-empty list of rows of dims.size() numbers, column j of dimension dims[j].
+  std::vector<std::vector<double>> rows(const std::string& key, const std::vector<Dim>& dims);
+  /// Whether the value at `key` is a scalar (as opposed to a map or a list).
+  bool is_scalar(const std::string& key) const;
   /// A 3x3 matrix given as [[a,b,c],[d,e,f],[g,h,i]].
   Mat3 matrix(const std::string& key, Dim d);
   /// The name of the only key present among `keys` (error when none or several).

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "macro/fe/deck.h"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "micro/base/error.h"
+#include "micro/io/csv_table.h"
+#include "micro/io/input.h"
+
+namespace fe2dem {
+
+double History::at(double time) const {
+  switch (kind) {
+    case Kind::Constant:
+      return value;
+    case Kind::Linear:
+      return rate * time;
+    case Kind::Sine:
+      return amplitude * std::sin(2 * std::numbers::pi * time / period);
+    case Kind::Table: {
+      if (time <= t.front()) return v.front();
+      if (time >= t.back()) return v.back();
+      std::size_t i = 1;
+      while (t[i] < time) ++i;
+      return v[i - 1] + (v[i] - v[i - 1]) * (time - t[i - 1]) / (t[i] - t[i - 1]);
+    }
+  }
+  return 0;
+}
+
+namespace {
+
+const char* kAxes[3] = {"x", "y", "z"};
+
+History read_history(InputMap& m, const std::string& key, Dim d) {
+  History h;
+  if (m.is_scalar(key)) {
+    h.value = m.number(key, d);
+    return h;
+  }
+  InputMap hm = m.map(key);
+  const std::string kind = hm.one_of({"table", "rate", "sine"});
+  if (kind == "table") {
+    h.kind = History::Kind::Table;
+    for (const auto& r : hm.rows("table", {dims::none, d})) {
+      h.t.push_back(r[0]);
+      h.v.push_back(r[1]);
+    }
+    for (std::size_t i = 1; i < h.t.size(); ++i)
+      if (!(h.t[i] > h.t[i - 1]))
+        hm.fail("table", "times increasing strictly (row " + std::to_string(i + 1) + " is not)");
+  } else if (kind == "rate") {
+    h.kind = History::Kind::Linear;
+    h.rate = hm.number("rate", d);
+  } else {
+    h.kind = History::Kind::Sine;
+    InputMap s = hm.map("sine");
+    h.amplitude = s.number("amplitude", d);
+    h.period = s.number("period", dims::none, Range::positive());
+    s.finish();
+  }
+  hm.finish();
+  return h;
+}
+
+BoundarySpec read_boundary(InputMap& b, int dim) {
+  BoundarySpec s;
+  s.name = b.string("name");
+  InputMap w = b.map("where");
+  const std::string key = w.one_of({"x", "y", "z", "face_set"});
+  if (key == "face_set") {
+    s.face_set = static_cast<int>(w.integer("face_set", 0, 1 << 30));
+  } else {
+    s.axis = key == "x" ? 0 : key == "y" ? 1 : 2;
+    if (s.axis >= dim) w.fail(key, "an axis of the " + std::to_string(dim) + "D mesh");
+    const std::string v = w.string(key);
+    if (v == "min") {
+      s.side = BoundarySpec::Side::Min;
+    } else if (v == "max") {
+      s.side = BoundarySpec::Side::Max;
+    } else if (v == "both") {
+      s.side = BoundarySpec::Side::Both;
+    } else {
+      s.side = BoundarySpec::Side::At;
+      s.at = w.number(key, dims::length);
+    }
+  }
+  w.finish();
+  const std::string kind = b.one_of({"displacement", "traction"});
+  s.kind = kind == "displacement" ? BoundarySpec::Kind::Displacement : BoundarySpec::Kind::Traction;
+  InputMap c = b.map(kind);
+  if (kind == "displacement" && c.has("gradient")) {
+    // u = s(t) G X on every component (a homogeneous deformation of the boundary).
+    s.affine = true;
+    s.gradient = c.matrix("gradient", dims::none);
+    const History h = c.has("scale") ? read_history(c, "scale", dims::none) : History{History::Kind::Linear, 0, 1.0};
+    for (int i = 0; i < dim; ++i) s.component[i] = h;
+    c.finish();
+    s.unilateral = b.boolean("unilateral", false);
+    if (s.unilateral) b.fail("unilateral", "false with a gradient displacement");
+    b.finish();
+    return s;
+  }
+  bool any = false;
+  for (int i = 0; i < 3; ++i) {
+    if (!c.has(kAxes[i])) continue;
+    if (i >= dim) c.fail(kAxes[i], "a component of the " + std::to_string(dim) + "D problem");
+    s.component[i] = read_history(c, kAxes[i], kind == "displacement" ? dims::length : dims::stress);
+    any = true;
+  }
+  if (!any) c.fail_here("no component given; expected some of x, y" + std::string(dim == 3 ? ", z" : ""));
+  c.finish();
+  s.unilateral = b.boolean("unilateral", false);
+  if (s.unilateral) {
+    bool only_normal = s.axis >= 0;
+    for (int i = 0; i < 3; ++i)
+      if (s.component[i] && i != s.axis) only_normal = false;
+    if (s.kind != BoundarySpec::Kind::Displacement || !only_normal ||
+        (s.side != BoundarySpec::Side::Min && s.side != BoundarySpec::Side::Max))
+      b.fail("unilateral", "a displacement of a min or max plane along its normal only");
+  }
+  b.finish();
+  return s;
+}
+
+std::shared_ptr<CamClayParams> read_material(InputMap& m, const std::filesystem::path& deck_dir) {
+  auto p = std::make_shared<CamClayParams>();
+  const std::string model = m.choice("model", {"cam_clay", "elastic"}, "cam_clay");
+  p->E = m.number("E", dims::stress, Range::positive());
+  p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
+  p->plastic = model == "cam_clay";
+  if (p->plastic) {
+    p->M = m.number("M", dims::none, Range::positive());
+    p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
+    p->K = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
+    p->initial_plastic_strain =
+        m.number("initial_plastic_strain", dims::none, Range::non_negative(), 0.0);
+    InputMap h = m.map("hardening");
+    const std::string measures =
+        h.choice("measures", {"log_kirchhoff", "engineering_cauchy"}, "log_kirchhoff");
+    std::vector<double> eps, pc;
+    std::string where = h.file() + ": " + h.path();
+    if (h.one_of({"points", "file"}) == "points") {
+      for (const auto& r : h.rows("points", {dims::none, dims::stress})) {
+        eps.push_back(r[0]);
+        pc.push_back(r[1]);
+      }
+    } else {
+      const std::filesystem::path f = deck_dir / h.string("file");
+      const CsvTable t = CsvTable::read(f.string());
+      const int ce = t.column("eps_vol_pl"), cp = t.column("p_c_Pa");
+      for (const auto& r : t.rows()) {
+        eps.push_back(t.number(r, ce, -1e-300, 1));
+        pc.push_back(t.number(r, cp, 0, 1e300));
+      }
+      where = f.string();
+    }
+    h.finish();
+    p->hardening = measures == "engineering_cauchy"
+                       ? HardeningTable::from_engineering_cauchy(eps, pc, where)
+                       : HardeningTable(eps, pc, where);
+  }
+  m.finish();
+  p->validate(m.file() + ": material");
+  return p;
+}
+
+}  // namespace
+
+MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string>& overrides) {
+  InputMap root = InputMap::load(file, overrides);
+  MacroDeck d;
+  d.file = file;
+  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
+  d.title = root.string("title", "");
+
+  InputMap mesh = root.map("mesh");
+  MeshSpec& ms = d.mesh;
+  ms.kind = mesh.one_of({"box", "layer", "gmsh"});
+  if (ms.kind == "gmsh") {
+    InputMap g = mesh.map("gmsh");
+    ms.file = (dir / g.string("file")).string();
+    ms.dim = static_cast<int>(g.integer("dim", 2, 3, 3));
+    if (!std::filesystem::exists(ms.file)) g.fail("file", "an existing Gmsh .msh file");
+    g.finish();
+  } else {
+    InputMap b = mesh.map(ms.kind);
+    ms.dim = static_cast<int>(b.integer("dim", 2, 3, 3));
+    const std::size_t n = static_cast<std::size_t>(ms.dim);
+    const std::vector<double> lo = b.numbers("lower", n, dims::length);
+    const std::vector<double> hi = b.numbers("upper", n, dims::length);
+    const std::vector<double> cells = b.numbers("cells", n, dims::none, Range{1, 1e7});
+    for (std::size_t i = 0; i < n; ++i) {
+      ms.lower[i] = lo[i];
+      ms.upper[i] = hi[i];
+      ms.cells[i] = static_cast<int>(cells[i]);
+      if (cells[i] != std::floor(cells[i])) b.fail("cells", "whole numbers of cells");
+      if (!(hi[i] > lo[i])) b.fail("upper", "each coordinate above the lower corner's");
+    }
+    if (ms.kind == "layer") ms.grading = b.number("grading", dims::none, Range::positive(), 1.0);
+    b.finish();
+  }
+  mesh.finish();
+
+  InputMap mat = root.map("material");
+  d.material = read_material(mat, dir);
+
+  for (InputMap& b : root.map_list("boundary")) d.boundary.push_back(read_boundary(b, ms.dim));
+  for (std::size_t i = 0; i < d.boundary.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (d.boundary[i].name == d.boundary[j].name)
+        FE2DEM_FAIL(file << ": boundary[" << i << "].name '" << d.boundary[i].name
+                         << "' is used twice; expected unique names (they label the outputs)");
+
+  InputMap st = root.map("steps");
+  StepControl& s = d.steps;
+  s.end_time = st.number("end_time", dims::none, Range::positive());
+  s.dt = st.number("dt", dims::none, Range::positive());
+  s.dt_min = st.number("dt_min", dims::none, Range::positive(), s.dt * 1e-4);
+  s.dt_max = st.number("dt_max", dims::none, Range::positive(), s.dt);
+  s.grow = st.number("grow", dims::none, Range{1, 10}, 1.5);
+  s.easy_iterations = static_cast<int>(st.integer("easy_iterations", 1, 100, 4));
+  s.max_iterations = static_cast<int>(st.integer("max_iterations", 1, 1000, 25));
+  s.output_interval = st.number("output_interval", dims::none, Range::non_negative(), 0.0);
+  if (s.dt_min > s.dt) st.fail("dt_min", "at most dt");
+  st.finish();
+
+  d.petsc_options = root.string("petsc_options", "");
+  d.initial_volume_fraction =
+      root.optional_number("initial_volume_fraction", dims::none, Range::open(0, 1));
+  root.finish();
+  d.echo = root.echo();
+  return d;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "macro/fe/fields.h"
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "macro/fe/petsc_check.h"
+#include "micro/io/hdf5_file.h"
+
+namespace fe2dem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Concatenation of every rank's `v` on rank 0 (empty elsewhere).
+template <class T>
+std::vector<T> gather(const std::vector<T>& v, MPI_Comm comm) {
+  int size, rank;
+  MPI_Comm_size(comm, &size);
+  MPI_Comm_rank(comm, &rank);
+  int n = static_cast<int>(v.size());
+  std::vector<int> counts(size), displs(size, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  int total = 0;
+  for (int r = 0; r < size; ++r) {
+    displs[r] = total;
+    total += counts[r];
+  }
+  std::vector<T> out(rank == 0 ? total : 0);
+  const MPI_Datatype t = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
+  MPI_Gatherv(v.data(), n, t, out.data(), counts.data(), displs.data(), t, 0, comm);
+  return out;
+}
+
+/// Owned nodes of the solid: global node id and the local vertex point.
+void owned_nodes(const Solid& s, std::vector<std::int64_t>& ids, std::vector<PetscInt>& points) {
+  PetscSection gsec;
+  FE2DEM_PETSC(DMGetGlobalSection(s.dm(), &gsec));
+  PetscInt vs, ve;
+  FE2DEM_PETSC(DMPlexGetDepthStratum(s.dm(), 0, &vs, &ve));
+  for (PetscInt v = vs; v < ve; ++v) {
+    PetscInt off;
+    FE2DEM_PETSC(PetscSectionGetOffset(gsec, v, &off));
+    if (off < 0) continue;
+    ids.push_back(off / s.dim());
+    points.push_back(v);
+  }
+}
+
+/// Values of rank-0-gathered per-node data put in node-id order.
+std::vector<double> by_id(const std::vector<std::int64_t>& ids, const std::vector<double>& v,
+                          long nodes, int cols) {
+  std::vector<double> out(static_cast<std::size_t>(nodes * cols), 0.0);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    for (int c = 0; c < cols; ++c) out[ids[k] * cols + c] = v[k * cols + c];
+  return out;
+}
+
+}  // namespace
+
+FieldWriter::FieldWriter(const Solid& s, const fs::path& h5, const fs::path& xdmf,
+                         std::optional<double> nu0, MPI_Comm comm)
+    : h5_(h5), xdmf_(xdmf), nu0_(nu0), comm_(comm), dim_(s.dim()),
+      nodes_per_cell_(s.nodes_per_cell()) {
+  MPI_Comm_rank(comm_, &rank_);
+  nodes_ = s.global_dofs() / dim_;
+  cells_ = s.global_cells();
+  // Mesh: coordinates of owned nodes, connectivity of local cells in VTK order.
+  std::vector<std::int64_t> ids;
+  std::vector<PetscInt> points;
+  owned_nodes(s, ids, points);
+  DM cdm;
+  Vec coords;
+  PetscSection csec, gsec;
+  FE2DEM_PETSC(DMGetCoordinateDM(s.dm(), &cdm));
+  FE2DEM_PETSC(DMGetCoordinatesLocal(s.dm(), &coords));
+  FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
+  FE2DEM_PETSC(DMGetGlobalSection(s.dm(), &gsec));
+  const PetscScalar* ca;
+  FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
+  std::vector<double> xyz;
+  for (PetscInt v : points) {
+    PetscInt off;
+    FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &off));
+    for (int i = 0; i < 3; ++i) xyz.push_back(i < dim_ ? ca[off + i] : 0.0);
+  }
+  FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
+  const auto& ref = ReferenceElement::get(dim_);
+  std::vector<std::int64_t> conn;
+  const auto& cv = s.cell_vertices();
+  for (int c = 0; c < s.local_cells(); ++c)
+    for (int a : ref.vtk_order) {
+      PetscInt off;
+      FE2DEM_PETSC(PetscSectionGetOffset(gsec, cv[c * nodes_per_cell_ + a], &off));
+      conn.push_back((off >= 0 ? off : -(off + 1)) / dim_);
+    }
+  const std::vector<std::int64_t> all_ids = gather(ids, comm_);
+  const std::vector<double> all_xyz = gather(xyz, comm_);
+  const std::vector<std::int64_t> all_conn = gather(conn, comm_);
+  if (rank_ == 0) {
+    file_ = std::make_unique<H5File>(h5_.string(), H5File::Mode::Create);
+    H5Group m = file_->root().create_group("mesh");
+    m.write("coordinates", by_id(all_ids, all_xyz, nodes_, 3), 3);
+    m.write("topology", all_conn, static_cast<std::size_t>(nodes_per_cell_));
+  }
+}
+
+FieldWriter::~FieldWriter() = default;
+
+void FieldWriter::write(const Solid& s, double time) {
+  std::vector<std::int64_t> ids;
+  std::vector<PetscInt> points;
+  owned_nodes(s, ids, points);
+  PetscSection gsec;
+  FE2DEM_PETSC(DMGetGlobalSection(s.dm(), &gsec));
+  PetscInt rstart, rend;
+  FE2DEM_PETSC(VecGetOwnershipRange(s.solution(), &rstart, &rend));
+  const PetscScalar* xa;
+  FE2DEM_PETSC(VecGetArrayRead(s.solution(), &xa));
+  std::vector<double> u;
+  for (PetscInt v : points) {
+    PetscInt off;
+    FE2DEM_PETSC(PetscSectionGetOffset(gsec, v, &off));
+    for (int i = 0; i < 3; ++i) u.push_back(i < dim_ ? xa[off - rstart + i] : 0.0);
+  }
+  FE2DEM_PETSC(VecRestoreArrayRead(s.solution(), &xa));
+  const Solid::CellFields f = s.cell_fields();
+  std::vector<double> nu;
+  if (nu0_)
+    for (double e : f.eps_vol) nu.push_back(*nu0_ / (1 - e));
+  const auto all_ids = gather(ids, comm_);
+  const auto all_u = gather(u, comm_);
+  const auto sigma = gather(f.sigma, comm_), p = gather(f.p, comm_), q = gather(f.q, comm_),
+             ev = gather(f.eps_vol, comm_), evp = gather(f.eps_vol_plastic, comm_),
+             all_nu = gather(nu, comm_);
+  if (rank_ != 0) return;
+  std::ostringstream name;
+  name << "step_" << std::setw(5) << std::setfill('0') << times_.size();
+  H5Group g = file_->root().create_group(name.str());
+  g.write_scalar("time", time);
+  g.write("displacement", by_id(all_ids, all_u, nodes_, 3), 3);
+  g.write("stress", sigma, 6);
+  g.write("p", p);
+  g.write("q", q);
+  g.write("eps_vol", ev);
+  g.write("eps_vol_plastic", evp);
+  if (nu0_) g.write("volume_fraction", all_nu);
+  file_->flush();
+  times_.push_back(time);
+  write_xdmf();
+}
+
+void FieldWriter::write_xdmf() const {
+  const std::string h5name = h5_.filename().string();
+  const auto item = [&](const std::string& path, long n, int cols, const char* type) {
+    std::ostringstream o;
+    o << "<DataItem Dimensions=\"" << n;
+    if (cols > 1) o << " " << cols;
+    o << "\" NumberType=\"" << type << "\" Precision=\"8\" Format=\"HDF\">" << h5name << ":/"
+      << path << "</DataItem>";
+    return o.str();
+  };
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+    << "  <Grid Name=\"macro\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    std::ostringstream gname;
+    gname << "step_" << std::setw(5) << std::setfill('0') << k;
+    const std::string gn = gname.str();
+    x << "   <Grid Name=\"" << gn << "\" GridType=\"Uniform\">\n"
+      << "    <Time Value=\"" << std::setprecision(12) << times_[k] << "\"/>\n"
+      << "    <Topology TopologyType=\"" << (dim_ == 3 ? "Hexahedron" : "Quadrilateral")
+      << "\" NumberOfElements=\"" << cells_ << "\">"
+      << item("mesh/topology", cells_, nodes_per_cell_, "Int") << "</Topology>\n"
+      << "    <Geometry GeometryType=\"XYZ\">" << item("mesh/coordinates", nodes_, 3, "Float")
+      << "</Geometry>\n"
+      << "    <Attribute Name=\"displacement\" AttributeType=\"Vector\" Center=\"Node\">"
+      << item(gn + "/displacement", nodes_, 3, "Float") << "</Attribute>\n"
+      << "    <Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Cell\">"
+      << item(gn + "/stress", cells_, 6, "Float") << "</Attribute>\n";
+    std::vector<std::string> scalars = {"p", "q", "eps_vol", "eps_vol_plastic"};
+    if (nu0_) scalars.push_back("volume_fraction");
+    for (const std::string& s : scalars)
+      x << "    <Attribute Name=\"" << s << "\" AttributeType=\"Scalar\" Center=\"Cell\">"
+        << item(gn + "/" + s, cells_, 1, "Float") << "</Attribute>\n";
+    x << "   </Grid>\n";
+  }
+  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const fs::path tmp = xdmf_.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
+    f << x.str();
+  }
+  fs::rename(tmp, xdmf_);
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: MIT
+#include "macro/fe/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <ostream>
+
+#include "macro/fe/fields.h"
+#include "macro/fe/solid.h"
+#include "macro/material/cam_clay.h"
+#include "micro/base/error.h"
+#include "micro/io/output.h"
+
+namespace fe2dem {
+
+namespace {
+
+const char* kAxes[3] = {"x", "y", "z"};
+
+}  // namespace
+
+nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::ostream* log = rank == 0 ? opt.log : nullptr;
+  const auto t_start = std::chrono::steady_clock::now();
+
+  HenckyCamClay prototype(deck.material);
+  Solid solid(deck, prototype, comm, opt.petsc_options);
+  const int dim = solid.dim();
+  if (log)
+    *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
+         << (dim == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", " << solid.global_dofs()
+         << " dofs, " << size << " rank" << (size > 1 ? "s" : "") << ", material "
+         << (deck.material->plastic ? "cam_clay" : "elastic") << std::endl;
+
+  // Outputs (rank 0 writes; the staging folder's name travels to the other ranks).
+  std::unique_ptr<OutputDir> out;
+  std::string staging;
+  if (rank == 0) {
+    out = std::make_unique<OutputDir>(opt.out);
+    staging = out->staging().string();
+  }
+  int len = static_cast<int>(staging.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, comm);
+  staging.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
+  const std::filesystem::path stage_dir(staging);
+
+  std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
+  // Per boundary: the mean displacement of its nodes (the components it names), the
+  // prescribed traction, and the reaction force of displacement boundaries.
+  for (const BoundarySpec& b : deck.boundary) {
+    for (int i = 0; i < dim; ++i)
+      if (b.component[i]) cols.push_back(b.name + "_u" + kAxes[i]);
+    if (b.kind == BoundarySpec::Kind::Traction)
+      for (int i = 0; i < dim; ++i)
+        if (b.component[i]) cols.push_back(b.name + "_t" + kAxes[i]);
+    if (b.kind == BoundarySpec::Kind::Displacement)
+      for (int i = 0; i < dim; ++i) cols.push_back(b.name + "_f" + kAxes[i]);
+  }
+  for (const char* c : {"sxx", "syy", "szz", "syz", "sxz", "sxy", "p", "q", "volume", "eps_vol",
+                        "eps_vol_plastic"})
+    cols.push_back(c);
+  if (deck.initial_volume_fraction) cols.push_back("volume_fraction");
+  std::unique_ptr<CsvWriter> curve, newton;
+  std::unique_ptr<FieldWriter> fields;
+  if (rank == 0) {
+    curve = std::make_unique<CsvWriter>(stage_dir / "curve.csv", cols);
+    newton = std::make_unique<CsvWriter>(
+        stage_dir / "newton.csv",
+        std::vector<std::string>{"step", "attempt", "time", "dt", "iteration", "residual_norm"});
+  }
+  fields = std::make_unique<FieldWriter>(solid, stage_dir / "fields.h5", stage_dir / "fields.xmf",
+                                         deck.initial_volume_fraction, comm);
+
+  const StepControl& sc = deck.steps;
+  double peak_compression = 0;
+  long total_iterations = 0, cutbacks = 0, steps = 0, attempts = 0;
+  int max_step_iterations = 0;
+  nlohmann::json last;
+  const auto record = [&](long step, double t, double dt, int its) {
+    const std::vector<Vec3> reac = solid.reactions();
+    const Solid::Averages a = solid.averages();
+    std::vector<double> row = {double(step), t, dt, double(its)};
+    for (std::size_t b = 0; b < deck.boundary.size(); ++b) {
+      const BoundarySpec& s = deck.boundary[b];
+      const Vec3 u = solid.boundary_displacement(b), v = solid.boundary_value(b, t);
+      for (int i = 0; i < dim; ++i)
+        if (s.component[i]) row.push_back(u[i]);
+      if (s.kind == BoundarySpec::Kind::Traction)
+        for (int i = 0; i < dim; ++i)
+          if (s.component[i]) row.push_back(v[i]);
+      if (s.kind == BoundarySpec::Kind::Displacement)
+        for (int i = 0; i < dim; ++i) row.push_back(reac[b][i]);
+    }
+    const Mat3& S = a.sigma;
+    const double p = pressure(S), q = mises(S);
+    const double ev = 1 - a.volume / a.volume0;
+    for (double v : {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1), p, q, a.volume, ev,
+                     a.plastic_volumetric_strain})
+      row.push_back(v);
+    if (deck.initial_volume_fraction) row.push_back(*deck.initial_volume_fraction / (1 - ev));
+    if (curve) {
+      curve->row(row);
+      curve->flush();
+    }
+    peak_compression = std::max(peak_compression, -S(dim - 1, dim - 1));
+    last = {{"time", t},
+            {"sigma_Pa", {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1)}},
+            {"p_Pa", p},
+            {"q_Pa", q},
+            {"eps_vol", ev},
+            {"eps_vol_plastic", a.plastic_volumetric_strain}};
+    nlohmann::json rj = nlohmann::json::object();
+    for (std::size_t b = 0; b < deck.boundary.size(); ++b)
+      if (deck.boundary[b].kind == BoundarySpec::Kind::Displacement)
+        rj[deck.boundary[b].name] = {reac[b][0], reac[b][1], reac[b][2]};
+    last["reactions_N"] = rj;
+  };
+
+  double t = 0, dt = sc.dt;
+  double next_output = 0;
+  const double eps_t = 1e-12 * sc.end_time;
+  // Step 0: the state at t = 0 (boundary values at t = 0, usually the unloaded body).
+  {
+    const Solid::StepResult r = solid.solve(0.0, dt);
+    FE2DEM_CHECK(r.converged, deck.file << ": the initial state (t = 0) does not converge ("
+                                        << r.reason << ")");
+    solid.accept();
+    record(0, 0.0, 0.0, r.iterations);
+    fields->write(solid, 0.0);
+    next_output = sc.output_interval;
+  }
+  while (t < sc.end_time - eps_t) {
+    double dt_try = std::min(dt, sc.end_time - t);
+    if (sc.output_interval > 0 && t + dt_try > next_output + eps_t) dt_try = next_output - t;
+    int attempt = 0;
+    Solid::StepResult r;
+    for (;;) {
+      ++attempts;
+      r = solid.solve(t + dt_try, dt_try);
+      if (newton)
+        for (std::size_t k = 0; k < r.residual_norms.size(); ++k)
+          newton->row({double(steps + 1), double(attempt), t + dt_try, dt_try, double(k),
+                       r.residual_norms[k]});
+      if (r.converged) {
+        // A unilateral platen the body now pulls on is released and the step solved again.
+        bool released = false;
+        const std::vector<Vec3> reac = solid.reactions();
+        for (std::size_t b = 0; b < deck.boundary.size(); ++b)
+          if (solid.pulls(b, reac[b])) {
+            solid.release(b);
+            released = true;
+            if (log)
+              *log << "[macro] t = " << t + dt_try << ": boundary '" << deck.boundary[b].name
+                   << "' released (the body no longer pushes on it)" << std::endl;
+          }
+        if (!released) break;
+        solid.reject();
+        continue;
+      }
+      solid.reject();
+      ++cutbacks;
+      ++attempt;
+      if (log)
+        *log << "[macro] step " << steps + 1 << " at t = " << t + dt_try << ": " << r.reason
+             << " after " << r.iterations << " iterations; cut back to dt = " << dt_try / 2
+             << std::endl;
+      dt_try /= 2;
+      if (dt_try < sc.dt_min) {
+        if (curve) curve->flush();
+        if (newton) newton->flush();
+        FE2DEM_FAIL(deck.file << ": step " << steps + 1 << " at t = " << t
+                              << " does not converge with dt >= dt_min = " << sc.dt_min
+                              << " (last: " << r.reason << "); partial outputs in " << staging);
+      }
+    }
+    solid.accept();
+    t += dt_try;
+    ++steps;
+    total_iterations += r.iterations;
+    max_step_iterations = std::max(max_step_iterations, r.iterations);
+    record(steps, t, dt_try, r.iterations);
+    if (sc.output_interval <= 0 || t >= next_output - eps_t || t >= sc.end_time - eps_t) {
+      fields->write(solid, t);
+      while (sc.output_interval > 0 && next_output <= t + eps_t) next_output += sc.output_interval;
+    }
+    if (attempt == 0 && r.iterations <= sc.easy_iterations) dt = std::min(dt_try * sc.grow, sc.dt_max);
+    else dt = dt_try;
+    if (log && (steps % 10 == 0 || t >= sc.end_time - eps_t))
+      *log << "[macro] step " << steps << "  t = " << std::setprecision(4) << t << "  dt = " << dt_try
+           << "  iterations " << r.iterations << "  p = " << last["p_Pa"].get<double>()
+           << " Pa  q = " << last["q_Pa"].get<double>() << " Pa" << std::endl;
+  }
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  double assembly = solid.assembly_seconds(), assembly_max = assembly;
+  MPI_Allreduce(MPI_IN_PLACE, &assembly_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+  nlohmann::json summary = {
+      {"command", "macro"},
+      {"deck", deck.echo},
+      {"mesh",
+       {{"cells", solid.global_cells()}, {"dofs", solid.global_dofs()}, {"dim", dim}, {"ranks", size}}},
+      {"steps",
+       {{"accepted", steps},
+        {"attempts", attempts},
+        {"cutbacks", cutbacks},
+        {"newton_iterations", total_iterations},
+        {"max_iterations_per_step", max_step_iterations}}},
+      {"final", last},
+      {"peak_compressive_stress_Pa", peak_compression},
+      {"timing_s",
+       {{"wall", wall},
+        {"assembly_rank0", assembly},
+        {"assembly_max_rank", assembly_max},
+        {"residual_evaluations", solid.residual_evaluations()},
+        {"jacobian_evaluations", solid.jacobian_evaluations()}}}};
+  if (rank == 0) {
+    curve.reset();
+    newton.reset();
+    fields.reset();
+    write_json(stage_dir / "summary.json", summary);
+    out->commit();
+    if (log) *log << "[macro] " << steps << " steps, " << total_iterations << " Newton iterations, "
+                  << cutbacks << " cut-backs, " << std::setprecision(3) << wall << " s; outputs in "
+                  << opt.out.string() << std::endl;
+  }
+  fields.reset();
+  return summary;
+}
+
+}  // namespace fe2dem
