@@ -45,7 +45,7 @@ TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
     const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + e.path().stem().string());
     fs::remove_all(out);
     const std::string cmd = std::string(FE2DEM_BINARY) + " " + command + " '" + e.path().string() +
-                            "' --out '" + out.string() + "' " + (command == "dem" || command == "sweep" ? "--quiet " : "") +
+                            "' --out '" + out.string() + "' " + (command == "dem" || command == "sweep" || command == "macro" ? "--quiet " : "") +
                             opts + " > '" + out.string() + ".log' 2>&1";
     const int rc = std::system(cmd.c_str());
     EXPECT_EQ(rc, 0) << cmd;

@@ -69,7 +69,13 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   BoundarySpec s;
   s.name = b.string("name");
   InputMap w = b.map("where");
-  const std::string key = w.one_of({"x", "y", "z", "face_set"});
+  std::string key;
+  for (const char* k : {"x", "y", "z", "face_set"})
+    if (w.has(k)) {
+      if (!key.empty()) w.fail(k, "one of x, y, z, face_set (plus an optional within)");
+      key = k;
+    }
+  if (key.empty()) w.fail_here("expected one of x, y, z, face_set (plus an optional within)");
   if (key == "face_set") {
     s.face_set = static_cast<int>(w.integer("face_set", 0, 1 << 30));
   } else {
@@ -87,6 +93,15 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
       s.at = w.number(key, dims::length);
     }
   }
+  if (auto r = w.optional_map("within")) {
+    for (int i = 0; i < dim; ++i) {
+      if (!r->has(kAxes[i])) continue;
+      const std::vector<double> v = r->numbers(kAxes[i], 2, dims::length);
+      if (!(v[1] > v[0])) r->fail(kAxes[i], "[lo, hi] with hi > lo");
+      s.within[i] = std::array<double, 2>{v[0], v[1]};
+    }
+    r->finish();
+  }
   w.finish();
   const std::string kind = b.one_of({"displacement", "traction"});
   s.kind = kind == "displacement" ? BoundarySpec::Kind::Displacement : BoundarySpec::Kind::Traction;
@@ -95,7 +110,7 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
     // u = s(t) G X on every component (a homogeneous deformation of the boundary).
     s.affine = true;
     s.gradient = c.matrix("gradient", dims::none);
-    const History h = c.has("scale") ? read_history(c, "scale", dims::none) : History{History::Kind::Linear, 0, 1.0};
+    const History h = c.has("scale") ? read_history(c, "scale", dims::none) : History{History::Kind::Linear, 0, 1.0, 0, 1, {}, {}};
     for (int i = 0; i < dim; ++i) s.component[i] = h;
     c.finish();
     s.unilateral = b.boolean("unilateral", false);

@@ -32,6 +32,8 @@ struct BoundarySpec {
   enum class Side { Min, Max, Both, At } side = Side::Min;
   double at = 0;
   int face_set = -1;
+  /// Optional coordinate ranges the nodes must also lie in (a platen on part of a face).
+  std::array<std::optional<std::array<double, 2>>, 3> within;
   /// Displacement components or nominal traction components (Pa, per reference area).
   std::array<std::optional<History>, 3> component;
   /// A platen: the displacement acts only while it pushes on the body; once the body would

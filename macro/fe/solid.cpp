@@ -282,6 +282,9 @@ void Solid::build_boundaries(const MacroDeck& deck) {
             break;
           case BoundarySpec::Side::At: hit = std::abs(x - s.at) < tol; break;
         }
+        for (int i = 0; i < dim_; ++i)
+          if (s.within[i] && (ca[off + i] < (*s.within[i])[0] - tol || ca[off + i] > (*s.within[i])[1] + tol))
+            hit = false;
         on[v - vstart_] = hit;
       }
     }

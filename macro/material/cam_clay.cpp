@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <iomanip>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "micro/base/error.h"
@@ -30,6 +31,8 @@ namespace {
 using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
 using AD2 = Eigen::AutoDiffScalar<Eigen::Matrix<AD1, 4, 1>>;
 
+double val(double x) { return x; }
+double val(const AD1& x) { return x.value(); }
 double val(const AD2& x) { return x.value().value(); }
 
 /// Phi(tau_1, tau_2, tau_3, a) for any scalar type (x[3] = a).
@@ -85,6 +88,20 @@ YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double 
   return y;
 }
 
+namespace {
+
+/// F and dF/dtau only (one level of forward differentiation).
+void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F, Vec3& n) {
+  AD1 x[4];
+  const double v[4] = {tau[0], tau[1], tau[2], a};
+  for (int i = 0; i < 4; ++i) x[i] = AD1(v[i], Eigen::Matrix<double, 4, 1>::Unit(i));
+  const AD1 f = yield_function(c, x);
+  F = f.value();
+  n = f.derivatives().head<3>();
+}
+
+}  // namespace
+
 PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double kappa_n) {
   const double lam = c.lame_lambda(), mu = c.shear_modulus();
   const Mat3 C = lam * Mat3::Ones() + 2 * mu * Mat3::Identity();
@@ -95,7 +112,8 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   r.kappa = kappa_n;
   if (!c.plastic) return r;
   const double a_n = c.a(kappa_n);
-  if (cam_clay_yield(c, r.tau, a_n).F <= 1e-12 * a_n) return r;
+  const double x0[4] = {r.tau[0], r.tau[1], r.tau[2], a_n};
+  if (yield_function(c, x0) <= 1e-12 * a_n) return r;
   // Phi is divided by the P-wave modulus so that every residual is a strain: the line
   // search's merit function then weighs them alike.
   const double s = lam + 2 * mu;
@@ -127,7 +145,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
     // Phi cannot be resolved better than the round-off of the stress computed from
     // e = e_trial - dlambda n, i.e. (lam + 2 mu) eps |e_trial|.
-    const double phi_tol = 1e-12 * a + 8e-16 * s * e_trial.cwiseAbs().maxCoeff();
+    const double phi_tol = 1e-12 * a + 8e-16 * s * e_trial.cwiseAbs().maxCoeff();  // Pa
     if (R.head<3>().cwiseAbs().maxCoeff() < strain_tol && std::abs(y.F) < phi_tol &&
         std::abs(R[4]) < strain_tol) {
       r.iterations = it;
@@ -147,27 +165,34 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     // a small surface, and the hardening table has kinks).
     const Vec5 dx = J.partialPivLu().solve(-R);
     const auto residual_norm = [&](const Vec3& e1, double dl1, double k1) {
-      const YieldDerivatives y1 = cam_clay_yield(c, C * e1, c.a(k1));
+      double F1;
+      Vec3 n1;
+      yield_gradient(c, C * e1, c.a(k1), F1, n1);
       Vec5 R1;
-      R1.head<3>() = e1 - e_trial + dl1 * y1.n;
-      R1[3] = y1.F / s;
-      R1[4] = k1 - kappa_n + dl1 * y1.n.sum();
+      R1.head<3>() = e1 - e_trial + dl1 * n1;
+      R1[3] = F1 / s;
+      R1[4] = k1 - kappa_n + dl1 * n1.sum();
       return R1.norm();
     };
     const double r0 = R.norm();
     double step = 1;
-    for (int ls = 0; ls < 12; ++ls, step *= 0.5) {
+    bool decreased = false;
+    for (int ls = 0; ls < 12 && !decreased; ++ls) {
       const double dl1 = std::max(0.0, dl + step * dx[3]);
-      if (residual_norm(e + step * dx.head<3>(), dl1, kappa + step * dx[4]) < (1 - 1e-4 * step) * r0)
-        break;
+      decreased = residual_norm(e + step * dx.head<3>(), dl1, kappa + step * dx[4]) < (1 - 1e-4 * step) * r0;
+      if (!decreased) step *= 0.5;
     }
+    // Near convergence the merit function sits at round-off and cannot decrease: take the
+    // full Newton step then.
+    if (!decreased) step = 1;
     e += step * dx.head<3>();
     dl = std::max(0.0, dl + step * dx[3]);  // the consistency parameter is non-negative
     kappa += step * dx[4];
   }
   FE2DEM_FAIL("Cam Clay return mapping did not converge in 60 iterations (trial elastic log "
               "strains "
-              << e_trial.transpose() << ", plastic volumetric strain " << kappa_n << ")");
+              << std::setprecision(17) << e_trial[0] << " " << e_trial[1] << " " << e_trial[2]
+              << ", plastic volumetric strain " << kappa_n << ")");
 }
 
 double pressure(const Mat3& s) { return -s.trace() / 3; }

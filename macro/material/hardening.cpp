@@ -33,15 +33,15 @@ std::size_t HardeningTable::segment(double eps) const {
 }
 
 double HardeningTable::p_c(double eps) const {
+  if (eps <= eps_.front()) return pc_.front();
+  if (eps >= eps_.back()) return pc_.back();
   const std::size_t i = segment(eps);
-  const double v = pc_[i] + (pc_[i + 1] - pc_[i]) / (eps_[i + 1] - eps_[i]) * (eps - eps_[i]);
-  return std::max(v, 1e-6 * pc_[0]);
+  return pc_[i] + (pc_[i + 1] - pc_[i]) / (eps_[i + 1] - eps_[i]) * (eps - eps_[i]);
 }
 
 double HardeningTable::slope(double eps) const {
+  if (eps < eps_.front() || eps >= eps_.back()) return 0.0;
   const std::size_t i = segment(eps);
-  const double v = pc_[i] + (pc_[i + 1] - pc_[i]) / (eps_[i + 1] - eps_[i]) * (eps - eps_[i]);
-  if (v <= 1e-6 * pc_[0]) return 0.0;
   return (pc_[i + 1] - pc_[i]) / (eps_[i + 1] - eps_[i]);
 }
 

@@ -3,9 +3,9 @@
 // Tabulated Cam Clay hardening: the hydrostatic yield stress p_c as a piecewise linear
 // function of the plastic volumetric strain (compaction positive), as Abaqus takes it
 // ("Critical state (clay) plasticity", tabular hardening) and as the thesis's Table 7
-// gives it. Beyond the last point the last segment is extended; below zero plastic strain
-// (dilation on the dry side) the first segment is extended, with p_c kept above a floor of
-// 1e-6 p_c(0) so that the surface never collapses to a point.
+// gives it. Outside the table p_c is constant, as Abaqus extrapolates tabular data: below
+// zero plastic strain (dilation on the dry side) the surface keeps its initial size instead
+// of softening to a point, and beyond the last point the material is perfectly plastic.
 #include <string>
 #include <vector>
 
