@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "apps/commands.h"
+#include "macro/fe/deck.h"
 #include "micro/base/error.h"
 #include "micro/io/deck.h"
 #include "micro/io/output.h"
@@ -97,7 +98,10 @@ int sweep(const std::vector<std::string>& args) {
   // Every case's deck is validated before anything runs.
   for (const SweepCase& c : spec.cases) {
     try {
-      (void)load_deck(c.deck, c.overrides);
+      if (spec.command == "macro")
+        (void)load_macro_deck(c.deck, c.overrides);
+      else
+        (void)load_deck(c.deck, c.overrides);
     } catch (const Error& e) {
       FE2DEM_FAIL("sweep " << file << ", case '" << c.name << "': " << e.what());
     }
@@ -120,7 +124,7 @@ int sweep(const std::vector<std::string>& args) {
   while (done < n) {
     if (next < n && static_cast<int>(running.size()) < jobs) {
       const SweepCase& c = spec.cases[next];
-      std::vector<std::string> argv = {exe, "dem", c.deck, "--out", dir.path("cases/" + c.name).string(), "--quiet"};
+      std::vector<std::string> argv = {exe, spec.command, c.deck, "--out", dir.path("cases/" + c.name).string(), "--quiet"};
       for (const std::string& o : c.overrides) {
         argv.push_back("--set");
         argv.push_back(o);

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The figure of a parameter sweep: one curve per case from the file, x and y columns
-named in the sweep's plot block (DIR/summary.json), written to DIR/sweep.png.
+named in the sweep's plot block (DIR/summary.json), optionally multiplied by scale_x and
+scale_y (e.g. -1 for compression-positive stress), written to DIR/sweep.png.
 Usage: scripts/plot_sweep.py DIR"""
 import json
 import os
@@ -31,9 +32,11 @@ def main(d):
         if c["exit_status"] != 0 or not os.path.exists(path):
             continue
         cols = read(path)
-        ax.plot(cols[plot["x"]], cols[plot["y"]], lw=1.2, label=label(c["parameters"]))
-    ax.set_xlabel(plot["x"])
-    ax.set_ylabel(plot["y"])
+        sx, sy = float(plot.get("scale_x", 1)), float(plot.get("scale_y", 1))
+        ax.plot([sx * v for v in cols[plot["x"]]], [sy * v for v in cols[plot["y"]]], lw=1.2,
+                label=label(c["parameters"]))
+    ax.set_xlabel(plot["x"] + (f" x {plot['scale_x']}" if "scale_x" in plot else ""))
+    ax.set_ylabel(plot["y"] + (f" x {plot['scale_y']}" if "scale_y" in plot else ""))
     if plot.get("logy") == "true":
         ax.set_yscale("symlog", linthresh=1e3)
     ax.grid(alpha=0.3)

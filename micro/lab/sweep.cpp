@@ -52,15 +52,20 @@ SweepSpec read_sweep(const std::string& file, const std::vector<std::string>& ex
     FE2DEM_FAIL(file << ": cannot read the sweep: " << e.what());
   }
   if (!root.IsMap()) FE2DEM_FAIL(file << ": a sweep is a YAML map (deck, grid, collect, ...)");
-  const std::set<std::string> known = {"deck", "set", "grid", "labels", "collect", "plot", "jobs"};
+  const std::set<std::string> known = {"command", "deck", "set", "grid", "labels", "collect", "plot", "jobs"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();
     if (!known.count(k))
       FE2DEM_FAIL(where(file, kv.first) << ": unknown key '" << k
-                                        << "' (valid: collect, deck, grid, jobs, labels, plot, set)");
+                                        << "' (valid: collect, command, deck, grid, jobs, labels, plot, set)");
   }
   SweepSpec spec;
   spec.file = file;
+  if (const YAML::Node c = root["command"]) {
+    spec.command = c.IsScalar() ? c.as<std::string>() : "";
+    if (spec.command != "dem" && spec.command != "macro")
+      FE2DEM_FAIL(where(file, c) << ": command = '" << yaml_text(c) << "': expected dem or macro");
+  }
   const fs::path base = fs::path(file).parent_path();
   const auto deck_path = [&](const YAML::Node& n) {
     if (!n.IsScalar()) FE2DEM_FAIL(where(file, n) << ": deck: expected a file name");

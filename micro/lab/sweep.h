@@ -21,6 +21,7 @@ struct SweepCase {
 
 struct SweepSpec {
   std::string file;
+  std::string command = "dem";  ///< the fe2dem subcommand each case runs: dem or macro
   std::vector<SweepCase> cases;
   std::vector<std::pair<std::string, std::string>> collect;  ///< column -> summary path
   nlohmann::json plot;  ///< passed on to the plot script ({file, x, y, ...}), or null
