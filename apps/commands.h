@@ -18,7 +18,7 @@ TableArgs parse_table_args(const std::vector<std::string>& args, const std::stri
 int mix(const std::vector<std::string>& args);
 /// `fe2dem sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`
 int sweep(const std::vector<std::string>& args);
-/// `fe2dem macro INPUT.yaml --out DIR [--set KEY=VALUE]... [--petsc OPTIONS] [--quiet]`
+/// `fe2dem macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY=VALUE]... [--petsc OPTIONS] [--quiet]`
 int macro(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem mold-check TABLE.csv [--out REPORT.json]`
 int mold_check(const std::vector<std::string>& args);

@@ -24,7 +24,7 @@ struct PetscSession {
 }  // namespace
 
 int macro(const std::vector<std::string>& args, const std::string& usage) {
-  std::string input, out, petsc;
+  std::string input, out, petsc, restart;
   std::vector<std::string> overrides;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -37,6 +37,8 @@ int macro(const std::vector<std::string>& args, const std::string& usage) {
       out = value("--out");
     } else if (a == "--set") {
       overrides.push_back(value("--set"));
+    } else if (a == "--restart") {
+      restart = value("--restart");
     } else if (a == "--petsc") {
       petsc += " " + value("--petsc");
     } else if (a == "--quiet") {
@@ -55,6 +57,7 @@ int macro(const std::vector<std::string>& args, const std::string& usage) {
   MacroRunOptions opt;
   opt.out = out;
   opt.petsc_options = petsc;
+  opt.restart = restart;
   opt.log = quiet ? nullptr : &std::cout;
   run_macro(deck, opt, PETSC_COMM_WORLD);
   return 0;

@@ -36,6 +36,11 @@ class MaterialPoint {
   virtual void commit() = 0;
   virtual void save(H5Group& g) const = 0;
   virtual void load(const H5Group& g) = 0;
+  /// Materials whose committed state is a few numbers also give it packed (checkpoints of
+  /// millions of points go through this); 0 means "use save/load".
+  virtual std::size_t packed_size() const { return 0; }
+  virtual void pack(double*) const {}
+  virtual void unpack(const double*) {}
   virtual std::unique_ptr<MaterialPoint> clone() const = 0;
 };
 

@@ -14,6 +14,7 @@ add_executable(fe2dem_tests
   macro/material/test_cam_clay.cpp
   macro/fe/test_solid.cpp
   macro/fe/test_ranks.cpp
+  macro/fe/test_run.cpp
   macro/test_thesis_camclay.cpp
   test_inputs.cpp
 )

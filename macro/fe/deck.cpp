@@ -239,6 +239,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   s.easy_iterations = static_cast<int>(st.integer("easy_iterations", 1, 100, 4));
   s.max_iterations = static_cast<int>(st.integer("max_iterations", 1, 1000, 25));
   s.output_interval = st.number("output_interval", dims::none, Range::non_negative(), 0.0);
+  s.checkpoint_every = static_cast<int>(st.integer("checkpoint_every", 0, 1 << 30, 0));
   if (s.dt_min > s.dt) st.fail("dt_min", "at most dt");
   st.finish();
 

@@ -63,6 +63,7 @@ struct StepControl {
   int easy_iterations = 4;     ///< steps that converge in at most this many iterations grow dt
   int max_iterations = 25;     ///< Newton iterations before a step is cut back
   double output_interval = 0;  ///< field output every this much time (0: every step)
+  int checkpoint_every = 0;    ///< accepted steps between checkpoints (0: final.h5 only)
 };
 
 struct MacroDeck {

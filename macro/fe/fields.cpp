@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
 #include "micro/io/hdf5_file.h"
 
@@ -13,26 +14,6 @@ namespace fe2dem {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Concatenation of every rank's `v` on rank 0 (empty elsewhere).
-template <class T>
-std::vector<T> gather(const std::vector<T>& v, MPI_Comm comm) {
-  int size, rank;
-  MPI_Comm_size(comm, &size);
-  MPI_Comm_rank(comm, &rank);
-  int n = static_cast<int>(v.size());
-  std::vector<int> counts(size), displs(size, 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-  int total = 0;
-  for (int r = 0; r < size; ++r) {
-    displs[r] = total;
-    total += counts[r];
-  }
-  std::vector<T> out(rank == 0 ? total : 0);
-  const MPI_Datatype t = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_INT64_T;
-  MPI_Gatherv(v.data(), n, t, out.data(), counts.data(), displs.data(), t, 0, comm);
-  return out;
-}
 
 /// Owned nodes of the solid: global node id and the local vertex point.
 void owned_nodes(const Solid& s, std::vector<std::int64_t>& ids, std::vector<PetscInt>& points) {

@@ -6,11 +6,13 @@
 #include <iomanip>
 #include <memory>
 #include <ostream>
+#include <sstream>
 
 #include "macro/fe/fields.h"
 #include "macro/fe/solid.h"
 #include "macro/material/cam_clay.h"
 #include "micro/base/error.h"
+#include "micro/io/hdf5_file.h"
 #include "micro/io/output.h"
 
 namespace fe2dem {
@@ -82,6 +84,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   long total_iterations = 0, cutbacks = 0, steps = 0, attempts = 0;
   int max_step_iterations = 0;
   nlohmann::json last;
+  std::vector<double> curve_rows;  // every row so far (they travel in checkpoints)
   const auto record = [&](long step, double t, double dt, int its) {
     const std::vector<Vec3> reac = solid.reactions();
     const Solid::Averages a = solid.averages();
@@ -108,6 +111,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
       curve->row(row);
       curve->flush();
     }
+    curve_rows.insert(curve_rows.end(), row.begin(), row.end());
     peak_compression = std::max(peak_compression, -S(dim - 1, dim - 1));
     last = {{"time", t},
             {"sigma_Pa", {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1)}},
@@ -125,8 +129,48 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   double t = 0, dt = sc.dt;
   double next_output = 0;
   const double eps_t = 1e-12 * sc.end_time;
-  // Step 0: the state at t = 0 (boundary values at t = 0, usually the unloaded body).
-  {
+  // Checkpoints: the solid's committed state, the step controls and the curve so far.
+  const auto checkpoint = [&](const std::string& name) {
+    std::unique_ptr<H5File> f;
+    std::unique_ptr<H5Group> g;
+    if (rank == 0) {
+      f = std::make_unique<H5File>((stage_dir / (name + ".tmp")).string(), H5File::Mode::Create);
+      g = std::make_unique<H5Group>(f->root().create_group("macro"));
+      g->write("controls", std::vector<double>{t, dt, next_output, peak_compression, double(steps),
+                                               double(attempts), double(cutbacks), double(total_iterations),
+                                               double(max_step_iterations)});
+      g->write("curve", curve_rows, cols.size());
+    }
+    solid.save_state(g.get());
+    if (rank == 0) {
+      g.reset();
+      f.reset();
+      std::filesystem::rename(stage_dir / (name + ".tmp"), stage_dir / name);
+    }
+  };
+  if (!opt.restart.empty()) {
+    std::unique_ptr<H5File> f;
+    std::unique_ptr<H5Group> g;
+    std::vector<double> c(9), rows;
+    if (rank == 0) {
+      f = std::make_unique<H5File>(opt.restart.string(), H5File::Mode::Read);
+      g = std::make_unique<H5Group>(f->root().open_group("macro"));
+      c = g->read_doubles("controls");
+      FE2DEM_CHECK(c.size() == 9, opt.restart.string() << ": not a macro checkpoint");
+      rows = g->read_doubles("curve", cols.size());
+    }
+    solid.load_state(g.get());
+    MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm);
+    t = c[0], dt = c[1], next_output = c[2], peak_compression = c[3];
+    steps = long(c[4]), attempts = long(c[5]), cutbacks = long(c[6]), total_iterations = long(c[7]);
+    max_step_iterations = int(c[8]);
+    if (curve)
+      for (std::size_t i = 0; i < rows.size(); i += cols.size())
+        curve->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols.size())));
+    curve_rows = rows;
+    if (log) *log << "[macro] restarted from " << opt.restart.string() << " at step " << steps << ", t = " << t << std::endl;
+  } else {
+    // Step 0: the state at t = 0 (boundary values at t = 0, usually the unloaded body).
     const Solid::StepResult r = solid.solve(0.0, dt);
     FE2DEM_CHECK(r.converged, deck.file << ": the initial state (t = 0) does not converge ("
                                         << r.reason << ")");
@@ -191,12 +235,18 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
     }
     if (attempt == 0 && r.iterations <= sc.easy_iterations) dt = std::min(dt_try * sc.grow, sc.dt_max);
     else dt = dt_try;
+    if (sc.checkpoint_every > 0 && steps % sc.checkpoint_every == 0) {
+      std::ostringstream name;
+      name << "checkpoint_" << std::setw(6) << std::setfill('0') << steps << ".h5";
+      checkpoint(name.str());
+    }
     if (log && (steps % 10 == 0 || t >= sc.end_time - eps_t))
       *log << "[macro] step " << steps << "  t = " << std::setprecision(4) << t << "  dt = " << dt_try
            << "  iterations " << r.iterations << "  p = " << last["p_Pa"].get<double>()
            << " Pa  q = " << last["q_Pa"].get<double>() << " Pa" << std::endl;
   }
 
+  checkpoint("final.h5");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   double assembly = solid.assembly_seconds(), assembly_max = assembly;
   MPI_Allreduce(MPI_IN_PLACE, &assembly_max, 1, MPI_DOUBLE, MPI_MAX, comm);

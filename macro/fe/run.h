@@ -8,6 +8,9 @@
 //                 and volumetric strains (and the volume fraction when an initial one is given)
 //   newton.csv    residual norm of every Newton iteration of every attempted step
 //   fields.h5 + fields.xmf   fields for ParaView at the output times
+//   checkpoint_STEP.h5 (every steps.checkpoint_every steps) and final.h5: the committed
+//                 state, the step controls and the curve so far; `restart` continues from
+//                 one identically (same deck, same number of ranks)
 //   summary.json  the deck as read, mesh and solver facts, step statistics, final state
 #include <filesystem>
 #include <iosfwd>
@@ -22,6 +25,7 @@ namespace fe2dem {
 struct MacroRunOptions {
   std::filesystem::path out;
   std::string petsc_options;  ///< appended after the deck's
+  std::filesystem::path restart;  ///< a checkpoint of this deck to continue from (empty: none)
   std::ostream* log = nullptr;
 };
 

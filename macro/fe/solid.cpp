@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 
+#include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
 #include "micro/base/error.h"
 
@@ -52,6 +53,7 @@ Solid::~Solid() {
   MatDestroy(&J_);
   VecDestroy(&X_);
   VecDestroy(&Xn_);
+  VecDestroy(&Xprev_);
   VecDestroy(&R_);
   VecDestroy(&Xloc_);
   VecDestroy(&fext_);
@@ -131,11 +133,13 @@ void Solid::build_mesh(const MacroDeck& deck) {
   FE2DEM_PETSC(DMCreateMatrix(dm_, &J_));
   FE2DEM_PETSC(DMCreateGlobalVector(dm_, &X_));
   FE2DEM_PETSC(VecDuplicate(X_, &Xn_));
+  FE2DEM_PETSC(VecDuplicate(X_, &Xprev_));
   FE2DEM_PETSC(VecDuplicate(X_, &R_));
   FE2DEM_PETSC(VecDuplicate(X_, &fext_));
   FE2DEM_PETSC(DMCreateLocalVector(dm_, &Xloc_));
   FE2DEM_PETSC(VecSet(X_, 0));
   FE2DEM_PETSC(VecSet(Xn_, 0));
+  FE2DEM_PETSC(VecSet(Xprev_, 0));
   FE2DEM_PETSC(VecSet(fext_, 0));
   PetscInt rend, nglob;
   FE2DEM_PETSC(VecGetOwnershipRange(X_, &rstart_, &rend));
@@ -374,11 +378,17 @@ void Solid::build_boundaries(const MacroDeck& deck) {
     }
   }
   FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
-  for (const auto& [row, c] : constraint_map_) constraints_.push_back(c);
+  rebuild_constraints();
 }
 
 void Solid::release(std::size_t b) {
   released_[b] = 1;
+  released_this_step_ = true;
+  dt_last_ = 0;  // the step is solved again without the predictor
+  rebuild_constraints();
+}
+
+void Solid::rebuild_constraints() {
   constraints_.clear();
   for (const auto& [row, c] : constraint_map_)
     if (!released_[c.boundary]) constraints_.push_back(c);
@@ -668,6 +678,10 @@ Solid::StepResult Solid::solve(double t, double dt) {
   dt_ = dt;
   cache_ok_ = false;
   FE2DEM_PETSC(VecCopy(Xn_, X_));
+  if (dt_last_ > 0) {
+    FE2DEM_PETSC(VecAXPY(X_, dt / dt_last_, Xn_));
+    FE2DEM_PETSC(VecAXPY(X_, -dt / dt_last_, Xprev_));
+  }
   set_boundary_values(X_, t);
   FE2DEM_PETSC(VecSet(fext_, 0));
   for (std::size_t b = 0; b < specs_.size(); ++b)
@@ -696,7 +710,13 @@ Solid::StepResult Solid::solve(double t, double dt) {
 void Solid::accept() {
   FE2DEM_CHECK(cache_ok_, "accept() without a converged solve");
   for (auto& m : mp_) m->commit();
+  // After a release the last increment is the body's recovery, not a trend to follow (a
+  // cohesionless material extrapolated into tension has no unique state): no predictor
+  // from it.
+  FE2DEM_PETSC(VecCopy(released_this_step_ ? X_ : Xn_, Xprev_));
   FE2DEM_PETSC(VecCopy(X_, Xn_));
+  dt_last_ = dt_;
+  released_this_step_ = false;
 }
 
 void Solid::reject() {
@@ -746,6 +766,104 @@ Vec3 Solid::boundary_value(std::size_t b, double t) const {
   for (int i = 0; i < dim_; ++i)
     if (specs_[b].component[i]) v[i] = specs_[b].component[i]->at(t);
   return v;
+}
+
+void Solid::save_state(H5Group* g) const {
+  int size;
+  MPI_Comm_size(comm_, &size);
+  // Displacements (committed and the one before, for the predictor) in PETSc's order.
+  VecScatter sc;
+  Vec X0;
+  FE2DEM_PETSC(VecScatterCreateToZero(Xn_, &sc, &X0));
+  for (const auto& [name, v] : {std::pair{"displacement", Xn_}, std::pair{"previous_displacement", Xprev_}}) {
+    FE2DEM_PETSC(VecScatterBegin(sc, v, X0, INSERT_VALUES, SCATTER_FORWARD));
+    FE2DEM_PETSC(VecScatterEnd(sc, v, X0, INSERT_VALUES, SCATTER_FORWARD));
+    if (!g) continue;
+    PetscInt n;
+    const PetscScalar* a;
+    FE2DEM_PETSC(VecGetLocalSize(X0, &n));
+    FE2DEM_PETSC(VecGetArrayRead(X0, &a));
+    g->write(name, std::vector<double>(a, a + n));
+    FE2DEM_PETSC(VecRestoreArrayRead(X0, &a));
+  }
+  if (g) {
+    g->write_scalar("last_dt", dt_last_);
+    g->write_scalar("ranks", std::int64_t(size));
+    g->write_scalar("cells", std::int64_t(global_cells_));
+    std::vector<std::int64_t> rel(released_.begin(), released_.end());
+    g->write("released", rel);
+  }
+  FE2DEM_PETSC(VecScatterDestroy(&sc));
+  FE2DEM_PETSC(VecDestroy(&X0));
+  // Material points, packed, in rank order.
+  const std::size_t k = mp_.empty() ? 0 : mp_.front()->packed_size();
+  FE2DEM_CHECK(mp_.empty() || k > 0, "checkpoint: the material has no packed state");
+  std::vector<double> st(mp_.size() * k);
+  for (std::size_t i = 0; i < mp_.size(); ++i) mp_[i]->pack(&st[i * k]);
+  std::vector<std::int64_t> counts;
+  const std::vector<double> all = gather(st, comm_, &counts);
+  if (g) {
+    g->write("material_state", all);
+    g->write("material_counts", counts);
+  }
+}
+
+void Solid::load_state(const H5Group* g) {
+  int size, rank;
+  MPI_Comm_size(comm_, &size);
+  MPI_Comm_rank(comm_, &rank);
+  std::int64_t meta[2] = {0, 0};
+  if (g) {
+    meta[0] = g->read_int("ranks");
+    meta[1] = g->read_int("cells");
+  }
+  MPI_Bcast(meta, 2, MPI_INT64_T, 0, comm_);
+  FE2DEM_CHECK(meta[0] == size, "the checkpoint was written by " << meta[0] << " ranks; restart it on "
+                                                                 << meta[0] << " (mpirun -np " << meta[0] << ")");
+  FE2DEM_CHECK(meta[1] == global_cells_, "the checkpoint has " << meta[1] << " cells, the deck's mesh "
+                                                               << global_cells_);
+  VecScatter sc;
+  Vec X0;
+  FE2DEM_PETSC(VecScatterCreateToZero(Xn_, &sc, &X0));
+  for (const auto& [name, v] : {std::pair{"displacement", Xn_}, std::pair{"previous_displacement", Xprev_}}) {
+    if (g) {
+      const std::vector<double> u = g->read_doubles(name);
+      PetscInt n;
+      FE2DEM_PETSC(VecGetLocalSize(X0, &n));
+      FE2DEM_CHECK(PetscInt(u.size()) == n, "checkpoint " << name << " has " << u.size() << " values, expected " << n);
+      PetscScalar* a;
+      FE2DEM_PETSC(VecGetArray(X0, &a));
+      std::copy(u.begin(), u.end(), a);
+      FE2DEM_PETSC(VecRestoreArray(X0, &a));
+    }
+    FE2DEM_PETSC(VecScatterBegin(sc, X0, v, INSERT_VALUES, SCATTER_REVERSE));
+    FE2DEM_PETSC(VecScatterEnd(sc, X0, v, INSERT_VALUES, SCATTER_REVERSE));
+  }
+  double last_dt = g ? g->read_double("last_dt") : 0.0;
+  MPI_Bcast(&last_dt, 1, MPI_DOUBLE, 0, comm_);
+  dt_last_ = last_dt;
+  FE2DEM_PETSC(VecScatterDestroy(&sc));
+  FE2DEM_PETSC(VecDestroy(&X0));
+  FE2DEM_PETSC(VecCopy(Xn_, X_));
+  std::vector<std::int64_t> rel(released_.size(), 0);
+  if (g) rel = g->read_ints("released");
+  FE2DEM_CHECK(rel.size() == released_.size(), "checkpoint has " << rel.size() << " boundaries, the deck "
+                                                                 << released_.size());
+  MPI_Bcast(rel.data(), static_cast<int>(rel.size()), MPI_INT64_T, 0, comm_);
+  for (std::size_t b = 0; b < rel.size(); ++b) released_[b] = rel[b] != 0;
+  rebuild_constraints();
+  std::vector<double> all;
+  std::vector<std::int64_t> counts;
+  if (g) {
+    all = g->read_doubles("material_state");
+    counts = g->read_ints("material_counts");
+  }
+  const std::vector<double> st = scatter(all, counts, comm_);
+  const std::size_t k = mp_.empty() ? 0 : mp_.front()->packed_size();
+  FE2DEM_CHECK(st.size() == mp_.size() * k, "checkpoint material state has " << st.size()
+                                                << " values on this rank, expected " << mp_.size() * k);
+  for (std::size_t i = 0; i < mp_.size(); ++i) mp_[i]->unpack(&st[i * k]);
+  cache_ok_ = false;
 }
 
 Solid::CellFields Solid::cell_fields() const {

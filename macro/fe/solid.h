@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "coupling/material_point.h"
+#include "micro/io/hdf5_file.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/element.h"
 
@@ -41,7 +42,9 @@ class Solid {
     std::vector<double> residual_norms;  ///< ||R|| at each Newton iteration (0 = initial)
   };
   /// Newton solve for the boundary values at time t (pseudo-time step dt), from the
-  /// committed state.
+  /// committed state. The initial guess extrapolates the last accepted increment (scaled
+  /// to dt), so that every Gauss point starts with a trial increment and the first
+  /// Jacobian is the plastic one where the material flows.
   StepResult solve(double t, double dt);
   void accept();
   void reject();
@@ -87,6 +90,11 @@ class Solid {
   int nodes_per_cell() const { return ref_->nodes; }
   int local_cells() const { return ncells_; }
 
+  /// Committed state (displacement, material points, released boundaries) into `g`, given
+  /// on rank 0 only (collective). A restart needs the same mesh and number of ranks.
+  void save_state(H5Group* g) const;
+  void load_state(const H5Group* g);
+
   /// Material points of the local cells (cell-major, Gauss point minor).
   std::vector<std::unique_ptr<MaterialPoint>>& material_points() { return mp_; }
 
@@ -104,13 +112,14 @@ class Solid {
   void set_boundary_values(Vec X, double t) const;
   void build_mesh(const MacroDeck& deck);
   void build_boundaries(const MacroDeck& deck);
+  void rebuild_constraints();  ///< the active constraints from the map and the released flags
   void configure_solver(const std::string& options);
   PetscInt global_dof(PetscInt vertex, int comp) const;
 
   MPI_Comm comm_;
   DM dm_ = nullptr;
   Mat J_ = nullptr;
-  Vec X_ = nullptr, Xn_ = nullptr, R_ = nullptr, Xloc_ = nullptr, fext_ = nullptr;
+  Vec X_ = nullptr, Xn_ = nullptr, Xprev_ = nullptr, R_ = nullptr, Xloc_ = nullptr, fext_ = nullptr;
   SNES snes_ = nullptr;
   const ReferenceElement* ref_ = nullptr;
   int dim_ = 3, ncells_ = 0, nq_ = 0;
@@ -130,6 +139,8 @@ class Solid {
   bool cache_ok_ = false;
   std::string last_error_;  ///< of the last failed material evaluation on this rank
   double dt_ = 1;
+  double dt_last_ = 0;  ///< the last accepted step (0: none yet), for the predictor
+  bool released_this_step_ = false;
 
   struct Constraint {
     PetscInt row;    ///< global row (owned)

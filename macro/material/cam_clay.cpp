@@ -288,6 +288,17 @@ void HenckyCamClay::save(H5Group& g) const {
   g.write_scalar("plastic_volumetric_strain", kappa_);
 }
 
+void HenckyCamClay::pack(double* out) const {
+  std::copy(Cp_inv_.data(), Cp_inv_.data() + 9, out);
+  out[9] = kappa_;
+}
+
+void HenckyCamClay::unpack(const double* in) {
+  Cp_inv_ = Eigen::Map<const Mat3>(in);
+  kappa_ = in[9];
+  has_trial_ = false;
+}
+
 void HenckyCamClay::load(const H5Group& g) {
   const std::vector<double> c = g.read_doubles("Cp_inv", 3);
   FE2DEM_CHECK(c.size() == 9, "Cp_inv has " << c.size() << " values, expected 9");

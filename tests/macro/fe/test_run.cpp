@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// `fe2dem macro` runs: restart from a checkpoint continues bit for bit, cut-backs recover
+// from failed Newton solves, and bad decks are refused with the file, key and value.
+#include <gtest/gtest.h>
+#include <petscsys.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "macro/fe/deck.h"
+#include "macro/fe/run.h"
+#include "micro/base/error.h"
+#include "micro/io/hdf5_file.h"
+#include "tests/macro/fe/macro_helpers.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kDeck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/macro_tilted_platen.yaml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+nlohmann::json run(const std::vector<std::string>& sets, const fs::path& out,
+                   const fs::path& restart = {}) {
+  MacroRunOptions opt;
+  opt.out = out;
+  opt.restart = restart;
+  return run_macro(load_macro_deck(kDeck, sets), opt, PETSC_COMM_WORLD);
+}
+
+TEST(MacroRun, RestartContinuesBitForBit) {
+  const fs::path d = test::scratch("restart");
+  const std::vector<std::string> sets = {"mesh.box.cells=[3,3,2]", "steps.end_time=0.6",
+                                         "steps.checkpoint_every=4"};
+  run(sets, d / "full");
+  ASSERT_TRUE(fs::exists(d / "full/checkpoint_000004.h5"));
+  run(sets, d / "restarted", d / "full/checkpoint_000004.h5");
+  EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
+  H5File a((d / "full/final.h5").string(), H5File::Mode::Read), b((d / "restarted/final.h5").string(), H5File::Mode::Read);
+  for (const char* k : {"displacement", "material_state"})
+    EXPECT_EQ(a.root().open_group("macro").read_doubles(k), b.root().open_group("macro").read_doubles(k)) << k;
+}
+
+TEST(MacroRun, CutBacksRecoverFromFailedSolves) {
+  // Four Newton iterations are too few for the deck's steps (they take five): steps are
+  // cut back until they converge; nothing of a failed attempt is kept, so the end state is that of a run with
+  // small steps throughout (to the step-size dependence of the plastic path).
+  const fs::path d = test::scratch("cutback");
+  const std::vector<std::string> base = {"mesh.box.cells=[2,2,2]", "steps.end_time=0.4"};
+  auto tight = base;
+  tight.push_back("steps.max_iterations=4");
+  const nlohmann::json s = run(tight, d / "tight");
+  EXPECT_GT(s["steps"]["cutbacks"].get<long>(), 0);
+  auto small = base;
+  small.push_back("steps.dt=0.00625");
+  small.push_back("steps.dt_max=0.00625");
+  const nlohmann::json r = run(small, d / "small");
+  const double pa = s["final"]["p_Pa"].get<double>(), pb = r["final"]["p_Pa"].get<double>();
+  EXPECT_NEAR(pa, pb, 0.01 * pb);
+}
+
+void expect_refused(const std::string& text, const std::string& needle) {
+  const fs::path d = test::scratch("refused");
+  const std::string f = test::write_file(d / "bad.yaml", text);
+  try {
+    (void)load_macro_deck(f);
+    ADD_FAILURE() << "accepted a deck with " << needle;
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(needle), std::string::npos) << m;
+    EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+  }
+}
+
+TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
+  const std::string mesh = "mesh: {box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [1, 1, 1]}}\n";
+  const std::string steps = "steps: {end_time: 1, dt: 0.1}\n";
+  const std::string bc = "boundary:\n  - {name: b, where: {z: min}, displacement: {z: 0}}\n";
+  const std::string mat =
+      "material: {model: cam_clay, E: 1.0e9, nu: 0.3, M: 1, K: 0.7, hardening: {points: [[0, 1], [1, 2]]}}\n";
+  expect_refused(mesh + mat + bc + steps, "K");
+  expect_refused(mesh + "material: {model: elastic, E: 1.0e9, nu: 0.6}\n" + bc + steps, "nu");
+  expect_refused(mesh +
+                     "material: {model: cam_clay, E: 1.0e9, nu: 0.3, M: 1, hardening: {points: [[0.1, 1], [1, 2]]}}\n" +
+                     bc + steps,
+                 "expected 0");
+  expect_refused(mesh + "material: {model: elastic, E: 1.0e9, nu: 0.3, colour: red}\n" + bc + steps, "colour");
+  expect_refused("mesh: {gmsh: {file: nowhere.msh}}\nmaterial: {model: elastic, E: 1, nu: 0}\n" + bc + steps,
+                 "nowhere.msh");
+  expect_refused(mesh + "material: {model: elastic, E: 1, nu: 0}\nboundary:\n  - {name: b, where: {w: min}, displacement: {z: 0}}\n" + steps,
+                 "where");
+}
+
+}  // namespace
+}  // namespace fe2dem
