@@ -30,3 +30,6 @@ gtest_discover_tests(fe2dem_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME xdmf_snapshots_open_in_paraview
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:fe2dem>
           ${PROJECT_SOURCE_DIR}/inputs/examples/periodic_triaxial.yaml)
+add_test(NAME xdmf_fields_open_in_paraview
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:fe2dem>
+          ${PROJECT_SOURCE_DIR}/inputs/examples/macro_tilted_platen.yaml macro)

@@ -37,7 +37,8 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
     *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
          << (dim == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", " << solid.global_dofs()
          << " dofs, " << size << " rank" << (size > 1 ? "s" : "") << ", material "
-         << (deck.material->plastic ? "cam_clay" : "elastic") << std::endl;
+         << (deck.material->plastic ? "cam_clay" : "elastic") << ", linear solver "
+         << solid.linear_solver() << std::endl;
 
   // Outputs (rank 0 writes; the staging folder's name travels to the other ranks).
   std::unique_ptr<OutputDir> out;
@@ -255,6 +256,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
       {"deck", deck.echo},
       {"mesh",
        {{"cells", solid.global_cells()}, {"dofs", solid.global_dofs()}, {"dim", dim}, {"ranks", size}}},
+      {"linear_solver", solid.linear_solver()},
       {"steps",
        {{"accepted", steps},
         {"attempts", attempts},
@@ -267,8 +269,10 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
        {{"wall", wall},
         {"assembly_rank0", assembly},
         {"assembly_max_rank", assembly_max},
+        {"snes_rank0", solid.solve_seconds()},
         {"residual_evaluations", solid.residual_evaluations()},
-        {"jacobian_evaluations", solid.jacobian_evaluations()}}}};
+        {"jacobian_evaluations", solid.jacobian_evaluations()},
+        {"linear_iterations", solid.linear_iterations()}}}};
   if (rank == 0) {
     curve.reset();
     newton.reset();

@@ -460,11 +460,13 @@ void Solid::configure_solver(const std::string& options) {
   FE2DEM_PETSC(KSPGetPC(ksp, &pc));
   int size;
   MPI_Comm_size(comm_, &size);
-  if (global_dofs_ <= 60000) {
-    // Direct for small problems (MUMPS across ranks).
+  (void)size;
+  if (global_dofs_ <= 20000) {
+    // Direct (MUMPS) for small problems: PETSc's own LU is ~20x slower on 3D meshes and
+    // serial only.
     FE2DEM_PETSC(KSPSetType(ksp, KSPPREONLY));
     FE2DEM_PETSC(PCSetType(pc, PCLU));
-    if (size > 1) FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else {
     // CG with smoothed-aggregation AMG on the rigid-body near-null space.
     FE2DEM_PETSC(KSPSetType(ksp, KSPCG));
@@ -507,6 +509,24 @@ void Solid::configure_solver(const std::string& options) {
   FE2DEM_PETSC(SNESSetFromOptions(snes_));
   history_.assign(1001, 0.0);
   FE2DEM_PETSC(SNESSetConvergenceHistory(snes_, history_.data(), nullptr, 1000, PETSC_TRUE));
+}
+
+std::string Solid::linear_solver() const {
+  KSP ksp;
+  PC pc;
+  KSPType kt;
+  PCType pt;
+  MatSolverType st = nullptr;
+  FE2DEM_PETSC(SNESGetKSP(snes_, &ksp));
+  FE2DEM_PETSC(KSPGetPC(ksp, &pc));
+  FE2DEM_PETSC(KSPGetType(ksp, &kt));
+  FE2DEM_PETSC(PCGetType(pc, &pt));
+  std::string s = std::string(kt) + " + " + pt;
+  if (std::string(pt) == PCLU || std::string(pt) == PCCHOLESKY) {
+    FE2DEM_PETSC(PCFactorGetMatSolverType(pc, &st));
+    if (st) s += std::string(" (") + st + ")";
+  }
+  return s;
 }
 
 bool Solid::evaluate(Vec X) {
@@ -688,7 +708,12 @@ Solid::StepResult Solid::solve(double t, double dt) {
     for (int i = 0; i < dim_; ++i)
       if (traction_unit_[b][i])
         FE2DEM_PETSC(VecAXPY(fext_, specs_[b].component[i]->at(t), traction_unit_[b][i]));
+  const auto t0 = std::chrono::steady_clock::now();
   FE2DEM_PETSC(SNESSolve(snes_, nullptr, X_));
+  t_solve_ += seconds_since(t0);
+  PetscInt lits;
+  FE2DEM_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
+  n_linear_ += lits;
   SNESConvergedReason reason;
   FE2DEM_PETSC(SNESGetConvergedReason(snes_, &reason));
   StepResult r;

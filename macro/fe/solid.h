@@ -102,6 +102,11 @@ class Solid {
   double assembly_seconds() const { return t_assembly_; }
   long residual_evaluations() const { return n_residuals_; }
   long jacobian_evaluations() const { return n_jacobians_; }
+  /// The linear solver as configured, e.g. "cg + gamg" or "preonly + lu (mumps)".
+  std::string linear_solver() const;
+  /// Time in SNESSolve (assembly, linear solves, line search) and the Krylov iterations.
+  double solve_seconds() const { return t_solve_; }
+  long linear_iterations() const { return n_linear_; }
 
  private:
   static PetscErrorCode form_function(SNES, Vec x, Vec f, void* ctx);
@@ -157,7 +162,8 @@ class Solid {
   double time_ = 0;
 
   double t_assembly_ = 0;
-  long n_residuals_ = 0, n_jacobians_ = 0;
+  long n_residuals_ = 0, n_jacobians_ = 0, n_linear_ = 0;
+  double t_solve_ = 0;
   double force_scale_ = 1;
   int max_iterations_ = 25;
   std::vector<PetscReal> history_;

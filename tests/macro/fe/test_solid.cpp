@@ -9,6 +9,8 @@
 #include "macro/material/cam_clay.h"
 #include "tests/macro/fe/macro_helpers.h"
 
+#include <set>
+
 namespace fe2dem {
 namespace {
 
@@ -192,6 +194,33 @@ TEST(MacroSolid, RejectedStepsLeaveTheCommittedStateUnchanged) {
   const auto ua = a.nodal_displacements(), ub = b.nodal_displacements();
   for (std::size_t i = 0; i < ua.size(); ++i) EXPECT_EQ(ua[i].second, ub[i].second);
   EXPECT_EQ(a.averages().plastic_volumetric_strain, b.averages().plastic_volumetric_strain);
+}
+
+}  // namespace
+}  // namespace fe2dem
+
+namespace fe2dem {
+namespace {
+
+TEST(MacroSolid, LayerMeshIsGradedGeometrically) {
+  // 4 cells over the thickness, top cell 8 times the bottom one: thicknesses h, 2h, 4h, 8h.
+  const MacroDeck deck = deck_from("layer", std::string(R"(
+mesh: {layer: {dim: 2, cells: [2, 4], lower: [0, 0], upper: [1, 1.5], grading: 8}}
+material: {model: elastic, E: 1.0e6, nu: 0.3}
+boundary:
+  - {name: base, where: {y: min}, displacement: {x: 0, y: 0}}
+  - {name: top, where: {y: max}, displacement: {y: {rate: -0.01}}}
+steps: {end_time: 1, dt: 1}
+)"));
+  HenckyCamClay proto(deck.material);
+  Solid s(deck, proto, PETSC_COMM_WORLD);
+  std::set<double> ys;
+  for (const auto& [X, u] : s.nodal_displacements()) ys.insert(std::round(X[1] * 1e12) / 1e12);
+  ASSERT_EQ(ys.size(), 5u);
+  const std::vector<double> y(ys.begin(), ys.end());
+  const double h = 1.5 / 15;  // h (1 + 2 + 4 + 8) = 1.5
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(y[k + 1] - y[k], h * std::pow(2.0, k), 1e-12);
+  ASSERT_TRUE(s.solve(1, 1).converged);
 }
 
 }  // namespace
