@@ -48,7 +48,7 @@ def main(work, lab, figdir):
         for c in s["cases"]:
             cur = read(os.path.join(d, "cases", c["name"], "curve.csv"))
             x, y = cur["eps_vol"], [-v for v in cur["szz"]]
-            ax.plot(x, [v / 1e6 for v in y], lw=1.3, label=", ".join(f"{k} = {v}" for k, v in c["parameters"].items()))
+            ax.plot(x, [v / 1e6 for v in y], lw=1.3, label=", ".join(f"{k} = {v:g}" for k, v in c["parameters"].items()))
             r = {"parameters": c["parameters"], "peak_stress_Pa": c["values"]["peak_stress_Pa"],
                  "residual_strain": c["values"]["residual_strain"]}
             r.update({f"stress_at_{e}": at(x, y, e) for e in strains})

@@ -458,19 +458,23 @@ void Solid::configure_solver(const std::string& options) {
   PC pc;
   FE2DEM_PETSC(SNESGetKSP(snes_, &ksp));
   FE2DEM_PETSC(KSPGetPC(ksp, &pc));
-  int size;
-  MPI_Comm_size(comm_, &size);
-  (void)size;
-  if (global_dofs_ <= 20000) {
-    // Direct (MUMPS) for small problems: PETSc's own LU is ~20x slower on 3D meshes and
-    // serial only.
+  std::string defaults;
+  if (global_dofs_ <= 2000) {
+    // Direct (MUMPS) for small problems. Above ~2000 dofs GAMG is faster (1.2 s against
+    // 3.3 s for two steps on 1e3 hexahedra, Debian's reference BLAS under MUMPS).
     FE2DEM_PETSC(KSPSetType(ksp, KSPPREONLY));
     FE2DEM_PETSC(PCSetType(pc, PCLU));
     FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else {
-    // CG with smoothed-aggregation AMG on the rigid-body near-null space.
-    FE2DEM_PETSC(KSPSetType(ksp, KSPCG));
+    // GMRES with smoothed-aggregation AMG on the rigid-body near-null space. The plastic
+    // tangent is not symmetric and dP/dF of a stressed body is indefinite in rotation, so
+    // not CG, and the levels are smoothed with SOR (GAMG's default Chebyshev smoother, which
+    // assumes an SPD operator, stalls here: 11 cut-backs in 24 steps against none, and
+    // 13 instead of ~230 Krylov iterations per solve, on 1e4 hexahedra).
+    FE2DEM_PETSC(KSPSetType(ksp, KSPGMRES));
+    FE2DEM_PETSC(KSPGMRESSetRestart(ksp, 100));
     FE2DEM_PETSC(PCSetType(pc, PCGAMG));
+    defaults = "-pc_gamg_sym_graph true -mg_levels_ksp_type richardson -mg_levels_pc_type sor ";
     FE2DEM_PETSC(KSPSetTolerances(ksp, 1e-8, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
     Vec xyz;
     FE2DEM_PETSC(VecDuplicate(X_, &xyz));
@@ -505,7 +509,8 @@ void Solid::configure_solver(const std::string& options) {
   // Defaults: ||R|| below 1e-13 E L^(dim-1) or 1e-10 of the step's initial residual;
   // -snes_atol, -snes_rtol, ... in the options override them.
   FE2DEM_PETSC(SNESSetTolerances(snes_, 1e-13 * force_scale_, 1e-10, 1e-14, max_iterations_, -1));
-  FE2DEM_PETSC(PetscOptionsInsertString(nullptr, options.c_str()));
+  // Our defaults first, so that the deck's and the command line's options override them.
+  FE2DEM_PETSC(PetscOptionsInsertString(nullptr, (defaults + options).c_str()));
   FE2DEM_PETSC(SNESSetFromOptions(snes_));
   history_.assign(1001, 0.0);
   FE2DEM_PETSC(SNESSetConvergenceHistory(snes_, history_.data(), nullptr, 1000, PETSC_TRUE));

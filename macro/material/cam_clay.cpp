@@ -68,7 +68,34 @@ T yield_function(const CamClayParams& c, const T* x) {
 
 }  // namespace
 
-YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a) {
+YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a,
+                                bool autodiff) {
+  if (c.K == 1.0 && !autodiff) {
+    // K = 1 in closed form: with d = p - a and S = d^2/b^2 + q^2/M^2, F = sqrt(S) - a,
+    // grad F = g / sqrt(S) - e_a and hess F = (hess S / 2) / sqrt(S) - g g^T / sqrt(S)^3,
+    // g = grad S / 2; dq^2/dtau_A = 3 s_A.
+    const double p = -tau.sum() / 3;
+    const Vec3 s = tau + p * Vec3::Ones();
+    const double b2 = (p > a ? c.beta * c.beta : 1.0), M2 = c.M * c.M;
+    const double d = p - a;
+    const double S = d * d / b2 + 1.5 * s.squaredNorm() / M2;
+    const double R = std::sqrt(S);
+    YieldDerivatives y;
+    y.F = R - a;
+    if (R == 0) {  // at the centre of the ellipse (never on the surface): no direction
+      y.F_a = -1;
+      return y;
+    }
+    const Vec3 g = -d / (3 * b2) * Vec3::Ones() + 1.5 / M2 * s;
+    const double ga = -d / b2;
+    y.n = g / R;
+    y.F_a = ga / R - 1;
+    const Mat3 Stt = Mat3::Ones() / (9 * b2) + 1.5 / M2 * (Mat3::Identity() - Mat3::Ones() / 3);
+    const double R3 = R * S;
+    y.H = Stt / R - g * g.transpose() / R3;
+    y.h = Vec3::Constant(1 / (3 * b2)) / R - g * ga / R3;
+    return y;
+  }
   AD2 x[4];
   const double v[4] = {tau[0], tau[1], tau[2], a};
   for (int i = 0; i < 4; ++i) {
@@ -92,6 +119,12 @@ namespace {
 
 /// F and dF/dtau only (one level of forward differentiation).
 void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F, Vec3& n) {
+  if (c.K == 1.0) {
+    const YieldDerivatives y = cam_clay_yield(c, tau, a);
+    F = y.F;
+    n = y.n;
+    return;
+  }
   AD1 x[4];
   const double v[4] = {tau[0], tau[1], tau[2], a};
   for (int i = 0; i < 4; ++i) x[i] = AD1(v[i], Eigen::Matrix<double, 4, 1>::Unit(i));

@@ -48,7 +48,9 @@ struct YieldDerivatives {
   Mat3 H = Mat3::Zero();  ///< d2F/dtau_A dtau_B
   Vec3 h = Vec3::Zero();  ///< d2F/dtau_A da
 };
-YieldDerivatives cam_clay_yield(const CamClayParams& p, const Vec3& tau, double a);
+/// K = 1 in closed form; otherwise (or with `autodiff`) by nested forward AutoDiff.
+YieldDerivatives cam_clay_yield(const CamClayParams& p, const Vec3& tau, double a,
+                                bool autodiff = false);
 
 /// Backward-Euler return on principal values (small strain in log strains).
 struct PrincipalReturn {

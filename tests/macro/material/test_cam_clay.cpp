@@ -114,6 +114,23 @@ TEST(CamClay, TangentWithEqualPrincipalStretches) {
   EXPECT_LT(tangent_error(m, F_hyd), 1e-6);
 }
 
+TEST(CamClay, ClosedFormYieldDerivativesMatchAutoDiff) {
+  // K = 1 has closed-form derivatives; they must equal the nested AutoDiff ones.
+  for (const double beta : {0.6, 1.0, 1.7}) {
+    auto p = params(1e8, 0.3, 0.9, beta, 1.0);
+    for (const Vec3& tau : {Vec3(-3e5, -1e5, -2.2e5), Vec3(-1e4, -5e4, 2e3), Vec3(-4e5, -4e5, -4e5)})
+      for (const double a : {5e4, 2e5}) {
+        const YieldDerivatives x = cam_clay_yield(*p, tau, a), y = cam_clay_yield(*p, tau, a, true);
+        const double scale = std::abs(y.F) + a;
+        EXPECT_NEAR(x.F, y.F, 1e-12 * scale);
+        EXPECT_NEAR(x.F_a, y.F_a, 1e-12);
+        EXPECT_LT((x.n - y.n).norm(), 1e-12);
+        EXPECT_LT((x.H - y.H).norm(), 1e-12 * y.H.norm() + 1e-20);
+        EXPECT_LT((x.h - y.h).norm(), 1e-12 * y.h.norm() + 1e-20);
+      }
+  }
+}
+
 TEST(CamClay, HydrostaticCompressionReturnsTheHardeningTable) {
   // With stiff elasticity the plastic strain is the whole volumetric log strain and the
   // Kirchhoff pressure the table's p_c; on the yield surface p = p_c exactly, whatever E.
