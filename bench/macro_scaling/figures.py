@@ -21,20 +21,26 @@ def main(work, figdir):
         s = json.load(open(p))
         its = s["steps"]["newton_iterations"]
         t = s["timing_s"]
+        if "material_rank0" not in t:  # a summary from before the split: rerun the case
+            print(f"{name}: no material timing, skipped")
+            continue
         rows.append({
             "case": name, "cells": s["mesh"]["cells"], "dofs": s["mesh"]["dofs"],
             "ranks": s["mesh"]["ranks"], "linear_solver": s["linear_solver"],
             "newton_iterations": its, "linear_iterations": t["linear_iterations"],
             "snes_s_per_iteration": t["snes_rank0"] / its,
+            "material_s_per_iteration": t["material_max_rank"] / its,
             "assembly_s_per_iteration": t["assembly_max_rank"] / its,
-            "solve_s_per_iteration": (t["snes_rank0"] - t["assembly_rank0"]) / its,
+            "solve_s_per_iteration": (t["snes_rank0"] - t["material_rank0"] - t["assembly_rank0"]) / its,
+            "material_balance_min_over_max": t["material_min_rank"] / t["material_max_rank"],
             "wall_s": t["wall"],
         })
     json.dump(rows, open(os.path.join(work, "results.json"), "w"), indent=1)
     for r in rows:
         print(f"{r['case']:16s} {r['cells']:7d} cells {r['dofs']:7d} dofs {r['ranks']} rank(s) "
               f"{r['linear_solver']:22s} {r['newton_iterations']:3d} its  "
-              f"assembly {r['assembly_s_per_iteration']:.3g} s/it  solve {r['solve_s_per_iteration']:.3g} s/it  "
+              f"material {r['material_s_per_iteration']:.3g} assembly {r['assembly_s_per_iteration']:.3g} "
+              f"solve {r['solve_s_per_iteration']:.3g} total {r['snes_s_per_iteration']:.3g} s/it  "
               f"wall {r['wall_s']:.1f} s")
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
     for np_ in (1, 2):
@@ -42,11 +48,12 @@ def main(work, figdir):
         if not sel:
             continue
         x = [r["cells"] for r in sel]
-        ax.loglog(x, [r["assembly_s_per_iteration"] for r in sel], "o-", label=f"assembly, {np_} rank(s)")
+        ax.loglog(x, [r["snes_s_per_iteration"] for r in sel], "o-", label=f"total, {np_} rank(s)")
+        ax.loglog(x, [r["material_s_per_iteration"] for r in sel], "^:", label=f"material points, {np_} rank(s)")
         ax.loglog(x, [r["solve_s_per_iteration"] for r in sel], "s--", label=f"linear solve, {np_} rank(s)")
     if rows:
         x0 = min(r["cells"] for r in rows)
-        a0 = min(r["assembly_s_per_iteration"] for r in rows if r["cells"] == x0)
+        a0 = min(r["snes_s_per_iteration"] for r in rows if r["cells"] == x0)
         ax.loglog([x0, 100 * x0], [a0, 100 * a0], "k:", lw=0.8, label="linear growth")
     ax.set_xlabel("hexahedra")
     ax.set_ylabel("seconds per Newton iteration")

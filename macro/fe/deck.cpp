@@ -32,8 +32,6 @@ double History::at(double time) const {
 
 namespace {
 
-const char* kAxes[3] = {"x", "y", "z"};
-
 History read_history(InputMap& m, const std::string& key, Dim d) {
   History h;
   if (m.is_scalar(key)) {
@@ -78,6 +76,7 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   if (key.empty()) w.fail_here("expected one of x, y, z, face_set (plus an optional within)");
   if (key == "face_set") {
     s.face_set = static_cast<int>(w.integer("face_set", 0, 1 << 30));
+    if (w.has("within")) w.fail("within", "ranges only with a coordinate plane, not a face set");
   } else {
     s.axis = key == "x" ? 0 : key == "y" ? 1 : 2;
     if (s.axis >= dim) w.fail(key, "an axis of the " + std::to_string(dim) + "D mesh");
@@ -95,9 +94,9 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   }
   if (auto r = w.optional_map("within")) {
     for (int i = 0; i < dim; ++i) {
-      if (!r->has(kAxes[i])) continue;
-      const std::vector<double> v = r->numbers(kAxes[i], 2, dims::length);
-      if (!(v[1] > v[0])) r->fail(kAxes[i], "[lo, hi] with hi > lo");
+      if (!r->has(kAxisNames[i])) continue;
+      const std::vector<double> v = r->numbers(kAxisNames[i], 2, dims::length);
+      if (!(v[1] > v[0])) r->fail(kAxisNames[i], "[lo, hi] with hi > lo");
       s.within[i] = std::array<double, 2>{v[0], v[1]};
     }
     r->finish();
@@ -120,9 +119,9 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   }
   bool any = false;
   for (int i = 0; i < 3; ++i) {
-    if (!c.has(kAxes[i])) continue;
-    if (i >= dim) c.fail(kAxes[i], "a component of the " + std::to_string(dim) + "D problem");
-    s.component[i] = read_history(c, kAxes[i], kind == "displacement" ? dims::length : dims::stress);
+    if (!c.has(kAxisNames[i])) continue;
+    if (i >= dim) c.fail(kAxisNames[i], "a component of the " + std::to_string(dim) + "D problem");
+    s.component[i] = read_history(c, kAxisNames[i], kind == "displacement" ? dims::length : dims::stress);
     any = true;
   }
   if (!any) c.fail_here("no component given; expected some of x, y" + std::string(dim == 3 ? ", z" : ""));

@@ -14,6 +14,9 @@
 
 namespace fe2dem {
 
+/// Names of the coordinate axes, as decks and output columns spell them.
+inline constexpr const char* kAxisNames[3] = {"x", "y", "z"};
+
 /// A value as a function of the load-stepping time: constant, piecewise linear table
 /// (constant beyond its ends), linear (rate * t) or sine (amplitude sin(2 pi t / period)).
 struct History {

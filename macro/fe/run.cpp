@@ -17,12 +17,6 @@
 
 namespace fe2dem {
 
-namespace {
-
-const char* kAxes[3] = {"x", "y", "z"};
-
-}  // namespace
-
 nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
   int rank, size;
   MPI_Comm_rank(comm, &rank);
@@ -58,12 +52,12 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   // prescribed traction, and the reaction force of displacement boundaries.
   for (const BoundarySpec& b : deck.boundary) {
     for (int i = 0; i < dim; ++i)
-      if (b.component[i]) cols.push_back(b.name + "_u" + kAxes[i]);
+      if (b.component[i]) cols.push_back(b.name + "_u" + kAxisNames[i]);
     if (b.kind == BoundarySpec::Kind::Traction)
       for (int i = 0; i < dim; ++i)
-        if (b.component[i]) cols.push_back(b.name + "_t" + kAxes[i]);
+        if (b.component[i]) cols.push_back(b.name + "_t" + kAxisNames[i]);
     if (b.kind == BoundarySpec::Kind::Displacement)
-      for (int i = 0; i < dim; ++i) cols.push_back(b.name + "_f" + kAxes[i]);
+      for (int i = 0; i < dim; ++i) cols.push_back(b.name + "_f" + kAxisNames[i]);
   }
   for (const char* c : {"sxx", "syy", "szz", "syz", "sxz", "sxy", "p", "q", "volume", "eps_vol",
                         "eps_vol_plastic"})
@@ -249,7 +243,11 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
 
   checkpoint("final.h5");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  // Per rank: material-point time (the load balance of the trials) and assembly time.
+  double material = solid.material_seconds(), material_max = material, material_min = material;
   double assembly = solid.assembly_seconds(), assembly_max = assembly;
+  MPI_Allreduce(MPI_IN_PLACE, &material_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &material_min, 1, MPI_DOUBLE, MPI_MIN, comm);
   MPI_Allreduce(MPI_IN_PLACE, &assembly_max, 1, MPI_DOUBLE, MPI_MAX, comm);
   nlohmann::json summary = {
       {"command", "macro"},
@@ -267,6 +265,9 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
       {"peak_compressive_stress_Pa", peak_compression},
       {"timing_s",
        {{"wall", wall},
+        {"material_rank0", material},
+        {"material_max_rank", material_max},
+        {"material_min_rank", material_min},
         {"assembly_rank0", assembly},
         {"assembly_max_rank", assembly_max},
         {"snes_rank0", solid.solve_seconds()},

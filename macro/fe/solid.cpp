@@ -44,6 +44,13 @@ Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm com
   double L = 0;
   for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
   force_scale_ = deck.material->E * std::pow(L, dim_ - 1);
+  // Constrained rows carry the stiffness of one element (E h^(dim-2)) instead of 1, so that
+  // they do not stand out by 1e6 from the rest of the matrix (AMG and Krylov suffer).
+  double vol = 0;
+  for (double w : wdet_) vol += w;
+  MPI_Allreduce(MPI_IN_PLACE, &vol, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  const double h = std::pow(vol / double(global_cells_), 1.0 / dim_);
+  bc_scale_ = deck.material->E * std::pow(h, dim_ - 2);
   max_iterations_ = deck.steps.max_iterations;
   configure_solver(deck.petsc_options + " " + extra_petsc_options);
 }
@@ -466,15 +473,16 @@ void Solid::configure_solver(const std::string& options) {
     FE2DEM_PETSC(PCSetType(pc, PCLU));
     FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else {
-    // GMRES with smoothed-aggregation AMG on the rigid-body near-null space. The plastic
-    // tangent is not symmetric and dP/dF of a stressed body is indefinite in rotation, so
-    // not CG, and the levels are smoothed with SOR (GAMG's default Chebyshev smoother, which
-    // assumes an SPD operator, stalls here: 11 cut-backs in 24 steps against none, and
-    // 13 instead of ~230 Krylov iterations per solve, on 1e4 hexahedra).
+    // GMRES with smoothed-aggregation AMG on the rigid-body near-null space, the levels
+    // smoothed by 3 GMRES iterations on Jacobi. The plastic tangent is not symmetric and
+    // dP/dF of a stressed body is indefinite in rotation: CG and GAMG's default Chebyshev
+    // smoother (which assume SPD) stall - 11 cut-backs in 24 steps and ~230 Krylov
+    // iterations per solve on 1e4 hexahedra, against none and ~14 - and SOR breaks down on
+    // the zero diagonals GAMG's coarse operators get from the constrained rows (1e5 cells).
     FE2DEM_PETSC(KSPSetType(ksp, KSPGMRES));
     FE2DEM_PETSC(KSPGMRESSetRestart(ksp, 100));
     FE2DEM_PETSC(PCSetType(pc, PCGAMG));
-    defaults = "-pc_gamg_sym_graph true -mg_levels_ksp_type richardson -mg_levels_pc_type sor ";
+    defaults = "-mg_levels_ksp_type gmres -mg_levels_ksp_max_it 3 -mg_levels_pc_type jacobi ";
     FE2DEM_PETSC(KSPSetTolerances(ksp, 1e-8, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
     Vec xyz;
     FE2DEM_PETSC(VecDuplicate(X_, &xyz));
@@ -567,7 +575,7 @@ bool Solid::evaluate(Vec X) {
   FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
   int lok = ok ? 1 : 0, gok = 0;
   MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, comm_);
-  t_assembly_ += seconds_since(t0);
+  t_material_ += seconds_since(t0);
   ++n_residuals_;
   cache_ok_ = gok == 1;
   cached_vec_ = X;
@@ -640,19 +648,19 @@ void Solid::assemble_jacobian(Mat A) const {
   std::vector<PetscInt> rows;
   rows.reserve(constraints_.size());
   for (const Constraint& c : constraints_) rows.push_back(c.row);
-  FE2DEM_PETSC(MatZeroRowsColumns(A, static_cast<PetscInt>(rows.size()), rows.data(), 1.0,
+  FE2DEM_PETSC(MatZeroRowsColumns(A, static_cast<PetscInt>(rows.size()), rows.data(), bc_scale_,
                                   nullptr, nullptr));
 }
 
 PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
   auto* s = static_cast<Solid*>(ctx);
   try {
-    const auto t0 = std::chrono::steady_clock::now();
     if (!s->evaluate(x)) {
       PetscCall(SNESSetFunctionDomainError(snes));
       PetscCall(VecSet(f, NAN));
       return 0;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     s->assemble_force(f);
     PetscCall(VecAXPY(f, -1.0, s->fext_));
     // Constrained rows: u_i - u_i(t).
@@ -662,7 +670,7 @@ PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
     PetscCall(VecGetArrayRead(x, &xa));
     for (const Constraint& c : s->constraints_) {
       const PetscInt i = c.row - s->rstart_;
-      fa[i] = xa[i] - s->specs_[c.boundary].value(c.comp, c.X, s->time_);
+      fa[i] = s->bc_scale_ * (xa[i] - s->specs_[c.boundary].value(c.comp, c.X, s->time_));
     }
     PetscCall(VecRestoreArrayRead(x, &xa));
     PetscCall(VecRestoreArray(f, &fa));
@@ -676,11 +684,11 @@ PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
 PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
   auto* s = static_cast<Solid*>(ctx);
   try {
-    const auto t0 = std::chrono::steady_clock::now();
     if (!s->evaluate(x)) {
       PetscCall(SNESSetJacobianDomainError(snes));
       return 0;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     s->assemble_jacobian(A);
     ++s->n_jacobians_;
     s->t_assembly_ += seconds_since(t0);

@@ -3,9 +3,9 @@
 // The total-Lagrangian finite-strain solid on a DMPlex mesh: trilinear hexahedra (3D) or
 // bilinear plane-strain quadrilaterals (2D), one MaterialPoint per Gauss point, assembly
 // into PETSc MPIAIJ matrices and vectors, Newton with PETSc SNES on the assembled
-// consistent Jacobian. Displacement boundary values enter as rows u_i - u_i(t) of the
-// residual whose Jacobian rows and columns are replaced by the identity (the system stays
-// symmetric); tractions are nominal (dead) loads per reference area.
+// consistent Jacobian. Displacement boundary values enter as rows c (u_i - u_i(t)) of the
+// residual whose Jacobian rows and columns are replaced by c times the identity, c = E h^(dim-2)
+// the stiffness of one element; tractions are nominal (dead) loads per reference area.
 //
 // State: the committed displacement X_n and the committed material points. solve() works
 // from them and commits nothing; accept() commits, reject() restores X_n.
@@ -98,7 +98,9 @@ class Solid {
   /// Material points of the local cells (cell-major, Gauss point minor).
   std::vector<std::unique_ptr<MaterialPoint>>& material_points() { return mp_; }
 
-  /// Time spent (s, this rank) in assembly of residuals and Jacobians and in linear solves.
+  /// Time (s, this rank) in the material points (trials) and in assembling residual
+  /// vectors and Jacobian matrices from their responses.
+  double material_seconds() const { return t_material_; }
   double assembly_seconds() const { return t_assembly_; }
   long residual_evaluations() const { return n_residuals_; }
   long jacobian_evaluations() const { return n_jacobians_; }
@@ -161,10 +163,11 @@ class Solid {
   std::vector<std::array<Vec, 3>> traction_unit_;  ///< per traction boundary: unit loads
   double time_ = 0;
 
-  double t_assembly_ = 0;
+  double t_assembly_ = 0, t_material_ = 0;
   long n_residuals_ = 0, n_jacobians_ = 0, n_linear_ = 0;
   double t_solve_ = 0;
   double force_scale_ = 1;
+  double bc_scale_ = 1;  ///< diagonal of the constrained rows
   int max_iterations_ = 25;
   std::vector<PetscReal> history_;
 };
