@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "macro/fe/fields.h"
 
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
 #include "micro/io/hdf5_file.h"
+#include "micro/io/output.h"
 
 namespace fe2dem {
 
@@ -52,22 +52,14 @@ FieldWriter::FieldWriter(const Solid& s, const fs::path& h5, const fs::path& xdm
   std::vector<std::int64_t> ids;
   std::vector<PetscInt> points;
   owned_nodes(s, ids, points);
-  DM cdm;
-  Vec coords;
-  PetscSection csec, gsec;
-  FE2DEM_PETSC(DMGetCoordinateDM(s.dm(), &cdm));
-  FE2DEM_PETSC(DMGetCoordinatesLocal(s.dm(), &coords));
-  FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
+  PetscSection gsec;
   FE2DEM_PETSC(DMGetGlobalSection(s.dm(), &gsec));
-  const PetscScalar* ca;
-  FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
   std::vector<double> xyz;
-  for (PetscInt v : points) {
-    PetscInt off;
-    FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &off));
-    for (int i = 0; i < 3; ++i) xyz.push_back(i < dim_ ? ca[off + i] : 0.0);
+  {
+    const VertexCoordinates coords(s.dm());
+    for (PetscInt v : points)
+      for (int i = 0; i < 3; ++i) xyz.push_back(i < dim_ ? coords(v)[i] : 0.0);
   }
-  FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
   const auto& ref = ReferenceElement::get(dim_);
   std::vector<std::int64_t> conn;
   const auto& cv = s.cell_vertices();
@@ -169,13 +161,7 @@ void FieldWriter::write_xdmf() const {
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  const fs::path tmp = xdmf_.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
-    f << x.str();
-  }
-  fs::rename(tmp, xdmf_);
+  write_text_atomically(xdmf_, x.str());
 }
 
 }  // namespace fe2dem

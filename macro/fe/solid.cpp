@@ -164,14 +164,7 @@ void Solid::build_mesh(const MacroDeck& deck) {
   cell_gdof_.resize(cell_vertices_.size());
   dNdX_.resize(static_cast<std::size_t>(ncells_ * nq_ * nn * dim_));
   wdet_.resize(static_cast<std::size_t>(ncells_ * nq_));
-  DM cdm;
-  Vec coords;
-  PetscSection csec;
-  FE2DEM_PETSC(DMGetCoordinateDM(dm_, &cdm));
-  FE2DEM_PETSC(DMGetCoordinatesLocal(dm_, &coords));
-  FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
-  const PetscScalar* ca;
-  FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
+  const VertexCoordinates coords(dm_);
   Eigen::VectorXd N;
   Eigen::MatrixXd dN;
   for (int c = 0; c < ncells_; ++c) {
@@ -196,9 +189,8 @@ void Solid::build_mesh(const MacroDeck& deck) {
                                   << (dim_ == 3 ? "hexahedra (8)" : "quadrilaterals (4)"));
     Eigen::MatrixXd Xe(nn, dim_);
     for (int b = 0; b < nn; ++b) {
-      PetscInt off;
-      FE2DEM_PETSC(PetscSectionGetOffset(csec, cell_vertices_[c * nn + b], &off));
-      for (int i = 0; i < dim_; ++i) Xe(b, i) = ca[off + i];
+      const PetscScalar* x = coords(cell_vertices_[c * nn + b]);
+      for (int i = 0; i < dim_; ++i) Xe(b, i) = x[i];
     }
     for (int g = 0; g < nq_; ++g) {
       ref_->shape(ref_->gauss_xi[g], N, dN);
@@ -211,7 +203,22 @@ void Solid::build_mesh(const MacroDeck& deck) {
       wdet_[c * nq_ + g] = ref_->gauss_w[g] * det;
     }
   }
-  FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
+}
+
+VertexCoordinates::VertexCoordinates(DM dm) {
+  DM cdm;
+  FE2DEM_PETSC(DMGetCoordinateDM(dm, &cdm));
+  FE2DEM_PETSC(DMGetCoordinatesLocal(dm, &coords_));
+  FE2DEM_PETSC(DMGetLocalSection(cdm, &section_));
+  FE2DEM_PETSC(VecGetArrayRead(coords_, &a_));
+}
+
+VertexCoordinates::~VertexCoordinates() { VecRestoreArrayRead(coords_, &a_); }
+
+const PetscScalar* VertexCoordinates::operator()(PetscInt vertex) const {
+  PetscInt off;
+  FE2DEM_PETSC(PetscSectionGetOffset(section_, vertex, &off));
+  return a_ + off;
 }
 
 PetscInt Solid::global_dof(PetscInt vertex, int comp) const {
@@ -231,14 +238,7 @@ void Solid::build_boundaries(const MacroDeck& deck) {
     PetscInt vs;
     FE2DEM_PETSC(DMPlexGetDepthStratum(dm_, 0, &vs, &vEnd));
   }
-  DM cdm;
-  Vec coords;
-  PetscSection csec;
-  FE2DEM_PETSC(DMGetCoordinateDM(dm_, &cdm));
-  FE2DEM_PETSC(DMGetCoordinatesLocal(dm_, &coords));
-  FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
-  const PetscScalar* ca;
-  FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
+  const VertexCoordinates coords(dm_);
 
   released_.assign(specs_.size(), 0);
   boundary_rows_.assign(specs_.size(), {});
@@ -281,9 +281,8 @@ void Solid::build_boundaries(const MacroDeck& deck) {
                               << " has no faces in " << deck.mesh.file);
     } else {
       for (PetscInt v = vstart_; v < vEnd; ++v) {
-        PetscInt off;
-        FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &off));
-        const double x = ca[off + s.axis];
+        const PetscScalar* xv = coords(v);
+        const double x = xv[s.axis];
         bool hit = false;
         switch (s.side) {
           case BoundarySpec::Side::Min: hit = std::abs(x - lo[s.axis]) < tol; break;
@@ -294,7 +293,7 @@ void Solid::build_boundaries(const MacroDeck& deck) {
           case BoundarySpec::Side::At: hit = std::abs(x - s.at) < tol; break;
         }
         for (int i = 0; i < dim_; ++i)
-          if (s.within[i] && (ca[off + i] < (*s.within[i])[0] - tol || ca[off + i] > (*s.within[i])[1] + tol))
+          if (s.within[i] && (xv[i] < (*s.within[i])[0] - tol || xv[i] > (*s.within[i])[1] + tol))
             hit = false;
         on[v - vstart_] = hit;
       }
@@ -307,10 +306,8 @@ void Solid::build_boundaries(const MacroDeck& deck) {
 
     for (PetscInt v = vstart_; v < vEnd; ++v) {
       if (!on[v - vstart_]) continue;
-      PetscInt coff;
-      FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &coff));
       Vec3 X = Vec3::Zero();
-      for (int i = 0; i < dim_; ++i) X[i] = ca[coff + i];
+      for (int i = 0; i < dim_; ++i) X[i] = coords(v)[i];
       for (int i = 0; i < dim_; ++i) {
         if (!s.component[i]) continue;
         const PetscInt row = global_dof(v, i);
@@ -335,9 +332,8 @@ void Solid::build_boundaries(const MacroDeck& deck) {
     for (int c = 0; c < ncells_; ++c) {
       Eigen::MatrixXd Xe(nn, dim_);
       for (int a = 0; a < nn; ++a) {
-        PetscInt off;
-        FE2DEM_PETSC(PetscSectionGetOffset(csec, cell_vertices_[c * nn + a], &off));
-        for (int i = 0; i < dim_; ++i) Xe(a, i) = ca[off + i];
+        const PetscScalar* x = coords(cell_vertices_[c * nn + a]);
+        for (int i = 0; i < dim_; ++i) Xe(a, i) = x[i];
       }
       for (int k = 0; k < dim_; ++k)
         for (const double side : {-1.0, 1.0}) {
@@ -384,7 +380,6 @@ void Solid::build_boundaries(const MacroDeck& deck) {
       FE2DEM_PETSC(VecAssemblyEnd(traction_unit_[b][i]));
     }
   }
-  FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
   rebuild_constraints();
 }
 
@@ -413,31 +408,22 @@ bool Solid::pulls(std::size_t b, const Vec3& reaction) const {
 
 std::vector<std::pair<Vec3, Vec3>> Solid::nodal_displacements() const {
   std::vector<std::pair<Vec3, Vec3>> out;
-  DM cdm;
-  Vec coords;
-  PetscSection csec;
-  FE2DEM_PETSC(DMGetCoordinateDM(dm_, &cdm));
-  FE2DEM_PETSC(DMGetCoordinatesLocal(dm_, &coords));
-  FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
-  const PetscScalar *ca, *xa;
-  FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
+  const VertexCoordinates coords(dm_);
+  const PetscScalar* xa;
   FE2DEM_PETSC(VecGetArrayRead(X_, &xa));
   PetscInt vs, ve;
   FE2DEM_PETSC(DMPlexGetDepthStratum(dm_, 0, &vs, &ve));
   for (PetscInt v = vs; v < ve; ++v) {
     const PetscInt g = global_dof(v, 0);
     if (g < 0) continue;
-    PetscInt off;
-    FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &off));
     Vec3 X = Vec3::Zero(), u = Vec3::Zero();
     for (int i = 0; i < dim_; ++i) {
-      X[i] = ca[off + i];
+      X[i] = coords(v)[i];
       u[i] = xa[g - rstart_ + i];
     }
     out.emplace_back(X, u);
   }
   FE2DEM_PETSC(VecRestoreArrayRead(X_, &xa));
-  FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
   return out;
 }
 
@@ -486,28 +472,18 @@ void Solid::configure_solver(const std::string& options) {
     FE2DEM_PETSC(KSPSetTolerances(ksp, 1e-8, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
     Vec xyz;
     FE2DEM_PETSC(VecDuplicate(X_, &xyz));
-    DM cdm;
-    Vec coords;
-    PetscSection csec;
-    FE2DEM_PETSC(DMGetCoordinateDM(dm_, &cdm));
-    FE2DEM_PETSC(DMGetCoordinatesLocal(dm_, &coords));
-    FE2DEM_PETSC(DMGetLocalSection(cdm, &csec));
-    const PetscScalar* ca;
+    const VertexCoordinates coords(dm_);
     PetscScalar* xa;
-    FE2DEM_PETSC(VecGetArrayRead(coords, &ca));
     FE2DEM_PETSC(VecGetArray(xyz, &xa));
     PetscInt vs, ve;
     FE2DEM_PETSC(DMPlexGetDepthStratum(dm_, 0, &vs, &ve));
     for (PetscInt v = vs; v < ve; ++v) {
       const PetscInt g = global_dof(v, 0);
       if (g < 0) continue;
-      PetscInt off;
-      FE2DEM_PETSC(PetscSectionGetOffset(csec, v, &off));
-      for (int i = 0; i < dim_; ++i) xa[g - rstart_ + i] = ca[off + i];
+      for (int i = 0; i < dim_; ++i) xa[g - rstart_ + i] = coords(v)[i];
     }
     FE2DEM_PETSC(VecRestoreArray(xyz, &xa));
-    FE2DEM_PETSC(VecRestoreArrayRead(coords, &ca));
-    FE2DEM_PETSC(VecSetBlockSize(xyz, dim_));
+      FE2DEM_PETSC(VecSetBlockSize(xyz, dim_));
     MatNullSpace ns;
     FE2DEM_PETSC(MatNullSpaceCreateRigidBody(xyz, &ns));
     FE2DEM_PETSC(MatSetNearNullSpace(J_, ns));

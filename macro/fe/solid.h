@@ -24,6 +24,22 @@
 
 namespace fe2dem {
 
+/// Read access to the local vertex coordinates of a DMPlex, for the lifetime of the object.
+class VertexCoordinates {
+ public:
+  explicit VertexCoordinates(DM dm);
+  ~VertexCoordinates();
+  VertexCoordinates(const VertexCoordinates&) = delete;
+  VertexCoordinates& operator=(const VertexCoordinates&) = delete;
+  /// The coordinates (dim values) of a vertex point.
+  const PetscScalar* operator()(PetscInt vertex) const;
+
+ private:
+  Vec coords_ = nullptr;
+  PetscSection section_ = nullptr;
+  const PetscScalar* a_ = nullptr;
+};
+
 class Solid {
  public:
   /// Builds (or reads) the mesh, distributes it over `comm` and creates one material point

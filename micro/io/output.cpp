@@ -172,13 +172,7 @@ void SnapshotWriter::write_xdmf() const {
     x << "  </Grid>\n";
   }
   x << " </Domain>\n</Xdmf>\n";
-  const fs::path tmp = xdmf_.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
-    f << x.str();
-  }
-  fs::rename(tmp, xdmf_);
+  write_text_atomically(xdmf_, x.str());
 }
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -189,11 +183,16 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 void write_json(const fs::path& path, const nlohmann::json& j) {
+  write_text_atomically(path, j.dump(2) + "\n");
+}
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream f(tmp);
     FE2DEM_CHECK(f, "cannot write '" << tmp.string() << "'");
-    f << j.dump(2) << "\n";
+    f << text;
+    FE2DEM_CHECK(f.flush(), "cannot write '" << tmp.string() << "'");
   }
   fs::rename(tmp, path);
 }

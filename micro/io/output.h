@@ -74,5 +74,7 @@ std::vector<std::string> split_csv_line(const std::string& line);
 
 /// Writes JSON atomically (temporary file, then rename).
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+/// Writes a text file atomically (temporary file, then rename).
+void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace fe2dem
