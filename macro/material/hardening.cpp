@@ -54,6 +54,8 @@ HardeningTable HardeningTable::from_engineering_cauchy(const std::vector<double>
     if (!(eps_eng[i] < 1))
       FE2DEM_FAIL(where << ": engineering volumetric strain " << eps_eng[i] << " at point "
                         << i + 1 << ", expected < 1");
+    if (!(p_cauchy[i] > 0) || !std::isfinite(p_cauchy[i]))
+      FE2DEM_FAIL(where << ": point " << i + 1 << " has p_c = " << p_cauchy[i] << ", expected > 0");
     const double J = 1 - eps_eng[i];
     e[i] = -std::log(J);
     p[i] = J * p_cauchy[i];

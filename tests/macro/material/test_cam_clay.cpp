@@ -293,6 +293,13 @@ TEST(CamClay, InvalidParametersAreRefused) {
   EXPECT_THROW(HardeningTable({0.01, 0.02}, {1, 2}, "t"), Error);
   EXPECT_THROW(HardeningTable({0.0, 0.02, 0.02}, {1, 2, 3}, "t"), Error);
   EXPECT_THROW(HardeningTable({0.0, 0.02}, {1, -2}, "t"), Error);
+  // A table in engineering/Cauchy measures is checked as given, before conversion.
+  try {
+    (void)HardeningTable::from_engineering_cauchy({0.0, 0.1}, {1, -2}, "t");
+    ADD_FAILURE() << "accepted a negative p_c";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("p_c = -2,"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
