@@ -128,12 +128,7 @@ void FieldWriter::write(const Solid& s, double time) {
 void FieldWriter::write_xdmf() const {
   const std::string h5name = h5_.filename().string();
   const auto item = [&](const std::string& path, long n, int cols, const char* type) {
-    std::ostringstream o;
-    o << "<DataItem Dimensions=\"" << n;
-    if (cols > 1) o << " " << cols;
-    o << "\" NumberType=\"" << type << "\" Precision=\"8\" Format=\"HDF\">" << h5name << ":/"
-      << path << "</DataItem>";
-    return o.str();
+    return xdmf_data_item(h5name, path, static_cast<std::size_t>(n), cols, type);
   };
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"

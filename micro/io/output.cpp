@@ -140,12 +140,7 @@ void SnapshotWriter::write_xdmf() const {
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
   const auto item = [&](const std::string& path, std::size_t n, int cols, const char* type) {
-    std::ostringstream o;
-    o << "<DataItem Dimensions=\"" << n;
-    if (cols > 1) o << " " << cols;
-    o << "\" NumberType=\"" << type << "\" Precision=\"8\" Format=\"HDF\">" << h5name << ":/"
-      << path << "</DataItem>";
-    return o.str();
+    return xdmf_data_item(h5name, path, n, cols, type);
   };
   for (const char* which : {"particles", "contacts"}) {
     x << "  <Grid Name=\"" << which << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -184,6 +179,16 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 
 void write_json(const fs::path& path, const nlohmann::json& j) {
   write_text_atomically(path, j.dump(2) + "\n");
+}
+
+std::string xdmf_data_item(const std::string& h5name, const std::string& path, std::size_t n,
+                           int cols, const char* type) {
+  std::ostringstream o;
+  o << "<DataItem Dimensions=\"" << n;
+  if (cols > 1) o << " " << cols;
+  o << "\" NumberType=\"" << type << "\" Precision=\"8\" Format=\"HDF\">" << h5name << ":/"
+    << path << "</DataItem>";
+  return o.str();
 }
 
 void write_text_atomically(const fs::path& path, const std::string& text) {

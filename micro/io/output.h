@@ -74,6 +74,11 @@ std::vector<std::string> split_csv_line(const std::string& line);
 
 /// Writes JSON atomically (temporary file, then rename).
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+/// An XDMF DataItem naming dataset `path` of HDF5 file `h5name`: n rows of `cols` values
+/// (cols = 1: a vector), NumberType `type` ("Float" or "Int"), 8-byte precision.
+std::string xdmf_data_item(const std::string& h5name, const std::string& path, std::size_t n,
+                           int cols, const char* type);
+
 /// Writes a text file atomically (temporary file, then rename).
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
 
