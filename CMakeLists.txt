@@ -30,6 +30,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(micro)
+add_subdirectory(coupling)
 add_subdirectory(macro)
 add_subdirectory(apps)
 

@@ -8,6 +8,7 @@
 // commits, so the committed state is exactly the one of the last accepted step.
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "micro/io/hdf5_file.h"
 
@@ -36,11 +37,16 @@ class MaterialPoint {
   virtual void commit() = 0;
   virtual void save(H5Group& g) const = 0;
   virtual void load(const H5Group& g) = 0;
-  /// Materials whose committed state is a few numbers also give it packed (checkpoints of
-  /// millions of points go through this); 0 means "use save/load".
-  virtual std::size_t packed_size() const { return 0; }
-  virtual void pack(double*) const {}
-  virtual void unpack(const double*) {}
+  /// The committed state appended to `out` as doubles (a few for Cam Clay, a whole
+  /// particle packing for a DEM RVE): checkpoints of many points and MPI transfers go
+  /// through this rather than one HDF5 group per point.
+  virtual void pack(std::vector<double>& out) const = 0;
+  /// Restores a state written by pack() starting at `in` (at most up to `end`); returns
+  /// the end of what it read.
+  virtual const double* unpack(const double* in, const double* end) = 0;
+  /// A stiffness of the material in its committed state (Pa), the scale of the solver's
+  /// tolerances and constraint rows: Young's modulus, or a DEM packing's affine modulus.
+  virtual double stiffness_scale() const = 0;
   virtual std::unique_ptr<MaterialPoint> clone() const = 0;
 };
 

@@ -69,6 +69,21 @@ Mat3 System::stress() const {
   return contact_stress() - kinetic / volume();
 }
 
+double System::contact_power() const {
+  const Particles& P = particles;
+  const Mat3 L = cell ? cell->L() : Mat3::Zero();
+  double power = 0;
+  for (const ParticlePair& p : pairs_) {
+    if (!p.touching) continue;
+    const Vec3 r = branch(p);
+    const Vec3 n = r.normalized();
+    const double ai = P.radius[p.i] - 0.5 * p.delta, aj = P.radius[p.j] - 0.5 * p.delta;
+    const Vec3 v_c = P.v[p.i] - P.v[p.j] + L * r - (ai * P.omega[p.i] + aj * P.omega[p.j]).cross(n);
+    power -= p.force.dot(v_c);
+  }
+  return power;
+}
+
 double System::elastic_energy() const {
   double e = 0;
   const auto& a = particles.radius;

@@ -100,6 +100,12 @@ class System {
   Mat3 stress() const;
   /// Contact part of the Love-Weber stress, from the forces of the last evaluation, Pa.
   Mat3 contact_stress() const;
+  /// Power the particles deliver to their particle-particle contacts, -sum_c f_c . v_c with
+  /// v_c the relative velocity of the contact points (affine part included), W: what the
+  /// springs store and the contacts dissipate. Its time integral is the RVE's internal
+  /// work (the micro side of the Hill-Mandel condition). The rolling and torsion torques
+  /// are not recorded per contact and are left out (exact for laws without them).
+  double contact_power() const;
   /// Elastic energy stored in the contacts, J.
   double elastic_energy() const;
   /// Contact duration of the stiffest, lightest pair (undamped), s.

@@ -16,10 +16,11 @@ add_executable(fe2dem_tests
   macro/fe/test_ranks.cpp
   macro/fe/test_run.cpp
   macro/test_thesis_camclay.cpp
+  coupling/test_dem_rve.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_macro GTest::gtest_main)
+target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro GTest::gtest_main)
 target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>" FE2DEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(fe2dem_tests fe2dem)

@@ -38,19 +38,21 @@ Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm com
   resp_.resize(mp_.size());
   F_.assign(mp_.size(), Mat3::Identity());
   build_boundaries(deck);
-  // Force scale for the absolute Newton tolerance: E times the mesh's cross-section.
+  // Force scale for the absolute Newton tolerance: the material's stiffness times the
+  // mesh's cross-section.
   PetscReal lo[3], hi[3];
   FE2DEM_PETSC(DMGetBoundingBox(dm_, lo, hi));
   double L = 0;
   for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
-  force_scale_ = deck.material->E * std::pow(L, dim_ - 1);
+  const double E = prototype.stiffness_scale();
+  force_scale_ = E * std::pow(L, dim_ - 1);
   // Constrained rows carry the stiffness of one element (E h^(dim-2)) instead of 1, so that
   // they do not stand out by 1e6 from the rest of the matrix (AMG and Krylov suffer).
   double vol = 0;
   for (double w : wdet_) vol += w;
   MPI_Allreduce(MPI_IN_PLACE, &vol, 1, MPI_DOUBLE, MPI_SUM, comm_);
   const double h = std::pow(vol / double(global_cells_), 1.0 / dim_);
-  bc_scale_ = deck.material->E * std::pow(h, dim_ - 2);
+  bc_scale_ = E * std::pow(h, dim_ - 2);
   max_iterations_ = deck.steps.max_iterations;
   configure_solver(deck.petsc_options + " " + extra_petsc_options);
 }
@@ -809,11 +811,9 @@ void Solid::save_state(H5Group* g) const {
   }
   FE2DEM_PETSC(VecScatterDestroy(&sc));
   FE2DEM_PETSC(VecDestroy(&X0));
-  // Material points, packed, in rank order.
-  const std::size_t k = mp_.empty() ? 0 : mp_.front()->packed_size();
-  FE2DEM_CHECK(mp_.empty() || k > 0, "checkpoint: the material has no packed state");
-  std::vector<double> st(mp_.size() * k);
-  for (std::size_t i = 0; i < mp_.size(); ++i) mp_[i]->pack(&st[i * k]);
+  // Material points, packed one after the other (their sizes may differ), in rank order.
+  std::vector<double> st;
+  for (const auto& m : mp_) m->pack(st);
   std::vector<std::int64_t> counts;
   const std::vector<double> all = gather(st, comm_, &counts);
   if (g) {
@@ -873,10 +873,11 @@ void Solid::load_state(const H5Group* g) {
     counts = g->read_ints("material_counts");
   }
   const std::vector<double> st = scatter(all, counts, comm_);
-  const std::size_t k = mp_.empty() ? 0 : mp_.front()->packed_size();
-  FE2DEM_CHECK(st.size() == mp_.size() * k, "checkpoint material state has " << st.size()
-                                                << " values on this rank, expected " << mp_.size() * k);
-  for (std::size_t i = 0; i < mp_.size(); ++i) mp_[i]->unpack(&st[i * k]);
+  const double* in = st.data();
+  const double* end = st.data() + st.size();
+  for (auto& m : mp_) in = m->unpack(in, end);
+  FE2DEM_CHECK(in == end, "checkpoint material state has " << st.size() << " values on this rank, "
+                              << (end - in) << " more than its " << mp_.size() << " material points read");
   cache_ok_ = false;
 }
 

@@ -321,15 +321,17 @@ void HenckyCamClay::save(H5Group& g) const {
   g.write_scalar("plastic_volumetric_strain", kappa_);
 }
 
-void HenckyCamClay::pack(double* out) const {
-  std::copy(Cp_inv_.data(), Cp_inv_.data() + 9, out);
-  out[9] = kappa_;
+void HenckyCamClay::pack(std::vector<double>& out) const {
+  out.insert(out.end(), Cp_inv_.data(), Cp_inv_.data() + 9);
+  out.push_back(kappa_);
 }
 
-void HenckyCamClay::unpack(const double* in) {
+const double* HenckyCamClay::unpack(const double* in, const double* end) {
+  FE2DEM_CHECK(end - in >= 10, "packed Cam Clay state is truncated");
   Cp_inv_ = Eigen::Map<const Mat3>(in);
   kappa_ = in[9];
   has_trial_ = false;
+  return in + 10;
 }
 
 void HenckyCamClay::load(const H5Group& g) {

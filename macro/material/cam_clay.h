@@ -81,9 +81,9 @@ class HenckyCamClay final : public MaterialPoint {
   std::unique_ptr<MaterialPoint> clone() const override {
     return std::make_unique<HenckyCamClay>(*this);
   }
-  std::size_t packed_size() const override { return 10; }
-  void pack(double* out) const override;
-  void unpack(const double* in) override;
+  void pack(std::vector<double>& out) const override;
+  const double* unpack(const double* in, const double* end) override;
+  double stiffness_scale() const override { return p_->E; }
   double plastic_volumetric_strain() const { return kappa_; }
 
  private:

@@ -236,6 +236,32 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
   }
 }
 
+// Flat packing (periodic systems): the same state as write_state, as one array of doubles
+// (integers up to 2^53 are exact).
+void put(std::vector<double>& o, const Vec3& v) { o.insert(o.end(), v.data(), v.data() + 3); }
+void put(std::vector<double>& o, const Mat3& m) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) o.push_back(m(i, j));
+}
+struct Reader {
+  const double* p;
+  const double* end;
+  double next() {
+    FE2DEM_CHECK(p < end, "packed DEM state is truncated");
+    return *p++;
+  }
+  Vec3 vec() {
+    const double a = next(), b = next();
+    return Vec3(a, b, next());
+  }
+  Mat3 mat() {
+    Mat3 m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m(i, j) = next();
+    return m;
+  }
+};
+
 RunPosition read_run(const H5Group& state) {
   auto r = state.open_group("run");
   RunPosition p;
@@ -298,6 +324,85 @@ void load_sample(const std::string& path, bool periodic, System& s) {
                "sample file '" << path << "' has no " << (periodic ? "periodic cell" : "wall box")
                                << "; the deck's boundary must match the sample's");
   read_state(g, s, false);
+}
+
+void pack_system(const System& s, std::vector<double>& o) {
+  FE2DEM_CHECK(s.cell && !s.walls, "only periodic DEM systems are packed");
+  const Particles& P = s.particles;
+  const std::size_t n = P.size();
+  o.push_back(s.time);
+  o.push_back(double(s.step));
+  o.push_back(s.growing ? 1.0 : 0.0);
+  o.push_back(double(s.n_rebuilds()));
+  o.push_back(double(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]}) put(o, *v);
+    o.push_back(P.radius[i]);
+    o.push_back(P.mass[i]);
+    o.push_back(P.inertia[i]);
+    for (int d = 0; d < 3; ++d) o.push_back(double(P.image[i][d]));
+  }
+  put(o, s.cell->H());
+  put(o, s.cell->L());
+  put(o, s.cell->H_stage());
+  o.push_back(s.cell->stage_t0());
+  o.push_back(double(s.pairs().size()));
+  double row[kHistCols];
+  for (const ParticlePair& pr : s.pairs()) {
+    for (double v : {double(pr.i), double(pr.j), double(pr.shift[0]), double(pr.shift[1]),
+                     double(pr.shift[2]), pr.touching ? 1.0 : 0.0})
+      o.push_back(v);
+    pack_history(pr.history, pr.delta, pr.fn, pr.force, row);
+    o.insert(o.end(), row, row + kHistCols);
+  }
+  const System::ListState& ref = s.list_state();
+  for (std::size_t i = 0; i < n; ++i) put(o, ref.x_ref[i]);
+  o.insert(o.end(), ref.a_ref.begin(), ref.a_ref.end());
+  put(o, ref.H_ref);
+}
+
+const double* unpack_system(const double* in, const double* end, System& s) {
+  Reader r{in, end};
+  s.time = r.next();
+  s.step = std::int64_t(r.next());
+  s.growing = r.next() != 0.0;
+  const std::int64_t n_rebuilds = std::int64_t(r.next());
+  const std::size_t n = std::size_t(r.next());
+  Particles& P = s.particles;
+  P.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (Vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]}) *v = r.vec();
+    P.radius[i] = r.next();
+    P.mass[i] = r.next();
+    P.inertia[i] = r.next();
+    const Vec3 img = r.vec();
+    P.image[i] = img.cast<int>();
+  }
+  const Mat3 H = r.mat();
+  if (!s.cell) s.cell = PeriodicCell(H);
+  s.cell->set_H(H);
+  const Mat3 L = r.mat();
+  const Mat3 H_stage = r.mat();
+  s.cell->restore_stage(H_stage, r.next(), L);
+  std::vector<ParticlePair> pairs(std::size_t(r.next()));
+  for (ParticlePair& pr : pairs) {
+    pr.i = std::uint32_t(r.next());
+    pr.j = std::uint32_t(r.next());
+    const Vec3 shift = r.vec();
+    pr.shift = shift.cast<int>();
+    pr.touching = r.next() != 0.0;
+    FE2DEM_CHECK(r.end - r.p >= std::ptrdiff_t(kHistCols), "packed DEM state is truncated");
+    unpack_history(r.p, pr.history, pr.delta, pr.fn, pr.force);
+    r.p += kHistCols;
+  }
+  System::ListState ref;
+  ref.x_ref.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ref.x_ref[i] = r.vec();
+  ref.a_ref.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ref.a_ref[i] = r.next();
+  ref.H_ref = r.mat();
+  s.restore(std::move(pairs), {}, std::move(ref), n_rebuilds);
+  return r.p;
 }
 
 }  // namespace fe2dem

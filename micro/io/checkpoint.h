@@ -37,4 +37,11 @@ RunPosition read_run_position(const std::string& path);
 /// run: particles, boundary geometry and contact histories; time and step restart at 0.
 void load_sample(const std::string& path, bool periodic, System& s);
 
+/// The state of a periodic system (as a checkpoint holds it) appended to `out` as doubles,
+/// for material points that travel through MPI and macro checkpoints.
+void pack_system(const System& s, std::vector<double>& out);
+/// Restores a state packed by pack_system into a system configured alike; returns the end
+/// of what it read.
+const double* unpack_system(const double* in, const double* end, System& s);
+
 }  // namespace fe2dem

@@ -267,6 +267,18 @@ std::string InputMap::string(const std::string& key) {
   return c.Scalar();
 }
 
+std::vector<std::string> InputMap::strings(const std::string& key) {
+  const YAML::Node c = child(key);
+  if (!c.IsSequence()) fail(key, "a list of strings");
+  std::vector<std::string> out;
+  for (const YAML::Node& e : c) {
+    if (!e.IsScalar()) fail(key, "a list of strings");
+    out.push_back(e.Scalar());
+  }
+  if (echo_) (*echo_)[key] = out;
+  return out;
+}
+
 std::string InputMap::string(const std::string& key, const std::string& fallback) {
   if (!has(key)) {
     if (echo_) (*echo_)[key] = fallback;

@@ -56,6 +56,8 @@ class InputMap {
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& fallback);
+  /// A list of strings.
+  std::vector<std::string> strings(const std::string& key);
   /// One of `choices`.
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
                      const std::string& fallback);

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "coupling/rve_spec.h"
+
+#include <ostream>
+
+#include "micro/base/error.h"
+#include "micro/io/checkpoint.h"
+#include "micro/io/deck.h"
+#include "micro/run.h"
+
+namespace fe2dem {
+
+RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
+  RveSpec s;
+  s.deck = (deck_dir / m.string("deck")).string();
+  if (!std::filesystem::exists(s.deck)) m.fail("deck", "an existing DEM deck (.yaml)");
+  if (m.has("set")) s.deck_overrides = m.strings("set");
+  if (m.has("sample")) {
+    s.sample = (deck_dir / m.string("sample")).string();
+    if (!std::filesystem::exists(*s.sample))
+      m.fail("sample", "an existing prepared sample (the final.h5 of a periodic `fe2dem dem` run)");
+  }
+  DemRveSettings& st = *s.settings;
+  st.inertial_number = m.number("inertial_number", dims::none, Range::open(0, 1), st.inertial_number);
+  st.min_substeps = int(m.integer("min_substeps", 1, 1 << 30, st.min_substeps));
+  if (auto h = m.optional_map("hold")) {
+    st.hold_tolerance = h->number("tolerance", dims::none, Range::positive(), st.hold_tolerance);
+    st.hold_window = int(h->integer("window", 1, 1 << 30, st.hold_window));
+    st.max_hold_steps = h->integer("max_steps", 1, 1LL << 40, st.max_hold_steps);
+    h->finish();
+  }
+  st.pressure_floor = m.number("pressure_floor", dims::stress, Range::positive(), st.pressure_floor);
+  const std::string t = m.choice("tangent", {"condensed", "finite_difference", "affine"}, "condensed");
+  st.tangent = t == "condensed"           ? DemRveSettings::Tangent::Condensed
+               : t == "finite_difference" ? DemRveSettings::Tangent::FiniteDifference
+                                          : DemRveSettings::Tangent::Affine;
+  st.fd_step = m.number("fd_step", dims::none, Range::open(0, 0.1), st.fd_step);
+  st.regularisation = m.number("regularisation", dims::none, Range::open(0, 1), st.regularisation);
+  st.track_work = m.boolean("track_work", st.track_work);
+  return s;
+}
+
+System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work_dir,
+                          std::ostream* log) {
+  std::string sample;
+  if (spec.sample) {
+    sample = *spec.sample;
+  } else {
+    Deck prep = load_deck(spec.deck, spec.deck_overrides);
+    FE2DEM_CHECK(prep.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
+    if (log) *log << "[rve] preparing the sample: " << spec.deck << " -> " << work_dir.string() << std::endl;
+    RunOptions opt;
+    opt.out = work_dir;
+    run_dem(prep, opt);
+    sample = (work_dir / "final.h5").string();
+  }
+  Deck d = load_deck(spec.deck, spec.deck_overrides);
+  FE2DEM_CHECK(d.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
+  load_sample(sample, true, d.system);
+  d.system.initialize();
+  if (log)
+    *log << "[rve] sample " << sample << ": " << d.system.particles.size()
+         << " particles, volume fraction " << d.system.volume_fraction() << ", p = "
+         << d.system.boundary_pressure() << " Pa" << std::endl;
+  return std::move(d.system);
+}
+
+}  // namespace fe2dem

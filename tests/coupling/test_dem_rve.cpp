@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// The DEM RVE as a material point: trial/commit semantics, state packing, the condensed
+// tangent against finite differences of the RVE, Hill-Mandel.
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "coupling/dem_rve.h"
+#include "micro/base/error.h"
+#include "tests/coupling/rve_helpers.h"
+
+namespace fe2dem {
+namespace {
+
+double rel_err(const Mat9& a, const Mat9& ref) { return (a - ref).norm() / ref.norm(); }
+
+Mat3 diag(double x, double y, double z) { return Vec3(x, y, z).asDiagonal(); }
+
+/// The small sample with friction raised to mu = 1 (its contacts stick), compacted
+/// isotropically by 3 % so that it is well jammed (Z ~ 5, few rattlers), relaxed.
+DemRve stick_rve(std::shared_ptr<DemRveSettings> st) {
+  System sys = test::small_sample();
+  sys.particle_law.sliding.mu_static = sys.particle_law.sliding.mu_dynamic = 1.0;
+  DemRve rve(sys, st);
+  rve.trial(0.97 * Mat3::Identity(), 1);
+  rve.commit();
+  // A slight unloading puts every contact on its elastic (k2) branch with a margin, so
+  // that perturbations of either sign stay on it.
+  rve.trial(0.97 * (1 + 2e-4) * Mat3::Identity(), 1);
+  rve.commit();
+  return rve;
+}
+
+TEST(DemRve, CondensedTangentMatchesFiniteDifferencesInAStickState) {
+  auto st = std::make_shared<DemRveSettings>();
+  st->hold_tolerance = 1e-6;
+  st->max_hold_steps = 200000;
+  st->fd_step = 1e-6;
+  DemRve rve = stick_rve(st);
+  // The tangent of the relaxed state: a trial at the committed F (the hold only).
+  rve.trial(rve.committed_F(), 1);
+  int touching = 0, sliding = 0;
+  for (const ParticlePair& p : rve.trial_system().pairs())
+    if (p.touching) ++touching, sliding += p.history.sliding.sliding;
+  ASSERT_GT(touching, 200);
+  EXPECT_EQ(sliding, 0) << "not a stick state";
+  const Mat9 fd = rve.tangent(DemRveSettings::Tangent::FiniteDifference);
+  const Mat9 condensed = rve.tangent(DemRveSettings::Tangent::Condensed);
+  const Mat9 affine = rve.tangent(DemRveSettings::Tangent::Affine);
+  const NetworkTangent net = rve.network(false);
+  std::cout << "[ stick state ] " << net.contacts << " contacts, " << net.rattlers
+            << " rattlers; |condensed - fd| / |fd| = " << rel_err(condensed, fd)
+            << ", |affine - fd| / |fd| = " << rel_err(affine, fd) << "\n";
+  EXPECT_LT(rel_err(condensed, fd), 0.02);
+  // The affine (Voigt) estimate ignores the fluctuations: far stiffer.
+  EXPECT_GT(rel_err(affine, fd), 0.5);
+  // The spatial tangent's shear moduli are positive, the bulk part well above them.
+  const auto C = voigt6(spatial_tangent(rve.trial_system().stress() * rve.trial_F().determinant() *
+                                            rve.trial_F().inverse().transpose(),
+                                        condensed, rve.trial_F()));
+  for (int i = 3; i < 6; ++i) EXPECT_GT(C(i, i), 0);
+  EXPECT_GT(C(0, 0), C(3, 3));
+}
+
+TEST(DemRve, TrialLeavesTheCommittedStateAndIsDeterministic) {
+  auto st = std::make_shared<DemRveSettings>();
+  DemRve rve(test::small_sample(), st);
+  std::vector<double> before, after;
+  rve.pack(before);
+  const Mat3 F = diag(1, 1, 0.995);
+  const MaterialResponse a = rve.trial(F, 1);
+  const MaterialResponse b = rve.trial(diag(1.001, 1, 0.99), 1);
+  const MaterialResponse c = rve.trial(F, 1);
+  rve.pack(after);
+  EXPECT_EQ(before, after);
+  EXPECT_EQ(a.P, c.P);  // bit for bit
+  EXPECT_EQ(a.dPdF, c.dPdF);
+  EXPECT_NE(a.P, b.P);
+  // Compression raises the axial stress above the lateral ones.
+  EXPECT_LT(a.P(2, 2), a.P(0, 0));
+  rve.commit();
+  EXPECT_EQ(rve.committed_F(), F);
+}
+
+TEST(DemRve, PackedStateContinuesIdentically) {
+  auto st = std::make_shared<DemRveSettings>();
+  DemRve rve(test::small_sample(), st);
+  rve.trial(diag(1, 1, 0.995), 1);
+  rve.commit();
+  std::vector<double> packed;
+  rve.pack(packed);
+  DemRve copy(test::small_sample(), st);
+  EXPECT_EQ(copy.unpack(packed.data(), packed.data() + packed.size()), packed.data() + packed.size());
+  const Mat3 F = diag(1, 1, 0.99);
+  EXPECT_EQ(rve.trial(F, 1).P, copy.trial(F, 1).P);
+  EXPECT_THROW(copy.unpack(packed.data(), packed.data() + packed.size() / 2), Error);
+}
+
+// Hill-Mandel: the macro work sum P : dF V0 along an oedometric path against the work the
+// particles deliver to their contacts (springs plus dissipation). The difference is the
+// over-stress of the deforming packing above the relaxed one that P reports (and what
+// background damping takes): it vanishes in the quasi-static limit of the inertial number.
+double contact_over_macro_work(double inertial_number) {
+  auto st = std::make_shared<DemRveSettings>();
+  st->track_work = true;
+  st->inertial_number = inertial_number;
+  DemRve rve(test::small_sample(), st);
+  Mat3 F_prev = Mat3::Identity();
+  Mat3 P_prev = rve.committed_system().stress();  // F = I: P = sigma
+  double macro = 0;
+  for (int k = 1; k <= 10; ++k) {
+    const Mat3 F = diag(1, 1, 1 - 2e-3 * k);
+    const MaterialResponse r = rve.trial(F, 1);
+    rve.commit();
+    macro += 0.5 * ((P_prev + r.P).cwiseProduct(F - F_prev)).sum() * rve.reference_volume();
+    F_prev = F;
+    P_prev = r.P;
+  }
+  std::cout << "[ Hill-Mandel ] I = " << inertial_number << ": macro work " << macro
+            << " J, contact work " << rve.committed_work() << " J\n";
+  EXPECT_GT(macro, 0);
+  return rve.committed_work() / macro;
+}
+
+TEST(DemRve, HillMandelMacroWorkEqualsContactWorkInTheQuasiStaticLimit) {
+  const double fast = contact_over_macro_work(1e-3), slow = contact_over_macro_work(1e-4);
+  EXPECT_NEAR(slow, 1.0, 0.04);
+  EXPECT_LT(std::abs(slow - 1), 0.5 * std::abs(fast - 1));
+}
+
+}  // namespace
+}  // namespace fe2dem
