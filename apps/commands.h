@@ -20,6 +20,8 @@ int mix(const std::vector<std::string>& args);
 int sweep(const std::vector<std::string>& args);
 /// `fe2dem macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY=VALUE]... [--petsc OPTIONS] [--quiet]`
 int macro(const std::vector<std::string>& args, const std::string& usage);
+/// `fe2dem probe INPUT.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
+int probe(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem mold-check TABLE.csv [--out REPORT.json]`
 int mold_check(const std::vector<std::string>& args);
 

@@ -28,10 +28,16 @@ const char* kUsage =
     "      or --set 'stages[2].duration=0.5' (VALUE is YAML).\n"
     "  macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY.PATH=VALUE]...\n"
     "        [--petsc OPTIONS] [--quiet]\n"
-    "      Finite-strain FE solid (Cam Clay or elastic; PETSc SNES, runs under mpirun).\n"
+    "      Finite-strain FE solid (Cam Clay, elastic, or FE2 with a DEM RVE at every Gauss\n"
+    "      point: material model dem_rve; PETSc SNES, runs under mpirun).\n"
     "      Writes DIR/curve.csv, DIR/newton.csv, DIR/fields.h5 + fields.xmf (ParaView),\n"
     "      DIR/final.h5 (checkpoint), DIR/summary.json. --petsc passes PETSc options, e.g.\n"
     "      --petsc '-snes_monitor'.\n"
+    "  probe INPUT.yaml --out DIR [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      One DEM RVE along a path (isotropic, oedometric, triaxial at constant lateral\n"
+    "      stress, simple shear, F table): DIR/probe.csv (stress, p, q, tangent, fabric,\n"
+    "      coordination, contact regimes), DIR/tangents.h5, DIR/tangent_check.csv,\n"
+    "      DIR/summary.json.\n"
     "  sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY.PATH=VALUE]... [--quiet]\n"
     "      Parameter sweep: every grid point of the sweep file is a `dem` run (`macro`\n"
     "      with `command: macro` in the sweep file; N at a time,\n"
@@ -137,6 +143,7 @@ int main(int argc, char** argv) {
     if (cmd == "mix") return fe2dem::cli::mix(args);
     if (cmd == "sweep") return fe2dem::cli::sweep(args);
     if (cmd == "macro") return fe2dem::cli::macro(args, kUsage);
+    if (cmd == "probe") return fe2dem::cli::probe(args, kUsage);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <array>
+#include <atomic>
 #include <limits>
 #include <map>
 
@@ -12,6 +13,8 @@
 #include "micro/io/checkpoint.h"
 
 namespace fe2dem {
+
+std::atomic<long> DemRve::unsettled_trials_{0};
 
 const char* tangent_name(DemRveSettings::Tangent t) {
   switch (t) {
@@ -97,12 +100,12 @@ MaterialResponse DemRve::trial(const Mat3& F_new, double) {
   trial_ = relax(F_new, 0, record_);
   F_trial_ = F_new;
   has_trial_ = true;
-  if (!record_.hold_converged && !warned_) {
+  if (!record_.hold_converged && unsettled_trials_++ == 0) {
     std::cerr << "warning: DEM RVE did not settle within max_hold_steps = "
               << settings_->max_hold_steps << " (relative stress change " << record_.hold_change
               << " > hold tolerance " << settings_->hold_tolerance
-              << "); raise max_hold_steps or lower the inertial number\n";
-    warned_ = true;
+              << "); raise max_hold_steps or lower the inertial number (reported once; the "
+                 "summary counts them)\n";
   }
   MaterialResponse r;
   r.P = first_piola(trial_, F_new);

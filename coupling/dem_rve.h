@@ -10,6 +10,7 @@
 // P = J sigma F^-T and the tangent: the condensed contact-network stiffness, central
 // finite differences of the trial map, or the affine (Voigt) estimate. The committed
 // packing is never touched by a trial; commit() adopts the last one.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -72,6 +73,9 @@ class DemRve final : public MaterialPoint {
   double committed_work() const { return work_n_; }
   double reference_volume() const { return V0_; }
   const DemRveSettings& settings() const { return *settings_; }
+  /// Trials of every RVE of this process that reached max_hold_steps (the first is reported
+  /// on stderr).
+  static long unsettled_trials() { return unsettled_trials_; }
 
  private:
   /// Relaxes a copy of the committed packing at F_new; n_sub > 0 forces the sub-step count.
@@ -89,7 +93,7 @@ class DemRve final : public MaterialPoint {
   double work_n_ = 0;
   RveTrialRecord record_;
   bool has_trial_ = false;
-  bool warned_ = false;  ///< the hold cap was reported once
+  static std::atomic<long> unsettled_trials_;
 };
 
 }  // namespace fe2dem

@@ -17,6 +17,7 @@ add_executable(fe2dem_tests
   macro/fe/test_run.cpp
   macro/test_thesis_camclay.cpp
   coupling/test_dem_rve.cpp
+  coupling/test_fe2.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -141,7 +141,7 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
 
 std::shared_ptr<CamClayParams> read_material(InputMap& m, const std::filesystem::path& deck_dir) {
   auto p = std::make_shared<CamClayParams>();
-  const std::string model = m.choice("model", {"cam_clay", "elastic"}, "cam_clay");
+  const std::string model = m.choice("model", {"cam_clay", "elastic", "dem_rve"}, "cam_clay");
   p->E = m.number("E", dims::stress, Range::positive());
   p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
   p->plastic = model == "cam_clay";
@@ -219,7 +219,12 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   mesh.finish();
 
   InputMap mat = root.map("material");
-  d.material = read_material(mat, dir);
+  if (mat.has("model") && mat.string("model") == "dem_rve") {
+    d.rve = read_rve_spec(mat, dir);
+    mat.finish();
+  } else {
+    d.material = read_material(mat, dir);
+  }
 
   for (InputMap& b : root.map_list("boundary")) d.boundary.push_back(read_boundary(b, ms.dim));
   for (std::size_t i = 0; i < d.boundary.size(); ++i)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "coupling/rve_spec.h"
 #include "macro/material/cam_clay.h"
 #include "micro/base/types.h"
 
@@ -72,7 +73,10 @@ struct StepControl {
 struct MacroDeck {
   std::string file, title;
   MeshSpec mesh;
+  /// The material: Cam Clay / elastic parameters, or (model dem_rve, FE2) the DEM RVE that
+  /// every Gauss point owns a copy of.
   std::shared_ptr<CamClayParams> material;
+  std::optional<RveSpec> rve;
   std::vector<BoundarySpec> boundary;
   StepControl steps;
   std::string petsc_options;

@@ -7,15 +7,51 @@
 #include <memory>
 #include <ostream>
 #include <sstream>
+#include <unistd.h>
 
 #include "macro/fe/fields.h"
 #include "macro/fe/solid.h"
+#include "coupling/dem_rve.h"
 #include "macro/material/cam_clay.h"
 #include "micro/base/error.h"
 #include "micro/io/hdf5_file.h"
 #include "micro/io/output.h"
 
 namespace fe2dem {
+
+namespace {
+
+/// The material every Gauss point clones. A DEM RVE without a given sample is prepared
+/// once, on rank 0, in a scratch folder; every rank then reads the same file. Returns the
+/// sample's path in `sample` (empty for Cam Clay).
+std::unique_ptr<MaterialPoint> make_prototype(const MacroDeck& deck, MPI_Comm comm,
+                                              std::ostream* log, std::filesystem::path& scratch) {
+  if (!deck.rve) return std::make_unique<HenckyCamClay>(deck.material);
+  int rank;
+  MPI_Comm_rank(comm, &rank);
+  RveSpec spec = *deck.rve;
+  if (spec.sample) return std::make_unique<DemRve>(prepare_rve_sample(spec, {}, log), spec.settings);
+  std::string dir;
+  std::optional<System> sample;
+  if (rank == 0) {
+    scratch = std::filesystem::temp_directory_path() /
+              ("fe2dem_rve_sample_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(scratch);
+    sample = prepare_rve_sample(spec, scratch, log);
+    dir = scratch.string();
+  }
+  int len = int(dir.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, comm);
+  dir.resize(std::size_t(len));
+  MPI_Bcast(dir.data(), len, MPI_CHAR, 0, comm);
+  if (!sample) {
+    spec.sample = (std::filesystem::path(dir) / "final.h5").string();
+    sample = prepare_rve_sample(spec, {}, nullptr);
+  }
+  return std::make_unique<DemRve>(std::move(*sample), spec.settings);
+}
+
+}  // namespace
 
 nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
   int rank, size;
@@ -24,14 +60,16 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   std::ostream* log = rank == 0 ? opt.log : nullptr;
   const auto t_start = std::chrono::steady_clock::now();
 
-  HenckyCamClay prototype(deck.material);
-  Solid solid(deck, prototype, comm, opt.petsc_options);
+  std::filesystem::path rve_scratch;
+  const std::unique_ptr<MaterialPoint> prototype = make_prototype(deck, comm, log, rve_scratch);
+  Solid solid(deck, *prototype, comm, opt.petsc_options);
   const int dim = solid.dim();
   if (log)
     *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
          << (dim == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", " << solid.global_dofs()
          << " dofs, " << size << " rank" << (size > 1 ? "s" : "") << ", material "
-         << (deck.material->plastic ? "cam_clay" : "elastic") << ", linear solver "
+         << (deck.rve ? "dem_rve" : deck.material->plastic ? "cam_clay" : "elastic")
+         << ", linear solver "
          << solid.linear_solver() << std::endl;
 
   // Outputs (rank 0 writes; the staging folder's name travels to the other ranks).
@@ -46,6 +84,12 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   staging.resize(static_cast<std::size_t>(len));
   MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
   const std::filesystem::path stage_dir(staging);
+  // A sample prepared for this run is kept with its outputs (the Solid's construction was
+  // collective: every rank has read it).
+  if (rank == 0 && !rve_scratch.empty()) {
+    std::filesystem::copy_file(rve_scratch / "final.h5", stage_dir / "rve_sample.h5");
+    std::filesystem::remove_all(rve_scratch);
+  }
 
   std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
   // Per boundary: the mean displacement of its nodes (the components it names), the
@@ -274,6 +318,13 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
         {"residual_evaluations", solid.residual_evaluations()},
         {"jacobian_evaluations", solid.jacobian_evaluations()},
         {"linear_iterations", solid.linear_iterations()}}}};
+  if (deck.rve) {
+    long unsettled = DemRve::unsettled_trials();
+    MPI_Allreduce(MPI_IN_PLACE, &unsettled, 1, MPI_LONG, MPI_SUM, comm);
+    summary["rve"] = {{"particles", dynamic_cast<const DemRve&>(*prototype).committed_system().particles.size()},
+                      {"tangent", tangent_name(deck.rve->settings->tangent)},
+                      {"unsettled_trials", unsettled}};
+  }
   if (rank == 0) {
     curve.reset();
     newton.reset();

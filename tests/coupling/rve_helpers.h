@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Helpers of the coupling tests: a small prepared RVE sample (inputs/rve/sample.yaml at
-// the size of its "# test:" line), made once per test process.
+// 100 particles), made once per test process.
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -11,27 +13,29 @@
 
 namespace fe2dem::test {
 
-/// The RVE spec of the small sample, its trial settings as given.
-inline RveSpec small_rve_spec(const std::vector<std::string>& extra = {}) {
+/// The RVE spec of the small sample, default trial settings.
+inline RveSpec small_rve_spec() {
   RveSpec s;
   s.deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample.yaml";
   s.deck_overrides = {"sample.generate.count=100", "boundary.periodic.box=[0.032,0.032,0.032]"};
-  for (const auto& e : extra) s.deck_overrides.push_back(e);
   return s;
 }
 
-/// The prepared small sample (100 particles, p ~ 1e5 Pa); `extra` deck overrides make a
-/// variant (prepared once per distinct list).
-inline const System& small_sample(const std::vector<std::string>& extra = {}) {
-  static std::vector<std::pair<std::vector<std::string>, std::unique_ptr<System>>> cache;
-  for (const auto& [k, s] : cache)
-    if (k == extra) return *s;
-  std::string tag = "fe2dem_rve_sample";
-  for (const auto& e : extra) tag += "_" + std::to_string(std::hash<std::string>{}(e) % 100000);
-  const auto dir = std::filesystem::temp_directory_path() / tag;
-  std::filesystem::remove_all(dir);
-  cache.emplace_back(extra, std::make_unique<System>(prepare_rve_sample(small_rve_spec(extra), dir, nullptr)));
-  return *cache.back().second;
+/// The folder of the small sample of this test process (ctest runs tests in parallel
+/// processes: each prepares its own).
+inline std::filesystem::path small_sample_dir() {
+  return std::filesystem::temp_directory_path() /
+         ("fe2dem_rve_sample_" + std::to_string(::getpid()));
+}
+
+/// The prepared small sample (100 particles, p ~ 1e5 Pa), made once per process; its
+/// checkpoint is small_sample_dir() / "final.h5".
+inline const System& small_sample() {
+  static const std::unique_ptr<System> s = [] {
+    std::filesystem::remove_all(small_sample_dir());
+    return std::make_unique<System>(prepare_rve_sample(small_rve_spec(), small_sample_dir(), nullptr));
+  }();
+  return *s;
 }
 
 }  // namespace fe2dem::test

@@ -1,0 +1,24 @@
+# FE2 uniaxial compaction of one element (docs/fe2.md): every Gauss point owns a periodic
+# DEM RVE prepared by inputs/rve/sample.yaml (500 particles, Table 6 parameters,
+# p_ref = 1e5 Pa); the element is compacted in a frictionless rigid mold to
+# eps_vol = 0.2 in 20 load steps, as the DEM uniaxial compaction of the thesis (chapter 5),
+# with the consistent tangent of the RVEs' contact networks (condensed).
+#
+# run: fe2dem macro inputs/examples/fe2_one_element.yaml --out out/fe2_one_element
+# test: --set 'material.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set steps.end_time=0.1
+title: FE2 one-element uniaxial compaction
+mesh:
+  box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}
+material:
+  model: dem_rve
+  deck: ../rve/sample.yaml     # prepared when no `sample:` (a final.h5) is given
+  inertial_number: 1.0e-3
+  hold: {tolerance: 1.0e-4, window: 200, max_steps: 20000}
+  tangent: condensed
+boundary:
+  - {name: bottom, where: {z: min}, displacement: {z: 0}}
+  - {name: side_x, where: {x: both}, displacement: {x: 0}}
+  - {name: side_y, where: {y: both}, displacement: {y: 0}}
+  - {name: top, where: {z: max}, displacement: {z: {rate: -0.02}}}
+steps: {end_time: 1, dt: 0.05, dt_max: 0.05}
+initial_volume_fraction: 0.554
