@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The subcommands of the fe2dem binary besides `dem` (apps/fe2dem.cpp holds main()).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,18 @@ struct TableArgs {
 };
 TableArgs parse_table_args(const std::vector<std::string>& args, const std::string& command,
                            const std::string& usage);
+
+/// The arguments of a job, `COMMAND INPUT.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
+/// plus the value-taking options named in `extra` (e.g. --restart, --petsc; each keeps every
+/// value given, in order); throws fe2dem::Error with `usage` on anything else.
+struct JobArgs {
+  std::string input, out;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  std::map<std::string, std::vector<std::string>> options;
+};
+JobArgs parse_job_args(const std::vector<std::string>& args, const std::string& command,
+                       const std::string& usage, const std::vector<std::string>& extra = {});
 
 /// `fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]`
 int mix(const std::vector<std::string>& args);

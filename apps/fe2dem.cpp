@@ -57,37 +57,15 @@ const char* kUsage =
     "  version\n";
 
 int run_dem_command(const std::vector<std::string>& args) {
-  std::string input, out, restart;
-  std::vector<std::string> overrides;
-  bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&](const char* flag) -> std::string {
-      if (i + 1 >= args.size()) FE2DEM_FAIL("option " << flag << " needs a value\n" << kUsage);
-      return args[++i];
-    };
-    if (a == "--out") {
-      out = value("--out");
-    } else if (a == "--restart") {
-      restart = value("--restart");
-    } else if (a == "--set") {
-      overrides.push_back(value("--set"));
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      FE2DEM_FAIL("unknown option '" << a << "'\n" << kUsage);
-    } else if (input.empty()) {
-      input = a;
-    } else {
-      FE2DEM_FAIL("unexpected argument '" << a << "'\n" << kUsage);
-    }
-  }
-  if (input.empty() || out.empty()) FE2DEM_FAIL("dem needs INPUT.yaml and --out DIR\n" << kUsage);
+  const fe2dem::cli::JobArgs j = fe2dem::cli::parse_job_args(args, "dem", kUsage, {"--restart"});
+  const std::string& input = j.input;
+  const std::string& out = j.out;
+  const bool quiet = j.quiet;
   // The whole deck is validated before anything is written.
-  fe2dem::Deck deck = fe2dem::load_deck(input, overrides);
+  fe2dem::Deck deck = fe2dem::load_deck(input, j.overrides);
   fe2dem::RunOptions opt;
   opt.out = out;
-  if (!restart.empty()) opt.restart = restart;
+  if (j.options.count("--restart")) opt.restart = j.options.at("--restart").back();
   opt.log = quiet ? nullptr : &std::cout;
   if (!quiet)
     std::cout << "[dem] " << input << ": " << deck.system.particles.size() << " particles, "

@@ -119,6 +119,36 @@ TableArgs parse_table_args(const std::vector<std::string>& args, const std::stri
   return a;
 }
 
+JobArgs parse_job_args(const std::vector<std::string>& args, const std::string& command,
+                       const std::string& usage, const std::vector<std::string>& extra) {
+  JobArgs j;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) FE2DEM_FAIL("option " << a << " needs a value\n" << usage);
+      return args[++i];
+    };
+    if (a == "--out") {
+      j.out = value();
+    } else if (a == "--set") {
+      j.overrides.push_back(value());
+    } else if (a == "--quiet") {
+      j.quiet = true;
+    } else if (std::find(extra.begin(), extra.end(), a) != extra.end()) {
+      j.options[a].push_back(value());
+    } else if (!a.empty() && a[0] == '-') {
+      FE2DEM_FAIL("unknown option '" << a << "'\n" << usage);
+    } else if (j.input.empty()) {
+      j.input = a;
+    } else {
+      FE2DEM_FAIL("unexpected argument '" << a << "'\n" << usage);
+    }
+  }
+  if (j.input.empty() || j.out.empty())
+    FE2DEM_FAIL(command << " needs INPUT.yaml and --out DIR\n" << usage);
+  return j;
+}
+
 int mold_check(const std::vector<std::string>& args) {
   const auto [table, out] =
       parse_table_args(args, "mold-check", "usage: fe2dem mold-check TABLE.csv [--out REPORT.json]");
