@@ -5,4 +5,4 @@ add_library(fe2dem_coupling
   probe.cpp
 )
 target_include_directories(fe2dem_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_coupling PUBLIC fe2dem_micro)
+target_link_libraries(fe2dem_coupling PUBLIC fe2dem_micro MPI::MPI_CXX)

@@ -56,6 +56,7 @@ class DemRve final : public MaterialPoint {
   void pack(std::vector<double>& out) const override;
   const double* unpack(const double* in, const double* end) override;
   double stiffness_scale() const override;
+  double stress_resolution() const override { return settings_->hold_tolerance; }
   std::unique_ptr<MaterialPoint> clone() const override { return std::make_unique<DemRve>(*this); }
 
   /// The tangent of the last trial by `method` (finite differences re-run trials from the

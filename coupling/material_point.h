@@ -47,6 +47,11 @@ class MaterialPoint {
   /// A stiffness of the material in its committed state (Pa), the scale of the solver's
   /// tolerances and constraint rows: Young's modulus, or a DEM packing's affine modulus.
   virtual double stiffness_scale() const = 0;
+  /// The relative accuracy of the stress a trial returns: 0 where it is exact to round-off
+  /// (Cam Clay's return mapping); a DEM RVE's stress is known to its hold tolerance. Newton
+  /// cannot reduce the residual below this fraction of the forces the elements carry, and
+  /// the solver accepts a residual of that size.
+  virtual double stress_resolution() const { return 0; }
   virtual std::unique_ptr<MaterialPoint> clone() const = 0;
 };
 

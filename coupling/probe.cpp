@@ -33,6 +33,8 @@ ProbeDeck load_probe_deck(const std::string& file, const std::vector<std::string
   const std::filesystem::path dir = std::filesystem::path(file).parent_path();
   InputMap r = root.map("rve");
   d.rve = read_rve_spec(r, dir);
+  if (d.rve.variants != 1)
+    r.fail("variants", "1 (a probe drives one RVE; probe another seed with set: [\"sample.generate.seed=...\"])");
   r.finish();
   InputMap p = root.map("path");
   ProbePath& path = d.path;
@@ -139,17 +141,29 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   MaterialResponse r;
   long unsettled = 0;
   double max_check = 0;
+  // Cost of the trials (RVE evaluations): count, time, DEM steps.
+  long trials = 0;
+  double trial_s = 0, substeps = 0, hold_steps = 0;
+  const auto timed_trial = [&](const Mat3& Fk) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MaterialResponse res = rve.trial(Fk, 1);
+    trial_s += seconds_since(t0);
+    ++trials;
+    substeps += double(rve.last_record().substeps);
+    hold_steps += double(rve.last_record().hold_steps);
+    return res;
+  };
   for (int k = 0; k <= path.steps; ++k) {
     int control_its = 0;
     if (k == 0) {
-      r = rve.trial(F, 1);
+      r = timed_trial(F);
     } else if (path.kind == "triaxial") {
       // Mixed control: the lateral stretch lambda (F_xx = F_yy) such that the mean lateral
       // Cauchy stress is -lateral_stress; Newton with the RVE's tangent.
       Mat3 Fk = path.F(k);
       Fk(0, 0) = Fk(1, 1) = F(0, 0);
       for (;;) {
-        r = rve.trial(Fk, 1);
+        r = timed_trial(Fk);
         const Mat3 s = cauchy(r.P, Fk);
         const double res = 0.5 * (s(0, 0) + s(1, 1)) + path.lateral_stress;
         if (std::abs(res) <= 1e-3 * path.lateral_stress || control_its == 20) break;
@@ -172,7 +186,7 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
       F = Fk;
     } else {
       F = path.F(k);
-      r = rve.trial(F, 1);
+      r = timed_trial(F);
     }
     const RveTrialRecord rec = rve.last_record();
     unsettled += !rec.hold_converged;
@@ -234,6 +248,11 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
                             {"particles", rve.committed_system().particles.size()},
                             {"steps", path.steps},
                             {"unsettled_trials", unsettled},
+                            {"trials", {{"count", trials},
+                                        {"seconds", trial_s},
+                                        {"per_core_second", double(trials) / trial_s},
+                                        {"substeps_mean", substeps / double(trials)},
+                                        {"hold_steps_mean", hold_steps / double(trials)}}},
                             {"sample_prepared_here", prepared_here},
                             {"wall_s", seconds_since(t_start)}};
   if (check) summary["tangent_check_max_condensed_vs_fd"] = max_check;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "coupling/rve_spec.h"
 
+#include <optional>
 #include <ostream>
 
 #include "micro/base/error.h"
@@ -37,7 +38,20 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
   st.fd_step = m.number("fd_step", dims::none, Range::open(0, 0.1), st.fd_step);
   st.regularisation = m.number("regularisation", dims::none, Range::open(0, 1), st.regularisation);
   st.track_work = m.boolean("track_work", st.track_work);
+  s.variants = int(m.integer("variants", 1, 1000, 1));
+  if (s.variants > 1 && s.sample)
+    m.fail("variants", "1 with a given `sample` (variants re-seed the deck's generated sample)");
   return s;
+}
+
+std::vector<std::string> variant_overrides(const RveSpec& spec, int k) {
+  std::vector<std::string> o = spec.deck_overrides;
+  if (k == 0) return o;
+  const Deck d = load_deck(spec.deck, o);
+  FE2DEM_CHECK(!d.sample_from && d.as_read["sample"].contains("generate"),
+               spec.deck << ": RVE variants re-seed sample.generate; this deck does not generate its sample");
+  o.push_back("sample.generate.seed=" + std::to_string(d.seed + std::uint64_t(k)));
+  return o;
 }
 
 System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work_dir,
@@ -63,6 +77,41 @@ System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work
          << " particles, volume fraction " << d.system.volume_fraction() << ", p = "
          << d.system.boundary_pressure() << " Pa" << std::endl;
   return std::move(d.system);
+}
+
+
+std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesystem::path& work_root,
+                                        MPI_Comm comm, std::ostream* log) {
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::vector<System> samples;
+  for (int k = 0; k < spec.variants; ++k) {
+    RveSpec vk = spec;
+    vk.deck_overrides = variant_overrides(spec, k);
+    const int owner = k % size;
+    std::vector<double> packed;
+    std::optional<System> mine;
+    if (rank == owner) {
+      const std::filesystem::path dir = work_root / ("variant_" + std::to_string(k));
+      std::filesystem::remove_all(dir);
+      mine = prepare_rve_sample(vk, dir, rank == 0 ? log : nullptr);
+      std::filesystem::remove_all(dir);
+      pack_system(*mine, packed);
+    }
+    long n = long(packed.size());
+    MPI_Bcast(&n, 1, MPI_LONG, owner, comm);
+    packed.resize(std::size_t(n));
+    MPI_Bcast(packed.data(), int(n), MPI_DOUBLE, owner, comm);
+    if (!mine) {
+      Deck d = load_deck(vk.deck, vk.deck_overrides);
+      const double* end = unpack_system(packed.data(), packed.data() + packed.size(), d.system);
+      FE2DEM_CHECK(end == packed.data() + packed.size(), "RVE sample " << k << ": packed state mismatch");
+      mine = std::move(d.system);
+    }
+    samples.push_back(std::move(*mine));
+  }
+  return samples;
 }
 
 }  // namespace fe2dem

@@ -4,6 +4,8 @@
 // (contact laws, density, time step), the sample itself (a checkpoint; prepared by running
 // the deck when absent) and the trial settings - the `rve` map of `fe2dem probe` and the
 // `material: {model: dem_rve}` map of `fe2dem macro` (docs/fe2.md).
+#include <mpi.h>
+
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
@@ -21,6 +23,9 @@ struct RveSpec {
   std::vector<std::string> deck_overrides;  ///< "KEY=VALUE" applied to it
   std::optional<std::string> sample;      ///< prepared checkpoint (path as resolved)
   std::shared_ptr<DemRveSettings> settings = std::make_shared<DemRveSettings>();
+  /// Number of samples: variant k > 0 is the deck re-seeded, sample.generate.seed + k
+  /// (RVE-to-RVE scatter); needs the deck to prepare them (no `sample`).
+  int variants = 1;
 };
 
 /// Reads an `rve` map; paths are relative to `deck_dir`.
@@ -30,5 +35,14 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir);
 /// running spec.deck into `work_dir` (its final.h5 is the sample). Progress to `log`.
 System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work_dir,
                           std::ostream* log);
+
+/// The deck overrides of variant k (spec.deck_overrides, and for k > 0 the new seed).
+std::vector<std::string> variant_overrides(const RveSpec& spec, int k);
+
+/// The prepared samples of every variant, on every rank of `comm`: variant k is prepared
+/// (or read, for a given sample) by rank k mod size in work_root / "variant_k", removed
+/// afterwards, and broadcast packed, so that the ranks need no shared file system.
+std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesystem::path& work_root,
+                                        MPI_Comm comm, std::ostream* log);
 
 }  // namespace fe2dem

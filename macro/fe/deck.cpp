@@ -244,6 +244,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   s.max_iterations = static_cast<int>(st.integer("max_iterations", 1, 1000, 25));
   s.output_interval = st.number("output_interval", dims::none, Range::non_negative(), 0.0);
   s.checkpoint_every = static_cast<int>(st.integer("checkpoint_every", 0, 1 << 30, 0));
+  s.force_tolerance = st.optional_number("force_tolerance", dims::none, Range{0, 0.1});
   if (s.dt_min > s.dt) st.fail("dt_min", "at most dt");
   st.finish();
 

@@ -68,6 +68,9 @@ struct StepControl {
   int max_iterations = 25;     ///< Newton iterations before a step is cut back
   double output_interval = 0;  ///< field output every this much time (0: every step)
   int checkpoint_every = 0;    ///< accepted steps between checkpoints (0: final.h5 only)
+  /// Newton also converges when ||R|| <= force_tolerance * the element forces' norm (see
+  /// Solid); unset: 3 times the material's stress resolution (0 for Cam Clay: off).
+  std::optional<double> force_tolerance;
 };
 
 struct MacroDeck {

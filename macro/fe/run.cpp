@@ -14,6 +14,7 @@
 #include "coupling/dem_rve.h"
 #include "macro/material/cam_clay.h"
 #include "micro/base/error.h"
+#include "micro/io/checkpoint.h"
 #include "micro/io/hdf5_file.h"
 #include "micro/io/output.h"
 
@@ -21,34 +22,22 @@ namespace fe2dem {
 
 namespace {
 
-/// The material every Gauss point clones. A DEM RVE without a given sample is prepared
-/// once, on rank 0, in a scratch folder; every rank then reads the same file. Returns the
-/// sample's path in `sample` (empty for Cam Clay).
-std::unique_ptr<MaterialPoint> make_prototype(const MacroDeck& deck, MPI_Comm comm,
-                                              std::ostream* log, std::filesystem::path& scratch) {
-  if (!deck.rve) return std::make_unique<HenckyCamClay>(deck.material);
-  int rank;
-  MPI_Comm_rank(comm, &rank);
-  RveSpec spec = *deck.rve;
-  if (spec.sample) return std::make_unique<DemRve>(prepare_rve_sample(spec, {}, log), spec.settings);
-  std::string dir;
-  std::optional<System> sample;
-  if (rank == 0) {
-    scratch = std::filesystem::temp_directory_path() /
-              ("fe2dem_rve_sample_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(scratch);
-    sample = prepare_rve_sample(spec, scratch, log);
-    dir = scratch.string();
+/// The materials the Gauss points clone: Cam Clay, or the prepared sample of every RVE
+/// variant (docs/fe2.md), made in per-rank scratch folders and broadcast.
+std::vector<std::unique_ptr<MaterialPoint>> make_prototypes(const MacroDeck& deck, MPI_Comm comm,
+                                                            std::ostream* log,
+                                                            std::vector<System>& samples) {
+  std::vector<std::unique_ptr<MaterialPoint>> p;
+  if (!deck.rve) {
+    p.push_back(std::make_unique<HenckyCamClay>(deck.material));
+    return p;
   }
-  int len = int(dir.size());
-  MPI_Bcast(&len, 1, MPI_INT, 0, comm);
-  dir.resize(std::size_t(len));
-  MPI_Bcast(dir.data(), len, MPI_CHAR, 0, comm);
-  if (!sample) {
-    spec.sample = (std::filesystem::path(dir) / "final.h5").string();
-    sample = prepare_rve_sample(spec, {}, nullptr);
-  }
-  return std::make_unique<DemRve>(std::move(*sample), spec.settings);
+  const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
+                                        ("fe2dem_rve_prepare_" + std::to_string(::getpid()));
+  samples = prepare_rve_samples(*deck.rve, scratch, comm, log);
+  std::filesystem::remove_all(scratch);
+  for (const System& s : samples) p.push_back(std::make_unique<DemRve>(s, deck.rve->settings));
+  return p;
 }
 
 }  // namespace
@@ -60,9 +49,10 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   std::ostream* log = rank == 0 ? opt.log : nullptr;
   const auto t_start = std::chrono::steady_clock::now();
 
-  std::filesystem::path rve_scratch;
-  const std::unique_ptr<MaterialPoint> prototype = make_prototype(deck, comm, log, rve_scratch);
-  Solid solid(deck, *prototype, comm, opt.petsc_options);
+  std::vector<System> rve_samples;
+  const std::vector<std::unique_ptr<MaterialPoint>> prototypes =
+      make_prototypes(deck, comm, log, rve_samples);
+  Solid solid(deck, prototypes, comm, opt.petsc_options);
   const int dim = solid.dim();
   if (log)
     *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
@@ -84,12 +74,15 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   staging.resize(static_cast<std::size_t>(len));
   MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
   const std::filesystem::path stage_dir(staging);
-  // A sample prepared for this run is kept with its outputs (the Solid's construction was
-  // collective: every rank has read it).
-  if (rank == 0 && !rve_scratch.empty()) {
-    std::filesystem::copy_file(rve_scratch / "final.h5", stage_dir / "rve_sample.h5");
-    std::filesystem::remove_all(rve_scratch);
-  }
+  // Samples prepared for this run are kept with its outputs (rve_sample.h5, then
+  // rve_sample_1.h5, ... for the variants), usable as `sample:` of later runs.
+  if (rank == 0 && deck.rve && !deck.rve->sample)
+    for (std::size_t k = 0; k < rve_samples.size(); ++k)
+      save_checkpoint((stage_dir / (k == 0 ? std::string("rve_sample.h5")
+                                           : "rve_sample_" + std::to_string(k) + ".h5"))
+                          .string(),
+                      rve_samples[k], RunPosition{});
+  rve_samples.clear();
 
   std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
   // Per boundary: the mean displacement of its nodes (the components it names), the
@@ -321,7 +314,8 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   if (deck.rve) {
     long unsettled = DemRve::unsettled_trials();
     MPI_Allreduce(MPI_IN_PLACE, &unsettled, 1, MPI_LONG, MPI_SUM, comm);
-    summary["rve"] = {{"particles", dynamic_cast<const DemRve&>(*prototype).committed_system().particles.size()},
+    summary["rve"] = {{"particles", dynamic_cast<const DemRve&>(*prototypes[0]).committed_system().particles.size()},
+                      {"variants", prototypes.size()},
                       {"tangent", tangent_name(deck.rve->settings->tangent)},
                       {"unsettled_trials", unsettled}};
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "macro/fe/gather.h"
@@ -24,17 +25,48 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 /// Global index of a dof from a global-section offset (ghosts are stored as -(off+1)).
 PetscInt decode(PetscInt off) { return off >= 0 ? off : -(off + 1); }
 
 }  // namespace
 
-Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm comm,
-             const std::string& extra_petsc_options)
+Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
+             MPI_Comm comm, const std::string& extra_petsc_options)
     : comm_(comm), specs_(deck.boundary) {
+  FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
   build_mesh(deck);
   mp_.reserve(static_cast<std::size_t>(ncells_ * nq_));
-  for (int i = 0; i < ncells_ * nq_; ++i) mp_.push_back(prototype.clone());
+  if (prototypes.size() == 1) {
+    for (int i = 0; i < ncells_ * nq_; ++i) mp_.push_back(prototypes[0]->clone());
+  } else {
+    // Variant of a Gauss point: a hash of its cell's centroid (rounded to 1e-9 of the
+    // mesh's size) and its index in the cell, so that the assignment depends neither on
+    // the cell numbering nor on the number of ranks.
+    PetscReal lo[3], hi[3];
+    FE2DEM_PETSC(DMGetBoundingBox(dm_, lo, hi));
+    double L = 0;
+    for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
+    const VertexCoordinates coords(dm_);
+    const int nn = ref_->nodes;
+    for (int c = 0; c < ncells_; ++c) {
+      std::uint64_t key = 0x9e3779b97f4a7c15ULL;
+      for (int i = 0; i < dim_; ++i) {
+        double x = 0;
+        for (int a = 0; a < nn; ++a) x += coords(cell_vertices_[c * nn + a])[i];
+        key = splitmix64(key ^ std::uint64_t(std::llround((x / nn - lo[i]) / (1e-9 * L))));
+      }
+      for (int g = 0; g < nq_; ++g)
+        mp_.push_back(prototypes[splitmix64(key ^ std::uint64_t(g)) % prototypes.size()]->clone());
+    }
+  }
+  const MaterialPoint& prototype = *prototypes[0];
   resp_.resize(mp_.size());
   F_.assign(mp_.size(), Mat3::Identity());
   build_boundaries(deck);
@@ -54,8 +86,23 @@ Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm com
   const double h = std::pow(vol / double(global_cells_), 1.0 / dim_);
   bc_scale_ = E * std::pow(h, dim_ - 2);
   max_iterations_ = deck.steps.max_iterations;
+  // A trial's stress is known to its stress resolution; the residual cannot be resolved
+  // below that fraction of the element forces, and Newton stops at a few times it.
+  force_tolerance_ = deck.steps.force_tolerance.value_or(3 * prototype.stress_resolution());
   configure_solver(deck.petsc_options + " " + extra_petsc_options);
 }
+
+namespace {
+std::vector<std::unique_ptr<MaterialPoint>> one(const MaterialPoint& p) {
+  std::vector<std::unique_ptr<MaterialPoint>> v;
+  v.push_back(p.clone());
+  return v;
+}
+}  // namespace
+
+Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm comm,
+             const std::string& extra_petsc_options)
+    : Solid(deck, one(prototype), comm, extra_petsc_options) {}
 
 Solid::~Solid() {
   SNESDestroy(&snes_);
@@ -495,6 +542,7 @@ void Solid::configure_solver(const std::string& options) {
   // Defaults: ||R|| below 1e-13 E L^(dim-1) or 1e-10 of the step's initial residual;
   // -snes_atol, -snes_rtol, ... in the options override them.
   FE2DEM_PETSC(SNESSetTolerances(snes_, 1e-13 * force_scale_, 1e-10, 1e-14, max_iterations_, -1));
+  FE2DEM_PETSC(SNESSetConvergenceTest(snes_, converged, this, nullptr));
   // Our defaults first, so that the deck's and the command line's options override them.
   FE2DEM_PETSC(PetscOptionsInsertString(nullptr, (defaults + options).c_str()));
   FE2DEM_PETSC(SNESSetFromOptions(snes_));
@@ -561,8 +609,9 @@ bool Solid::evaluate(Vec X) {
   return cache_ok_;
 }
 
-void Solid::assemble_force(Vec f) const {
+double Solid::assemble_force(Vec f) const {
   const int nn = ref_->nodes;
+  double flux = 0;
   FE2DEM_PETSC(VecSet(f, 0));
   std::vector<PetscInt> idx(static_cast<std::size_t>(nn * dim_));
   std::vector<PetscScalar> fe(idx.size());
@@ -582,10 +631,12 @@ void Solid::assemble_force(Vec f) const {
     }
     for (int a = 0; a < nn; ++a)
       for (int i = 0; i < dim_; ++i) idx[a * dim_ + i] = cell_gdof_[c * nn + a] + i;
+    for (double v : fe) flux += v * v;
     FE2DEM_PETSC(VecSetValues(f, nn * dim_, idx.data(), fe.data(), ADD_VALUES));
   }
   FE2DEM_PETSC(VecAssemblyBegin(f));
   FE2DEM_PETSC(VecAssemblyEnd(f));
+  return flux;
 }
 
 void Solid::assemble_jacobian(Mat A) const {
@@ -630,6 +681,21 @@ void Solid::assemble_jacobian(Mat A) const {
                                   nullptr, nullptr));
 }
 
+// PETSc's tests (atol, rtol, stol, divergence), and, for a material whose stress is known
+// only to a relative accuracy (a DEM RVE's hold tolerance), ||R|| <= force_tolerance times
+// the norm of the element force vectors - the forces that flow through the nodes, which
+// do not cancel at equilibrium as the assembled internal forces do (Abaqus' criterion
+// compares the residual with a time-averaged element force in the same spirit).
+PetscErrorCode Solid::converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                PetscReal fnorm, SNESConvergedReason* reason, void* ctx) {
+  PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
+  const auto* s = static_cast<const Solid*>(ctx);
+  if (*reason == SNES_CONVERGED_ITERATING && s->force_tolerance_ > 0 &&
+      fnorm <= s->force_tolerance_ * s->force_flux_)
+    *reason = SNES_CONVERGED_FNORM_ABS;
+  return 0;
+}
+
 PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
   auto* s = static_cast<Solid*>(ctx);
   try {
@@ -639,7 +705,9 @@ PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
       return 0;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    s->assemble_force(f);
+    double flux = s->assemble_force(f);
+    MPI_Allreduce(MPI_IN_PLACE, &flux, 1, MPI_DOUBLE, MPI_SUM, s->comm_);
+    s->force_flux_ = std::sqrt(flux);
     PetscCall(VecAXPY(f, -1.0, s->fext_));
     // Constrained rows: u_i - u_i(t).
     PetscScalar* fa;
@@ -682,6 +750,11 @@ void Solid::set_boundary_values(Vec X, double t) const {
   for (const Constraint& c : constraints_)
     xa[c.row - rstart_] = specs_[c.boundary].value(c.comp, c.X, t);
   FE2DEM_PETSC(VecRestoreArray(X, &xa));
+}
+
+void Solid::set_max_iterations(int n) {
+  max_iterations_ = n;
+  FE2DEM_PETSC(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, n, PETSC_DEFAULT));
 }
 
 Solid::StepResult Solid::solve(double t, double dt) {

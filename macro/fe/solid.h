@@ -43,8 +43,13 @@ class VertexCoordinates {
 class Solid {
  public:
   /// Builds (or reads) the mesh, distributes it over `comm` and creates one material point
-  /// per Gauss point from `prototype` (cloned). `petsc_options` are inserted before
+  /// per Gauss point, a clone of one of `prototypes` (variants, e.g. re-seeded RVEs: each
+  /// Gauss point draws one by a hash of its position, the same on any number of ranks).
+  /// The first prototype sets the solver's scales. `petsc_options` are inserted before
   /// SNESSetFromOptions (deck first, then the command line's).
+  Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
+        MPI_Comm comm, const std::string& extra_petsc_options = "");
+  /// One material for every Gauss point.
   Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm comm,
         const std::string& extra_petsc_options = "");
   ~Solid();
@@ -62,6 +67,8 @@ class Solid {
   /// to dt), so that every Gauss point starts with a trial increment and the first
   /// Jacobian is the plastic one where the material flows.
   StepResult solve(double t, double dt);
+  /// Newton iterations before solve() gives up (initially the deck's steps.max_iterations).
+  void set_max_iterations(int n);
   void accept();
   void reject();
 
@@ -129,8 +136,11 @@ class Solid {
  private:
   static PetscErrorCode form_function(SNES, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat A, Mat P, void* ctx);
+  static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                  PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
   bool evaluate(Vec X);  ///< trial at every Gauss point (cached by the state of X)
-  void assemble_force(Vec f) const;
+  /// Internal forces into f; returns the sum over local elements of |f_e|^2.
+  double assemble_force(Vec f) const;
   void assemble_jacobian(Mat A) const;
   void set_boundary_values(Vec X, double t) const;
   void build_mesh(const MacroDeck& deck);
@@ -183,6 +193,8 @@ class Solid {
   long n_residuals_ = 0, n_jacobians_ = 0, n_linear_ = 0;
   double t_solve_ = 0;
   double force_scale_ = 1;
+  double force_tolerance_ = 0;  ///< of ||R|| relative to force_flux_ (0: off)
+  double force_flux_ = 0;       ///< (sum over elements of |f_e|^2)^(1/2) at the last residual
   double bc_scale_ = 1;  ///< diagonal of the constrained rows
   int max_iterations_ = 25;
   std::vector<PetscReal> history_;

@@ -1,13 +1,20 @@
 // SPDX-License-Identifier: MIT
-// FE2: the macro solver with a DEM RVE at every Gauss point, against `probe` on the same
-// RVE and path.
+// FE2: the macro solver with a DEM RVE at every Gauss point - against `probe` on the same
+// RVE and path; Newton with the condensed tangent; rejected steps; checkpoint/restart.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
 
+#include "coupling/dem_rve.h"
 #include "coupling/probe.h"
+#include "macro/fe/solid.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
+#include "micro/base/error.h"
 #include "micro/io/csv_table.h"
 #include "tests/coupling/rve_helpers.h"
 #include "tests/macro/fe/macro_helpers.h"
@@ -52,6 +59,180 @@ TEST(Fe2, OneElementCompactionGivesTheProbesStress) {
       EXPECT_NEAR(a, b, 1e-6 * std::abs(b) + 1e-3) << c << " at step " << k;
     }
   }
+}
+
+/// Triaxial compression of one element (inputs/examples/fe2_one_element_triaxial.yaml) on
+/// the small sample with friction raised to mu = 1, whose contacts then stick: lateral
+/// nominal stress 7e5 Pa (near the sample's own ~7-9e5 Pa), the top compressed by 0.5 %
+/// in two steps and unloaded by 0.05 % in two.
+std::vector<std::string> stick_triaxial_sets(const std::string& tangent) {
+  (void)test::small_sample();
+  return {"material.sample=" + (test::small_sample_dir() / "final.h5").string(),
+          "material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\","
+          "\"species.particle.sliding.mu=1\"]",
+          "material.tangent=" + tangent,
+          "boundary[3].traction.x=-7e5",
+          "boundary[4].traction.y=-7e5",
+          "boundary[5].displacement.z={table: [[0, 0], [0.05, -0.0005], [0.1, -0.00045]]}",
+          "steps.end_time=0.1",
+          "steps.dt=0.025",
+          "steps.dt_max=0.025"};
+}
+
+const std::string kTriaxial = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/fe2_one_element_triaxial.yaml";
+
+// Newton on the lateral displacements: the condensed contact-network tangent converges in
+// a few iterations, superlinearly on the unloading (elastic-like) steps; the affine
+// estimate, 3-5 times too stiff, does not converge in twice as many.
+TEST(Fe2Newton, CondensedTangentConvergesSuperlinearlyOnUnloadingSteps) {
+  MacroRunOptions opt;
+  opt.out = test::scratch("fe2_newton_condensed");
+  const nlohmann::json m = run_macro(load_macro_deck(kTriaxial, stick_triaxial_sets("condensed")), opt,
+                                     PETSC_COMM_WORLD);
+  EXPECT_EQ(m["steps"]["cutbacks"].get<int>(), 0);
+  EXPECT_LE(m["steps"]["max_iterations_per_step"].get<int>(), 5);
+
+  const CsvTable newton = CsvTable::read((opt.out / "newton.csv").string());
+  std::map<int, std::vector<double>> history;  // step -> residual norms
+  for (const auto& r : newton.rows())
+    history[int(newton.number(r, newton.column("step"), 0, 1e9))].push_back(
+        newton.number(r, newton.column("residual_norm"), 0, 1e30));
+  ASSERT_EQ(history.size(), 4u);
+  for (int step : {3, 4}) {  // unloading
+    const std::vector<double>& h = history[step];
+    ASSERT_GE(h.size(), 2u) << "step " << step;
+    std::ostringstream ratios;
+    for (std::size_t k = 1; k < h.size(); ++k) ratios << " " << h[k] / h[k - 1];
+    std::cout << "[ unloading step " << step << " ] residual ratios" << ratios.str() << "\n";
+    // Superlinear: the last contraction is below 0.1 and below the first.
+    const double last = h.back() / h[h.size() - 2], first = h[1] / h[0];
+    EXPECT_LT(last, 0.1) << "step " << step << ":" << ratios.str();
+    if (h.size() > 2) EXPECT_LT(last, first) << "step " << step << ":" << ratios.str();
+  }
+
+  // The mixed control holds: the lateral nominal stress P_xx = sigma_xx F_yy F_zz is the
+  // prescribed traction, to the Newton tolerance.
+  const CsvTable curve = CsvTable::read((opt.out / "curve.csv").string());
+  for (const auto& r : curve.rows()) {
+    const double Fyy = 1 + curve.number(r, curve.column("side_y_uy"), -1, 1) / 0.1;
+    const double Fzz = 1 + curve.number(r, curve.column("top_uz"), -1, 1) / 0.1;
+    const double Pxx = curve.number(r, curve.column("sxx"), -1e12, 1e12) * Fyy * Fzz;
+    EXPECT_NEAR(Pxx, -7e5, 1e-3 * 7e5) << "row " << curve.cell(r, 0);
+  }
+
+  // The affine tangent on the same problem: no convergence of the first state within
+  // twice the condensed tangent's largest count.
+  auto sets = stick_triaxial_sets("affine");
+  sets.push_back("steps.max_iterations=10");
+  MacroRunOptions aopt;
+  aopt.out = test::scratch("fe2_newton_affine");
+  EXPECT_THROW(run_macro(load_macro_deck(kTriaxial, sets), aopt, PETSC_COMM_WORLD), fe2dem::Error);
+}
+
+/// Every material point's committed state, packed.
+std::vector<double> packed_state(Solid& s) {
+  std::vector<double> out;
+  for (const auto& mp : s.material_points()) mp->pack(out);
+  return out;
+}
+
+// A rejected step - the next step, stopped after one Newton iteration - leaves every RVE
+// exactly at its committed state, and the step then gives bit for bit what it gives
+// without the rejected attempt.
+TEST(Fe2, RejectedStepLeavesEveryRveAtItsCommittedState) {
+  const MacroDeck deck = load_macro_deck(kTriaxial, stick_triaxial_sets("condensed"));
+  // The sample with the deck's mu = 1 override.
+  System sys = test::small_sample();
+  sys.particle_law.sliding.mu_static = sys.particle_law.sliding.mu_dynamic = 1.0;
+  std::vector<std::unique_ptr<MaterialPoint>> proto;
+  proto.push_back(std::make_unique<DemRve>(sys, deck.rve->settings));
+
+  const auto run = [&](bool with_rejection) {
+    Solid solid(deck, proto, PETSC_COMM_WORLD);
+    EXPECT_TRUE(solid.solve(0.0, 0.025).converged);
+    solid.accept();
+    if (with_rejection) {
+      const std::vector<double> before = packed_state(solid);
+      solid.set_max_iterations(1);
+      const Solid::StepResult r = solid.solve(0.025, 0.025);
+      EXPECT_FALSE(r.converged) << "the forced step converged; it tests nothing";
+      solid.reject();
+      solid.set_max_iterations(deck.steps.max_iterations);
+      const std::vector<double> after = packed_state(solid);
+      EXPECT_TRUE(before == after) << "a rejected step changed a committed RVE state";
+    }
+    EXPECT_TRUE(solid.solve(0.025, 0.025).converged);
+    solid.accept();
+    return std::pair{packed_state(solid), solid.averages().sigma};
+  };
+  const auto plain = run(false), rejected = run(true);
+  EXPECT_TRUE(plain.first == rejected.first);
+  EXPECT_EQ(plain.second, rejected.second);
+}
+
+// RVE variants: each Gauss point draws one of the prototypes by a hash of its position -
+// all of them in use, the same draw for the same mesh - and re-seeded variants are
+// prepared from the deck with sample.generate.seed + k.
+TEST(Fe2, VariantsAreDrawnByPositionAndReseeded) {
+  const MacroDeck deck = load_macro_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/fe2_one_element.yaml",
+                                         {"mesh.box.cells=[2,2,2]"});
+  std::vector<std::unique_ptr<MaterialPoint>> proto;
+  auto st = std::make_shared<DemRveSettings>();
+  for (double s : {1.0, 0.999, 0.998}) {  // three distinguishable committed states
+    auto rve = std::make_unique<DemRve>(test::small_sample(), st);
+    if (s != 1.0) {
+      rve->trial(s * Mat3::Identity(), 1);
+      rve->commit();
+    }
+    proto.push_back(std::move(rve));
+  }
+  std::vector<std::vector<double>> packed(proto.size());
+  for (std::size_t k = 0; k < proto.size(); ++k) proto[k]->pack(packed[k]);
+  const auto draw = [&] {
+    Solid solid(deck, proto, PETSC_COMM_WORLD);
+    std::vector<int> which;
+    for (const auto& mp : solid.material_points()) {
+      std::vector<double> v;
+      mp->pack(v);
+      int k = 0;
+      while (k < int(packed.size()) && v != packed[std::size_t(k)]) ++k;
+      which.push_back(k);
+    }
+    return which;
+  };
+  const std::vector<int> a = draw(), b = draw();
+  ASSERT_EQ(a.size(), 64u);
+  EXPECT_EQ(a, b);
+  for (int k = 0; k < 3; ++k) EXPECT_GE(std::count(a.begin(), a.end(), k), 8) << "variant " << k;
+  EXPECT_EQ(std::count(a.begin(), a.end(), 3), 0) << "a Gauss point matches no prototype";
+
+  RveSpec spec = test::small_rve_spec();
+  spec.variants = 3;
+  EXPECT_EQ(variant_overrides(spec, 0), spec.deck_overrides);
+  const std::vector<std::string> o2 = variant_overrides(spec, 2);
+  ASSERT_EQ(o2.size(), spec.deck_overrides.size() + 1);
+  EXPECT_EQ(o2.back(), "sample.generate.seed=13");  // the deck's seed 11, + 2
+}
+
+// Checkpoint at step 2, restart, and the run continues as the uninterrupted one, bit for
+// bit (the macro fields and every RVE's packing travel in the checkpoint).
+TEST(Fe2, RestartFromACheckpointContinuesIdentically) {
+  auto sets = stick_triaxial_sets("condensed");
+  sets.push_back("steps.checkpoint_every=2");
+  const MacroDeck deck = load_macro_deck(kTriaxial, sets);
+  MacroRunOptions full;
+  full.out = test::scratch("fe2_restart_full");
+  run_macro(deck, full, PETSC_COMM_WORLD);
+  MacroRunOptions cont;
+  cont.out = test::scratch("fe2_restart_cont");
+  cont.restart = full.out / "checkpoint_000002.h5";
+  run_macro(deck, cont, PETSC_COMM_WORLD);
+  const CsvTable a = CsvTable::read((full.out / "curve.csv").string());
+  const CsvTable b = CsvTable::read((cont.out / "curve.csv").string());
+  ASSERT_EQ(a.rows().size(), 5u);
+  ASSERT_EQ(b.rows().size(), 5u);
+  for (std::size_t i = 0; i < a.rows().size(); ++i)
+    EXPECT_EQ(a.rows()[i].cells, b.rows()[i].cells) << "row " << i;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The macro solver on 1 and 2 MPI ranks (mpiexec on the fe2dem binary): the same curves,
-// reactions and volume averages, to a tolerance set by the Newton tolerance (the ranks sum
-// the residual in a different order, so the iterates differ at round-off).
+// The macro solver on 1 and 2 MPI ranks (mpiexec on the fe2dem binary), Cam Clay and FE2:
+// the same curves, reactions and volume averages, to a tolerance set by the Newton
+// tolerance (the ranks sum the residual in a different order, so the iterates differ at
+// round-off).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,24 +18,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path run_ranks(int n) {
-  const fs::path out = fs::temp_directory_path() / ("fe2dem_ranks_" + std::to_string(n));
+/// A clean environment for child runs: this test process is itself an MPI singleton
+/// (PETSc), whose variables would make mpiexec (and fe2dem) fail.
+std::string clean_env() {
+  return "env -i PATH=\"$PATH\" HOME=\"$HOME\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ";
+}
+
+/// Runs `fe2dem macro` on n ranks with the given deck (under inputs/examples) and --set
+/// options (each already quoted for the shell).
+fs::path run_ranks(int n, const std::string& example, const std::string& sets) {
+  const fs::path out = fs::temp_directory_path() / ("fe2dem_ranks_" + example + "_" + std::to_string(n));
   fs::remove_all(out);
-  const std::string deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/macro_tilted_platen.yaml";
-  const std::string cmd =
-      // A clean environment: this test process is itself an MPI singleton (PETSc), whose
-      // variables would make mpiexec fail.
-      "env -i PATH=\"$PATH\" HOME=\"$HOME\" OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
-      std::string(FE2DEM_MPIEXEC) +
+  const std::string deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/" + example + ".yaml";
+  const std::string cmd = clean_env() + FE2DEM_MPIEXEC +
       " --oversubscribe -np " + std::to_string(n) + " " + FE2DEM_BINARY + " macro '" + deck +
-      "' --out '" + out.string() + "' --quiet --set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 > '" +
-      out.string() + ".log' 2>&1";
+      "' --out '" + out.string() + "' --quiet " + sets + " > '" + out.string() + ".log' 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   return out;
 }
 
-TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
-  const fs::path a = run_ranks(1), b = run_ranks(2);
+/// Compares the curves of two runs: every column but the iteration counts to `rtol` of
+/// the run's largest force / stress (or of the value itself).
+void expect_same_curves(const fs::path& a, const fs::path& b, double rtol) {
   std::ifstream sb(b / "summary.json");
   ASSERT_TRUE(sb.good());
   EXPECT_EQ(nlohmann::json::parse(sb)["mesh"]["ranks"].get<int>(), 2);
@@ -65,11 +70,50 @@ TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
       const double x = std::stod(ta.cell(ta.rows()[i], int(j)));
       const double y = std::stod(tb.cell(tb.rows()[i], int(j)));
       const double scale = is_force(c) ? fmax : is_stress(c) ? smax : std::max(1.0, std::abs(x));
-      EXPECT_NEAR(x, y, 1e-8 * scale) << c << " at row " << i;
+      if (std::isnan(x) && std::isnan(y)) continue;  // e.g. eps_vol_plastic of an RVE
+      EXPECT_NEAR(x, y, rtol * scale) << c << " at row " << i;
     }
   }
+}
+
+TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
+  const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5";
+  const fs::path a = run_ranks(1, "macro_tilted_platen", sets), b = run_ranks(2, "macro_tilted_platen", sets);
+  expect_same_curves(a, b, 1e-8);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// FE2 on two cells, each on its own rank with its 8 RVEs (the stick-state triaxial case of
+// tests/coupling/test_fe2.cpp; the sample is read on rank 0 and broadcast). Newton stops
+// within 3e-4 of the element forces (3 x the hold tolerance), and the ranks' iterates
+// differ at round-off (MUMPS on 1 and 2 ranks), so the curves agree to that tolerance, not
+// bitwise (measured: 3e-7 of the largest force).
+TEST(MacroRanks, Fe2OnOneAndTwoRanksGivesTheSameCurves) {
+  const fs::path sample = fs::temp_directory_path() / "fe2dem_ranks_fe2_sample";
+  fs::remove_all(sample);
+  const std::string prep = clean_env() + FE2DEM_BINARY + " dem '" + FE2DEM_SOURCE_DIR +
+                           "/inputs/rve/sample.yaml' --out '" + sample.string() +
+                           "' --quiet --set sample.generate.count=100 --set "
+                           "'boundary.periodic.box=[0.032,0.032,0.032]'";
+  ASSERT_EQ(std::system(prep.c_str()), 0) << prep;
+  const std::string sets =
+      "--set 'mesh.box.cells=[2,1,1]' --set material.sample='" + (sample / "final.h5").string() +
+      "' --set 'material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\","
+      "\"species.particle.sliding.mu=1\"]' "
+      "--set boundary[3].traction.x=-7e5 --set boundary[4].traction.y=-7e5 "
+      "--set steps.end_time=0.025 --set steps.dt=0.025";
+  const fs::path a = run_ranks(1, "fe2_one_element_triaxial", sets);
+  const fs::path b = run_ranks(2, "fe2_one_element_triaxial", sets);
+  std::ifstream sb(b / "summary.json");
+  ASSERT_TRUE(sb.good());
+  const nlohmann::json jb = nlohmann::json::parse(sb);
+  EXPECT_EQ(jb["mesh"]["ranks"].get<int>(), 2);
+  EXPECT_EQ(jb["rve"]["particles"].get<int>(), 100);
+  expect_same_curves(a, b, 1e-4);
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove_all(sample);
 }
 
 }  // namespace

@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""Collects bench/fe2/run's cases into WORK/results.json and draws
+docs/figures/fe2_newton.png (residual histories per tangent) and
+docs/figures/fe2_compaction.png (one-element FE2 compaction against the walled one).
+Usage: figures.py WORK_DIR FIGURE_DIR"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(path):
+    return json.load(open(path)) if os.path.exists(path) else None
+
+
+def table(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def main(work, figdir):
+    res = {}
+    probe = load(os.path.join(work, "probe", "summary.json"))
+    if probe:
+        checks = table(os.path.join(work, "probe", "tangent_check.csv"))
+        res["tangent"] = {
+            "particles": probe["particles"],
+            "checks": [{k: float(v) for k, v in c.items()} for c in checks],
+            "condensed_over_fd_cost": max(float(c["condensed_s"]) / float(c["fd_s"]) for c in checks),
+        }
+        res["evaluations"] = probe["trials"]
+
+    newton = {}
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for t, style in (("condensed", "o-"), ("finite_difference", "s--"), ("affine", "^:")):
+        d = os.path.join(work, "newton_" + t)
+        s = load(os.path.join(d, "summary.json"))
+        if s is None:
+            newton[t] = {"converged": False}
+            continue
+        rows = table(os.path.join(d, "newton.csv"))
+        its = {}
+        for r in rows:
+            its.setdefault(int(r["step"]), []).append(float(r["residual_norm"]))
+        newton[t] = {"converged": True, "iterations_per_step": [len(v) - 1 for _, v in sorted(its.items())],
+                     "wall_s": s["timing_s"]["wall"]}
+        x = 0
+        for k, (step, h) in enumerate(sorted(its.items())):
+            ax.semilogy(range(x, x + len(h)), h, style, color="C%d" % ["condensed", "finite_difference", "affine"].index(t),
+                        label=t.replace("_", " ") if k == 0 else None, ms=3)
+            x += len(h)
+    res["newton"] = newton
+    ax.set_xlabel("Newton iteration (steps one after another)")
+    ax.set_ylabel("residual norm (N)")
+    ax.set_title("One-element FE2 triaxial, 100-particle stick RVEs\n2 loading + 2 unloading steps")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(figdir, "fe2_newton.png"), dpi=120)
+    plt.close(fig)
+
+    sc = [load(os.path.join(work, "scaling_np%d" % n, "summary.json")) for n in (1, 2)]
+    if all(sc):
+        w1, w2 = sc[0]["timing_s"]["wall"], sc[1]["timing_s"]["wall"]
+        res["scaling"] = {"wall_np1_s": w1, "wall_np2_s": w2, "efficiency": w1 / (2 * w2),
+                          "material_max_rank_s": sc[1]["timing_s"]["material_max_rank"],
+                          "material_min_rank_s": sc[1]["timing_s"]["material_min_rank"]}
+
+    fe2 = load(os.path.join(work, "compaction_fe2", "summary.json"))
+    walls = load(os.path.join(work, "compaction_walls", "summary.json"))
+    if fe2 and walls:
+        res["compaction"] = {"fe2_wall_s": fe2["timing_s"]["wall"], "fe2_steps": fe2["steps"],
+                             "fe2_final": fe2["final"], "walls_elapsed_s": walls["elapsed_s"]}
+        c = table(os.path.join(work, "compaction_fe2", "curve.csv"))
+        nu = [float(r["volume_fraction"]) for r in c]
+        szz = [-float(r["szz"]) for r in c]
+        w = table(os.path.join(work, "compaction_walls", "compaction.csv"))
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.semilogy(nu, szz, "o-", ms=3, label="FE2 element, periodic RVEs (no walls)")
+        w = [r for r in w if float(r["unloading"]) == 0]  # the loading branch
+        nu_w = [0.5 * (float(r["volume_fraction_bottom_half"]) + float(r["volume_fraction_top_half"])) for r in w]
+        for k, lab in (("stress_top_Pa", "walls: top platen"), ("stress_bottom_Pa", "walls: bottom platen")):
+            ax.semilogy(nu_w, [max(float(r[k]), 1.0) for r in w], label=lab)
+        ax.set_xlabel("volume fraction")
+        ax.set_ylabel("axial stress (Pa)")
+        ax.set_title("Uniaxial compaction of the same 500 particles")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(figdir, "fe2_compaction.png"), dpi=120)
+        plt.close(fig)
+    json.dump(res, open(os.path.join(work, "results.json"), "w"), indent=1)
+    print(json.dumps(res, indent=1))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])
