@@ -79,7 +79,6 @@ System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work
   return std::move(d.system);
 }
 
-
 std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesystem::path& work_root,
                                         MPI_Comm comm, std::ostream* log) {
   int rank, size;
@@ -92,15 +91,24 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesyst
     const int owner = k % size;
     std::vector<double> packed;
     std::optional<System> mine;
+    std::string error;
     if (rank == owner) {
       const std::filesystem::path dir = work_root / ("variant_" + std::to_string(k));
+      try {
+        std::filesystem::remove_all(dir);
+        mine = prepare_rve_sample(vk, dir, rank == 0 ? log : nullptr);
+        pack_system(*mine, packed);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
       std::filesystem::remove_all(dir);
-      mine = prepare_rve_sample(vk, dir, rank == 0 ? log : nullptr);
-      std::filesystem::remove_all(dir);
-      pack_system(*mine, packed);
     }
-    long n = long(packed.size());
+    // A failure on the owner reaches every rank (n = -1) instead of leaving them waiting.
+    long n = error.empty() ? long(packed.size()) : -1;
     MPI_Bcast(&n, 1, MPI_LONG, owner, comm);
+    if (!error.empty()) throw Error(error);
+    FE2DEM_CHECK(n >= 0, "RVE sample " << k << " could not be prepared on rank " << owner
+                                       << " (its error is in that rank's output)");
     packed.resize(std::size_t(n));
     MPI_Bcast(packed.data(), int(n), MPI_DOUBLE, owner, comm);
     if (!mine) {

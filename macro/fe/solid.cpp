@@ -32,6 +32,12 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+std::vector<std::unique_ptr<MaterialPoint>> one(const MaterialPoint& p) {
+  std::vector<std::unique_ptr<MaterialPoint>> v;
+  v.push_back(p.clone());
+  return v;
+}
+
 /// Global index of a dof from a global-section offset (ghosts are stored as -(off+1)).
 PetscInt decode(PetscInt off) { return off >= 0 ? off : -(off + 1); }
 
@@ -91,14 +97,6 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
   force_tolerance_ = deck.steps.force_tolerance.value_or(3 * prototype.stress_resolution());
   configure_solver(deck.petsc_options + " " + extra_petsc_options);
 }
-
-namespace {
-std::vector<std::unique_ptr<MaterialPoint>> one(const MaterialPoint& p) {
-  std::vector<std::unique_ptr<MaterialPoint>> v;
-  v.push_back(p.clone());
-  return v;
-}
-}  // namespace
 
 Solid::Solid(const MacroDeck& deck, const MaterialPoint& prototype, MPI_Comm comm,
              const std::string& extra_petsc_options)
