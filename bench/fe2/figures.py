@@ -76,22 +76,31 @@ def main(work, figdir):
         res["compaction"] = {"fe2_wall_s": fe2["timing_s"]["wall"], "fe2_steps": fe2["steps"],
                              "fe2_final": fe2["final"], "walls_elapsed_s": walls["elapsed_s"]}
         c = table(os.path.join(work, "compaction_fe2", "curve.csv"))
+        ev = [float(r["eps_vol"]) for r in c]
         nu = [float(r["volume_fraction"]) for r in c]
-        szz = [-float(r["szz"]) for r in c]
-        w = table(os.path.join(work, "compaction_walls", "compaction.csv"))
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        ax.semilogy(nu, szz, "o-", ms=3, label="FE2 element, periodic RVEs (no walls)")
-        w = [r for r in w if float(r["unloading"]) == 0]  # the loading branch
+        szz = [max(-float(r["szz"]), 1.0) for r in c]
+        w = [r for r in table(os.path.join(work, "compaction_walls", "compaction.csv"))
+             if float(r["unloading"]) == 0]  # the loading branch
+        ev_w = [float(r["volumetric_strain"]) for r in w]
         nu_w = [0.5 * (float(r["volume_fraction_bottom_half"]) + float(r["volume_fraction_top_half"])) for r in w]
-        for k, lab in (("stress_top_Pa", "walls: top platen"), ("stress_bottom_Pa", "walls: bottom platen")):
-            ax.semilogy(nu_w, [max(float(r[k]), 1.0) for r in w], label=lab)
-        ax.set_xlabel("volume fraction")
-        ax.set_ylabel("axial stress (Pa)")
-        ax.set_title("Uniaxial compaction of the same 500 particles")
-        ax.legend()
+        fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
+        for ax, x, xw, lab in ((axes[0], ev, ev_w, "volumetric strain"), (axes[1], nu, nu_w, "volume fraction")):
+            ax.semilogy(x, szz, "o-", ms=3, label="FE2 element, periodic RVEs (no walls)")
+            for k, name in (("stress_top_Pa", "walls: top platen"), ("stress_bottom_Pa", "walls: bottom platen")):
+                ax.semilogy(xw, [max(float(r[k]), 1.0) for r in w], label=name)
+            ax.set_xlabel(lab)
+        axes[0].set_ylabel("axial stress (Pa)")
+        axes[0].legend()
+        fig.suptitle("Uniaxial compaction of the same 500 particles: periodic RVE vs walls")
         fig.tight_layout()
         fig.savefig(os.path.join(figdir, "fe2_compaction.png"), dpi=120)
         plt.close(fig)
+        # Stresses at matching volumetric strains (the walled run's rows nearest to the FE2 steps).
+        res["compaction"]["at_eps_vol"] = [
+            {"eps_vol": e, "fe2_Pa": s_, "walls_top_Pa": float(w[j]["stress_top_Pa"]),
+             "walls_bottom_Pa": float(w[j]["stress_bottom_Pa"]), "nu_fe2": n, "nu_walls": nu_w[j]}
+            for e, s_, n in zip(ev, szz, nu) if e > 0
+            for j in [min(range(len(ev_w)), key=lambda i: abs(ev_w[i] - e))]]
     json.dump(res, open(os.path.join(work, "results.json"), "w"), indent=1)
     print(json.dumps(res, indent=1))
 

@@ -2,10 +2,10 @@
 # to a triply periodic cell - swelling 1 (growth to a loose packing), then pressure control
 # by the cell servo to p_ref = 1e5 Pa (1 in thesis units) with zero shear stresses, held
 # there while the packing relaxes; then a 1 % isotropic compaction that jams it and a
-# settling stage at a fixed cell, so that the sample is static (at a fixed cell its
-# stress holds) and nearly isotropic. Table 6 parameters (thesis units). Its final.h5 is
-# the sample every integration point of an FE2 run copies; `material: dem_rve` decks run
-# it themselves when they are not given a sample.
+# settling stage at fixed diagonal stretches with the shear stresses servoed to zero, so
+# that the sample is static (at a fixed cell its stress holds) and free of shear. Table 6
+# parameters (thesis units). Its final.h5 is the sample every integration point of an FE2
+# run copies; `material: dem_rve` decks run it themselves when they are not given a sample.
 #
 # run: fe2dem dem inputs/rve/sample.yaml --out out/rve_sample
 # test: --set sample.generate.count=100 --set stages[0].duration=1 --set stages[1].duration=0.5 --set stages[2].duration=0.5 --set stages[3].duration=1 --set stages[4].duration=1 --set boundary.periodic.box=[0.032,0.032,0.032]
@@ -39,10 +39,13 @@ stages:
   # At p_ref this loose packing is not jammed: the servo holds the stress by moving the
   # cell, and at a fixed cell the stress relaxes by 30-40 % within 2e4 steps (100 and 500
   # particles). A 1 % isotropic compaction jams it; the settled packing holds its stress.
+  # The jamming leaves shear stresses (0.1 p at 100 particles), servoed away while it settles.
   - name: jamming
     duration: 5
     cell: {F: [[0.99, 0, 0], [0, 0.99, 0], [0, 0, 0.99]]}
   - name: settle
     duration: 5
-    cell: {velocity_gradient: [[0, 0, 0], [0, 0, 0], [0, 0, 0]]}
+    cell:
+      stress: {xy: 0, xz: 0, yz: 0}
+      servo: {rate: 0.05, stress_scale: 1}
 run: {dt: 1.0e-4, record_every: 500}
