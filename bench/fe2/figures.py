@@ -77,7 +77,8 @@ def main(work, figdir):
                              "fe2_final": fe2["final"], "walls_elapsed_s": walls["elapsed_s"]}
         c = table(os.path.join(work, "compaction_fe2", "curve.csv"))
         ev = [float(r["eps_vol"]) for r in c]
-        nu = [float(r["volume_fraction"]) for r in c]
+        nu0 = load(os.path.join(work, "sample500", "summary.json"))["final"]["volume_fraction"]
+        nu = [nu0 / (1 - e) for e in ev]  # the RVE sample's, whatever the deck states
         szz = [max(-float(r["szz"]), 1.0) for r in c]
         w = [r for r in table(os.path.join(work, "compaction_walls", "compaction.csv"))
              if float(r["unloading"]) == 0]  # the loading branch

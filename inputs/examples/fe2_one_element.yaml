@@ -1,8 +1,9 @@
 # FE2 uniaxial compaction of one element (docs/fe2.md): every Gauss point owns a periodic
-# DEM RVE prepared by inputs/rve/sample.yaml (500 particles, Table 6 parameters,
-# p_ref = 1e5 Pa); the element is compacted in a frictionless rigid mold to
+# DEM RVE prepared by inputs/rve/sample.yaml (500 particles, Table 6 parameters, jammed
+# at nu = 0.572, p = 3.9e5 Pa); the element is compacted in a frictionless rigid mold to
 # eps_vol = 0.2 in 20 load steps, as the DEM uniaxial compaction of the thesis (chapter 5),
-# with the consistent tangent of the RVEs' contact networks (condensed).
+# with the consistent tangent of the RVEs' contact networks (condensed). 2 min on one
+# core (bench/fe2: final sigma_zz = -49 MPa at nu = 0.715).
 #
 # run: fe2dem macro inputs/examples/fe2_one_element.yaml --out out/fe2_one_element
 # test: --set 'material.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set steps.end_time=0.1
@@ -21,4 +22,4 @@ boundary:
   - {name: side_y, where: {y: both}, displacement: {y: 0}}
   - {name: top, where: {z: max}, displacement: {z: {rate: -0.02}}}
 steps: {end_time: 1, dt: 0.05, dt_max: 0.05}
-initial_volume_fraction: 0.554
+initial_volume_fraction: 0.572

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // FE2: the macro solver with a DEM RVE at every Gauss point - against `probe` on the same
-// RVE and path; Newton with the condensed tangent; rejected steps; checkpoint/restart.
+// RVE and path; Newton with the condensed tangent; rejected steps; RVE variants;
+// checkpoint/restart.
 #include <gtest/gtest.h>
 
 #include <algorithm>
