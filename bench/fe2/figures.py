@@ -67,6 +67,7 @@ def main(work, figdir):
     if all(sc):
         w1, w2 = sc[0]["timing_s"]["wall"], sc[1]["timing_s"]["wall"]
         res["scaling"] = {"wall_np1_s": w1, "wall_np2_s": w2, "efficiency": w1 / (2 * w2),
+                          "newton_iterations": [x["steps"]["newton_iterations"] for x in sc],
                           "material_max_rank_s": sc[1]["timing_s"]["material_max_rank"],
                           "material_min_rank_s": sc[1]["timing_s"]["material_min_rank"]}
 

@@ -597,9 +597,10 @@ bool Solid::evaluate(Vec X) {
       }
     }
   FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
+  // This rank's own trials, before it waits for the others (the load balance).
+  t_material_ += seconds_since(t0);
   int lok = ok ? 1 : 0, gok = 0;
   MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, comm_);
-  t_material_ += seconds_since(t0);
   ++n_residuals_;
   cache_ok_ = gok == 1;
   cached_vec_ = X;
