@@ -13,6 +13,7 @@
 #include "macro/fe/solid.h"
 #include "coupling/dem_rve.h"
 #include "macro/material/cam_clay.h"
+#include "micro/base/clock.h"
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/hdf5_file.h"
@@ -25,8 +26,7 @@ namespace {
 /// The materials the Gauss points clone: Cam Clay, or the prepared sample of every RVE
 /// variant (docs/fe2.md), made in per-rank scratch folders and broadcast.
 std::vector<std::unique_ptr<MaterialPoint>> make_prototypes(const MacroDeck& deck, MPI_Comm comm,
-                                                            std::ostream* log,
-                                                            std::vector<System>& samples) {
+                                                            std::ostream* log) {
   std::vector<std::unique_ptr<MaterialPoint>> p;
   if (!deck.rve) {
     p.push_back(std::make_unique<HenckyCamClay>(deck.material));
@@ -34,9 +34,9 @@ std::vector<std::unique_ptr<MaterialPoint>> make_prototypes(const MacroDeck& dec
   }
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
                                         ("fe2dem_rve_prepare_" + std::to_string(::getpid()));
-  samples = prepare_rve_samples(*deck.rve, scratch, comm, log);
+  std::vector<System> samples = prepare_rve_samples(*deck.rve, scratch, comm, log);
   std::filesystem::remove_all(scratch);
-  for (const System& s : samples) p.push_back(std::make_unique<DemRve>(s, deck.rve->settings));
+  for (System& s : samples) p.push_back(std::make_unique<DemRve>(std::move(s), deck.rve->settings));
   return p;
 }
 
@@ -49,9 +49,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   std::ostream* log = rank == 0 ? opt.log : nullptr;
   const auto t_start = std::chrono::steady_clock::now();
 
-  std::vector<System> rve_samples;
-  const std::vector<std::unique_ptr<MaterialPoint>> prototypes =
-      make_prototypes(deck, comm, log, rve_samples);
+  const std::vector<std::unique_ptr<MaterialPoint>> prototypes = make_prototypes(deck, comm, log);
   Solid solid(deck, prototypes, comm, opt.petsc_options);
   const int dim = solid.dim();
   if (log)
@@ -75,14 +73,14 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
   const std::filesystem::path stage_dir(staging);
   // Samples prepared for this run are kept with its outputs (rve_sample.h5, then
-  // rve_sample_1.h5, ... for the variants), usable as `sample:` of later runs.
+  // rve_sample_1.h5, ... for the variants), usable as `sample:` of later runs: the
+  // prototypes' committed packings, which are the samples.
   if (rank == 0 && deck.rve && !deck.rve->sample)
-    for (std::size_t k = 0; k < rve_samples.size(); ++k)
+    for (std::size_t k = 0; k < prototypes.size(); ++k)
       save_checkpoint((stage_dir / (k == 0 ? std::string("rve_sample.h5")
                                            : "rve_sample_" + std::to_string(k) + ".h5"))
                           .string(),
-                      rve_samples[k], RunPosition{});
-  rve_samples.clear();
+                      dynamic_cast<const DemRve&>(*prototypes[k]).committed_system(), RunPosition{});
 
   std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
   // Per boundary: the mean displacement of its nodes (the components it names), the
@@ -279,7 +277,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   }
 
   checkpoint("final.h5");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double wall = seconds_since(t_start);
   // Per rank: material-point time (the load balance of the trials) and assembly time.
   double material = solid.material_seconds(), material_max = material, material_min = material;
   double assembly = solid.assembly_seconds(), assembly_max = assembly;
