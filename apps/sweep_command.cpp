@@ -18,6 +18,7 @@
 
 #include "apps/commands.h"
 #include "macro/fe/deck.h"
+#include "micro/base/clock.h"
 #include "micro/base/error.h"
 #include "micro/io/deck.h"
 #include "micro/io/output.h"
@@ -139,12 +140,12 @@ int sweep(const std::vector<std::string>& args) {
     const auto it = running.find(pid);
     if (it == running.end()) continue;
     const std::size_t k = it->second.first;
-    seconds[k] = std::chrono::duration<double>(clock::now() - it->second.second).count();
+    seconds[k] = seconds_since(it->second.second);
     status[k] = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
     running.erase(it);
     ++done;
     if (!quiet) {
-      const double el = std::chrono::duration<double>(clock::now() - t0).count();
+      const double el = seconds_since(t0);
       std::printf("[sweep] %zu/%zu %s %s (%.1f s)  elapsed %.0f s, ETA %.0f s\n", done, n,
                   status[k] == 0 ? "done" : "FAILED", spec.cases[k].name.c_str(), seconds[k], el,
                   el / done * (n - done));
@@ -185,7 +186,7 @@ int sweep(const std::vector<std::string>& args) {
   for (const auto& [col, path] : spec.collect) collect[col] = path;
   write_json(dir.path("summary.json"),
              {{"fe2dem_version", FE2DEM_VERSION}, {"sweep_file", file}, {"jobs", jobs},
-              {"elapsed_s", std::chrono::duration<double>(clock::now() - t0).count()},
+              {"elapsed_s", seconds_since(t0)},
               {"collect", collect}, {"plot", spec.plot}, {"cases", cases}});
   if (!failed.empty()) {
     std::ostringstream os;

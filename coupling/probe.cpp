@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ostream>
 
+#include "micro/base/clock.h"
 #include "micro/base/error.h"
 #include "micro/io/hdf5_file.h"
 #include "micro/io/output.h"
@@ -64,10 +65,6 @@ ProbeDeck load_probe_deck(const std::string& file, const std::vector<std::string
 namespace {
 
 Mat3 cauchy(const Mat3& P, const Mat3& F) { return P * F.transpose() / F.determinant(); }
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Fabric, coordination and contact regimes of a relaxed packing.
 struct NetworkState {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <ostream>
 
+#include "micro/base/clock.h"
 #include "micro/base/error.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/output.h"
@@ -310,7 +311,7 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
   save_checkpoint(out.path("final.h5").string(), s, position(n_stages - 1, stage_first));
   if (run.contact_scatter) write_scatter(out.path("contact_scatter.csv"), s);
 
-  const double elapsed = std::chrono::duration<double>(clock::now() - t_start).count();
+  const double elapsed = seconds_since(t_start);
   const Measurement m = measure(s);
   nlohmann::json summary;
   summary["fe2dem_version"] = FE2DEM_VERSION;

@@ -11,6 +11,7 @@
 
 #include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
+#include "micro/base/clock.h"
 #include "micro/base/error.h"
 
 // A public PETSc function (manual page PetscObjectStateGet) that 3.18 declares only in
@@ -20,10 +21,6 @@ PETSC_EXTERN PetscErrorCode PetscObjectStateGet(PetscObject, PetscObjectState*);
 namespace fe2dem {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -48,17 +45,15 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
     : comm_(comm), specs_(deck.boundary) {
   FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
   build_mesh(deck);
+  PetscReal lo[3], hi[3];
+  FE2DEM_PETSC(DMGetBoundingBox(dm_, lo, hi));
+  double L = 0;
+  for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
+  // The prototype of a Gauss point: a hash of its cell's centroid (rounded to 1e-9 of the
+  // mesh's size) and its index in the cell, so that the assignment of variants depends
+  // neither on the cell numbering nor on the number of ranks.
   mp_.reserve(static_cast<std::size_t>(ncells_ * nq_));
-  if (prototypes.size() == 1) {
-    for (int i = 0; i < ncells_ * nq_; ++i) mp_.push_back(prototypes[0]->clone());
-  } else {
-    // Variant of a Gauss point: a hash of its cell's centroid (rounded to 1e-9 of the
-    // mesh's size) and its index in the cell, so that the assignment depends neither on
-    // the cell numbering nor on the number of ranks.
-    PetscReal lo[3], hi[3];
-    FE2DEM_PETSC(DMGetBoundingBox(dm_, lo, hi));
-    double L = 0;
-    for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
+  {
     const VertexCoordinates coords(dm_);
     const int nn = ref_->nodes;
     for (int c = 0; c < ncells_; ++c) {
@@ -78,10 +73,6 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
   build_boundaries(deck);
   // Force scale for the absolute Newton tolerance: the material's stiffness times the
   // mesh's cross-section.
-  PetscReal lo[3], hi[3];
-  FE2DEM_PETSC(DMGetBoundingBox(dm_, lo, hi));
-  double L = 0;
-  for (int i = 0; i < dim_; ++i) L = std::max(L, double(hi[i] - lo[i]));
   const double E = prototype.stiffness_scale();
   force_scale_ = E * std::pow(L, dim_ - 1);
   // Constrained rows carry the stiffness of one element (E h^(dim-2)) instead of 1, so that
