@@ -1,6 +1,7 @@
 add_executable(fe2dem_tests
   micro/contact/test_luding_normal.cpp
   micro/contact/test_tangential.cpp
+  micro/contact/test_mastic.cpp
   micro/test_collisions.cpp
   micro/test_conservation.cpp
   micro/cell/test_periodic_cell.cpp

@@ -7,7 +7,8 @@ double contact_energy(const ContactLaw& law, const ContactHistory& h, double del
                       double a_j) {
   return luding_normal_energy(law.normal, delta, law.normal.delta_star(a_i, a_j), h.normal) +
          tangential_energy(law.sliding, h.sliding) + tangential_energy(law.rolling, h.rolling) +
-         tangential_energy(law.torsion, h.torsion);
+         tangential_energy(law.torsion, h.torsion) +
+         (law.mastic.active() ? 0.5 * h.mastic.force * h.mastic.force / law.mastic.k : 0.0);
 }
 
 }  // namespace fe2dem

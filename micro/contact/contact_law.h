@@ -10,6 +10,7 @@
 
 #include "micro/base/types.h"
 #include "micro/contact/luding_normal.h"
+#include "micro/contact/mastic.h"
 #include "micro/contact/tangential.h"
 
 namespace fe2dem {
@@ -20,6 +21,7 @@ struct ContactLaw {
   TangentialParams sliding;  ///< kt, mu_s, mu_d, gamma_t
   TangentialParams rolling;  ///< kr, mu_r, gamma_r (quasi-force, N)
   TangentialParams torsion;  ///< ko, mu_o, gamma_o (quasi-force, N)
+  MasticParams mastic;       ///< Maxwell mastic in parallel with the normal law (off by default)
   /// Coulomb limits on f_n + kc delta (Luding 2008: friction acts on adhesive contacts
   /// too; default) or on f_n alone (adhesion does not add frictional strength).
   bool adhesion_in_friction = true;
@@ -28,6 +30,7 @@ struct ContactLaw {
 struct ContactHistory {
   NormalHistory normal;
   TangentialHistory sliding, rolling, torsion;
+  MasticHistory mastic;
 };
 
 /// Kinematics of one contact.
@@ -76,12 +79,13 @@ template <bool wall>
   ContactForce out;
   const NormalForce nf = luding_normal_force(law.normal, k.delta, delta_dot, k.a_i, k.a_j, h.normal);
   out.fn = nf.total;
+  if (law.mastic.active()) out.fn += maxwell_force(law.mastic, delta_dot, dt, h.mastic);
   // Coulomb limits use the normal force shifted by the adhesion, f_n + kc delta, so that
   // friction acts on adhesive contacts too (Luding 2008), unless switched off.
   const bool shifted = law.adhesion_in_friction && !law.normal.is_linear();
-  const double f_limit = nf.total + (shifted ? law.normal.kc * k.delta : 0.0);
+  const double f_limit = out.fn + (shifted ? law.normal.kc * k.delta : 0.0);
 
-  out.force = nf.total * n;
+  out.force = out.fn * n;
   out.torque_i.setZero();
   out.torque_j.setZero();
   if (on.sliding) {

@@ -10,7 +10,7 @@ namespace fe2dem {
 
 namespace {
 
-constexpr const char* kFormat = "fe2dem-dem-checkpoint-1";
+constexpr const char* kFormat = "fe2dem-dem-checkpoint-2";
 
 std::vector<double> flat(const std::vector<Vec3>& v) {
   std::vector<double> out(3 * v.size());
@@ -37,8 +37,9 @@ Mat3 unflat_mat(const std::vector<double>& f) {
   return m;
 }
 
-// Contact histories: delta_max, 3 springs (9), 3 sliding flags, delta, fn, force (3).
-constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3;
+// Contact histories: delta_max, 3 springs (9), 3 sliding flags, delta, fn, force (3),
+// Maxwell mastic force.
+constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3 + 1;
 
 void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& f, double* row) {
   row[0] = h.normal.delta_max;
@@ -50,6 +51,7 @@ void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& 
   row[13] = delta;
   row[14] = fn;
   for (int d = 0; d < 3; ++d) row[15 + d] = f[d];
+  row[18] = h.mastic.force;
 }
 
 void unpack_history(const double* row, ContactHistory& h, double& delta, double& fn, Vec3& f) {
@@ -62,6 +64,7 @@ void unpack_history(const double* row, ContactHistory& h, double& delta, double&
   delta = row[13];
   fn = row[14];
   f = Vec3(row[15], row[16], row[17]);
+  h.mastic.force = row[18];
 }
 
 void write_state(H5Group& g, const System& s) {

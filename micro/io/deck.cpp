@@ -93,6 +93,11 @@ void read_law(InputMap& m, ContactLaw& law, bool normal_required) {
   for (auto [key, target] : {std::pair{"sliding", &law.sliding}, std::pair{"rolling", &law.rolling},
                              std::pair{"torsion", &law.torsion}})
     if (auto t = m.optional_map(key)) read_tangential(*t, *target);
+  if (auto t = m.optional_map("mastic")) {
+    law.mastic.k = t->number("k", dims::stiffness, Range::non_negative());
+    law.mastic.tau = t->number("tau", dims::time, Range::positive());
+    t->finish();
+  }
 }
 
 WallMotion read_motion(InputMap& w) {

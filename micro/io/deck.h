@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The `fe2dem dem` input deck: species, boundary, sample, stages and run controls, read
-// and validated into a configured System (docs/input-dem.md lists every key).
+// and validated into a configured System (docs/dem.md lists every key).
 #include <array>
 #include <cstdint>
 #include <nlohmann/json.hpp>
