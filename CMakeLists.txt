@@ -32,6 +32,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(micro)
 add_subdirectory(coupling)
 add_subdirectory(macro)
+add_subdirectory(diagnose)
 add_subdirectory(apps)
 
 if(FE2DEM_TESTS)

@@ -1,3 +1,4 @@
-add_executable(fe2dem fe2dem.cpp lab_commands.cpp sweep_command.cpp macro_command.cpp probe_command.cpp)
-target_link_libraries(fe2dem PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro)
+add_executable(fe2dem fe2dem.cpp lab_commands.cpp sweep_command.cpp macro_command.cpp probe_command.cpp
+  diagnose_command.cpp)
+target_link_libraries(fe2dem PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro fe2dem_diagnose)
 target_include_directories(fe2dem PRIVATE ${PROJECT_SOURCE_DIR})

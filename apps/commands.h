@@ -35,6 +35,10 @@ int sweep(const std::vector<std::string>& args);
 int macro(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem probe INPUT.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
 int probe(const std::vector<std::string>& args, const std::string& usage);
+/// `fe2dem diagnose DATASET.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
+int diagnose(const std::vector<std::string>& args, const std::string& usage);
+/// `fe2dem synthesize GENERATOR.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
+int synthesize(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem mold-check TABLE.csv [--out REPORT.json]`
 int mold_check(const std::vector<std::string>& args);
 

@@ -51,6 +51,15 @@ const char* kUsage =
     "      Mix design (thesis section 2.5): solid density, stone count and radius, mastic\n"
     "      shell and plasticity range phi, stamp pressure p_ref, strain rate; with --table4\n"
     "      checks a printed table of rho_solid and phi and explains mismatches.\n"
+    "  diagnose DATASET.yaml --out DIR [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      Measured compaction curves against the DEM model: consistency of the data,\n"
+    "      baseline calibration (k1, mu, stress scale), residual structure, candidate\n"
+    "      mechanisms (wall friction, rate-dependent mastic, temperature shift, unloading\n"
+    "      stiffness) compared by BIC and held-out error; the cause, its parameters and the\n"
+    "      gain. Writes DIR/report.md (+ figures), DIR/summary.json, DIR/curves.csv.\n"
+    "  synthesize GENERATOR.yaml --out DIR [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      \"Measured\" data from the model with a hidden mechanism and noise:\n"
+    "      DIR/dataset.yaml + one CSV per test (the truth in DIR/truth.json).\n"
     "  mold-check TABLE.csv [--out REPORT.json]\n"
     "      Mass conservation nu0 l0 = nu_f l_f of compactions in a rigid mold (the form of\n"
     "      the thesis's Table 1), row by row within the printed digits.\n"
@@ -123,6 +132,8 @@ int main(int argc, char** argv) {
     if (cmd == "macro") return fe2dem::cli::macro(args, kUsage);
     if (cmd == "probe") return fe2dem::cli::probe(args, kUsage);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);
+    if (cmd == "diagnose") return fe2dem::cli::diagnose(args, kUsage);
+    if (cmd == "synthesize") return fe2dem::cli::synthesize(args, kUsage);
     if (cmd == "version") {
       std::cout << "fe2dem " << FE2DEM_VERSION << "\n";
       return 0;

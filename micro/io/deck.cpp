@@ -2,6 +2,7 @@
 #include "micro/io/deck.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -229,22 +230,29 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
   g.finish();
   seed_out = seed;
 
-  // Simple cubic lattice filling the box (thesis section 4.2.1).
+  // Simple cubic lattice filling the box (thesis section 4.2.1): the largest spacing h
+  // with n_x n_y n_z >= count sites, n_d = floor(width_d / h), so that a box of any
+  // aspect ratio (a tall sample) is filled evenly; n_d is the same on every axis of a cube.
   const Mat3 H = s.cell ? s.cell->H() : Mat3(s.walls->extent().asDiagonal());
   const Vec3 origin = s.cell ? Vec3::Zero() : s.walls->lo();
-  const int per_side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count)) - 1e-9));
   const Vec3 widths = s.cell ? s.cell->perpendicular_widths() : s.walls->extent();
-  const double spacing = widths.minCoeff() / per_side;
+  std::array<long long, 3> sites{1, 1, 1};
+  for (double h = std::cbrt(widths.prod() / static_cast<double>(count));; h *= 0.999) {
+    for (int d = 0; d < 3; ++d) sites[d] = std::max(1LL, static_cast<long long>(std::floor(widths[d] / h + 1e-9)));
+    if (sites[0] * sites[1] * sites[2] >= count) break;
+  }
+  double spacing = widths[0] / sites[0];
+  for (int d = 1; d < 3; ++d) spacing = std::min(spacing, widths[d] / sites[d]);
   if (2.0 * ab[1] >= spacing)
     g.fail("radius", "a_max below half the lattice spacing (" + std::to_string(0.5 * spacing) +
                          " m for " + std::to_string(count) + " particles in this box)");
   std::mt19937_64 rng(seed);
   s.particles = Particles{};
   for (long long n = 0; n < count; ++n) {
-    const int i = static_cast<int>(n / (per_side * per_side));
-    const int j = static_cast<int>((n / per_side) % per_side);
-    const int k = static_cast<int>(n % per_side);
-    const Vec3 frac((i + 0.5) / per_side, (j + 0.5) / per_side, (k + 0.5) / per_side);
+    const long long i = n / (sites[1] * sites[2]);
+    const long long j = (n / sites[2]) % sites[1];
+    const long long k = n % sites[2];
+    const Vec3 frac((i + 0.5) / sites[0], (j + 0.5) / sites[1], (k + 0.5) / sites[2]);
     const double a = ab[0] + (ab[1] - ab[0]) * uniform01(rng);
     s.particles.add(origin + H * frac, a, s.density);
     // Isotropic direction, magnitude uniform in [0, speed].

@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: MIT
+#include "diagnose/fit.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <numeric>
+#include <ostream>
+
+#include "micro/base/error.h"
+
+namespace fe2dem {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double to_u(const ParamSpec& p, double v) { return p.log_scale ? std::log(v) : v; }
+double from_u(const ParamSpec& p, double u) { return p.log_scale ? std::exp(u) : u; }
+double u_lo(const ParamSpec& p) { return to_u(p, p.lo); }
+double u_hi(const ParamSpec& p) { return to_u(p, p.hi); }
+
+// Whether point k of a branch with n points lies in a held-out block: ten blocks of
+// consecutive points, every (1/fraction)-th block held out, the first one mid-way.
+bool heldout_block(std::size_t k, std::size_t n, double fraction) {
+  const int period = std::max(2, static_cast<int>(std::lround(1.0 / fraction)));
+  const int block = static_cast<int>(10 * k / std::max<std::size_t>(n, 1));
+  return block % period == period / 2;
+}
+
+}  // namespace
+
+CompactionSetup Candidate::setup(const std::vector<double>& v, int test, const ForwardModel& m) const {
+  CompactionSetup s = baseline_setup(v.data(), m);
+  if (mechanism) mechanism->apply(v.data() + baseline_params(m).size(), test, m, s);
+  return s;
+}
+
+Candidate make_candidate(const Mechanism* mech, const Dataset& d, const ForwardModel& m) {
+  Candidate c;
+  c.name = mech ? mech->name() : "baseline";
+  c.mechanism = mech;
+  c.params = baseline_params(m);
+  if (mech) {
+    const auto extra = mech->params(d, m);
+    c.params.insert(c.params.end(), extra.begin(), extra.end());
+  }
+  return c;
+}
+
+double bic(double sse, int n, int k) { return n * std::log(sse / n) + k * std::log(double(n)); }
+double aic(double sse, int n, int k) { return n * std::log(sse / n) + 2.0 * k; }
+
+Evaluator::Evaluator(const ForwardModel& m, std::ostream* log) : m_(m), log_(log) {}
+
+Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> values) const {
+  const Dataset& d = m_.dataset();
+  Evaluation e;
+  e.values = std::move(values);
+  e.curves = std::move(curves);
+  // Residual candidates with their unscaled model stresses.
+  std::vector<double> raw;
+  for (std::size_t ti = 0; ti < d.tests.size(); ++ti) {
+    const MeasuredTest& t = d.tests[ti];
+    if (t.points.empty()) continue;
+    double peak = 0;
+    for (const MeasuredPoint& p : t.points) peak = std::max(peak, p.stress);
+    const double floor = d.settings.stress_floor * peak;
+    const std::vector<double> mod = e.curves[ti].measured(t), oth = e.curves[ti].other(t);
+    // Position of each point within its branch, for the held-out blocks.
+    std::size_t n_branch[2] = {0, 0};
+    for (const MeasuredPoint& p : t.points) ++n_branch[p.branch];
+    std::size_t k_branch[2] = {0, 0};
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      const MeasuredPoint& p = t.points[k];
+      const bool held = heldout_block(k_branch[p.branch]++, n_branch[p.branch], d.settings.heldout_fraction);
+      const auto add = [&](bool other, double measured, double model) {
+        if (!(measured >= floor) || measured <= 0) return;
+        Residual r;
+        r.test = static_cast<int>(ti);
+        r.point = static_cast<int>(k);
+        r.other_platen = other;
+        r.heldout = held;
+        r.measured = measured;
+        e.residuals.push_back(r);
+        raw.push_back(std::max(model, 1e-6 * peak));
+      };
+      add(false, p.stress, mod[k]);
+      if (t.has_other_platen) add(true, p.stress_other, oth[k]);
+    }
+  }
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < e.residuals.size(); ++k)
+    if (!e.residuals[k].heldout) sum += std::log(e.residuals[k].measured / raw[k]), ++n;
+  FE2DEM_CHECK(n > 0, "no measured point above the stress floor to fit");
+  e.scale = std::exp(sum / n);
+  double ho2 = 0, ho2pa = 0;
+  for (std::size_t k = 0; k < e.residuals.size(); ++k) {
+    Residual& r = e.residuals[k];
+    r.model = e.scale * raw[k];
+    r.r = std::log(r.model / r.measured);
+    if (r.heldout) {
+      ++e.n_heldout;
+      ho2 += r.r * r.r;
+      const double dpa = r.model - r.measured;
+      ho2pa += dpa * dpa;
+      e.heldout_max_pa = std::max(e.heldout_max_pa, std::abs(dpa));
+    } else {
+      ++e.n_fit;
+      e.sse += r.r * r.r;
+    }
+  }
+  if (e.n_heldout > 0) {
+    e.heldout_rmse_rel = std::sqrt(ho2 / e.n_heldout);
+    e.heldout_rmse_pa = std::sqrt(ho2pa / e.n_heldout);
+  }
+  return e;
+}
+
+Evaluation Evaluator::evaluate(const Candidate& c, const std::vector<double>& values) {
+  ++count_;
+  return score(m_.run([&](int test) { return c.setup(values, test, m_); }), values);
+}
+
+std::vector<double> nelder_mead(const std::function<double(const std::vector<double>&)>& f,
+                                std::vector<double> x0, const std::vector<double>& step,
+                                const std::vector<double>& lo, const std::vector<double>& hi,
+                                int max_evaluations) {
+  const std::size_t n = x0.size();
+  const auto clamp = [&](std::vector<double> x) {
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+    return x;
+  };
+  int evals = 0;
+  const auto F = [&](const std::vector<double>& x) {
+    ++evals;
+    return f(x);
+  };
+  std::vector<std::vector<double>> s(n + 1, clamp(x0));
+  std::vector<double> fs(n + 1);
+  fs[0] = F(s[0]);
+  for (std::size_t i = 0; i < n; ++i) {
+    s[i + 1][i] += step[i];
+    if (s[i + 1][i] > hi[i]) s[i + 1][i] = s[0][i] - step[i];
+    s[i + 1] = clamp(s[i + 1]);
+    fs[i + 1] = F(s[i + 1]);
+  }
+  const auto combine = [&](const std::vector<double>& a, const std::vector<double>& b, double t) {
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = a[i] + t * (b[i] - a[i]);
+    return clamp(x);
+  };
+  while (evals < max_evaluations) {
+    std::vector<std::size_t> order(n + 1);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fs[a] < fs[b]; });
+    std::vector<std::vector<double>> s2;
+    std::vector<double> f2;
+    for (std::size_t k : order) s2.push_back(s[k]), f2.push_back(fs[k]);
+    s = s2;
+    fs = f2;
+    // Converged: the simplex has shrunk to a small fraction of the initial steps.
+    double size = 0;
+    for (std::size_t k = 1; k <= n; ++k)
+      for (std::size_t i = 0; i < n; ++i) size = std::max(size, std::abs(s[k][i] - s[0][i]) / step[i]);
+    if (size < 0.02 || fs[n] - fs[0] <= 1e-9 * std::abs(fs[0])) break;
+    std::vector<double> centroid(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t i = 0; i < n; ++i) centroid[i] += s[k][i] / n;
+    const std::vector<double> xr = combine(centroid, s[n], -1.0);
+    const double fr = F(xr);
+    if (fr < fs[0]) {
+      const std::vector<double> xe = combine(centroid, s[n], -2.0);
+      const double fe = evals < max_evaluations ? F(xe) : fr + 1;
+      if (fe < fr) s[n] = xe, fs[n] = fe;
+      else s[n] = xr, fs[n] = fr;
+    } else if (fr < fs[n - 1]) {
+      s[n] = xr, fs[n] = fr;
+    } else {
+      const bool outside = fr < fs[n];
+      const std::vector<double> xc = combine(centroid, outside ? xr : s[n], 0.5);
+      const double fc = F(xc);
+      if (fc < std::min(fr, fs[n])) {
+        s[n] = xc, fs[n] = fc;
+      } else {
+        for (std::size_t k = 1; k <= n && evals < max_evaluations; ++k) {
+          s[k] = combine(s[0], s[k], 0.5);
+          fs[k] = F(s[k]);
+        }
+      }
+    }
+  }
+  const auto best = std::min_element(fs.begin(), fs.end()) - fs.begin();
+  return s[best];
+}
+
+Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
+                  std::ostream* log) {
+  const std::size_t nb = baseline_params(e.model()).size();
+  const std::size_t n = c.params.size();
+  Fit fit;
+  fit.candidate = c;
+  fit.best.sse = std::numeric_limits<double>::infinity();
+  const int first = e.count();
+  const auto values_of = [&](const std::vector<double>& u) {
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = from_u(c.params[i], u[i]);
+    return v;
+  };
+  const auto objective = [&](const std::vector<double>& u) {
+    Evaluation ev = e.evaluate(c, values_of(u));
+    if (log) {
+      *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << ":";
+      for (std::size_t i = 0; i < n; ++i) *log << " " << c.params[i].name << " = " << std::setprecision(4) << ev.values[i];
+      *log << "  scale = " << ev.scale << "  rms = " << std::sqrt(ev.sse / ev.n_fit) << std::endl;
+    }
+    const double sse = ev.sse;
+    if (sse < fit.best.sse) fit.best = std::move(ev);
+    return sse;
+  };
+  std::vector<double> u0(n), lo(n), hi(n), step(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParamSpec& p = c.params[i];
+    const double v = i < nb && i < start.size() ? start[i] : p.initial;
+    u0[i] = std::clamp(to_u(p, v), u_lo(p), u_hi(p));
+    lo[i] = u_lo(p);
+    hi[i] = u_hi(p);
+    step[i] = i < nb ? std::min(0.15, 0.25 * (hi[i] - lo[i])) : 0.15 * (hi[i] - lo[i]);
+  }
+  // Coarse scan of the mechanism's parameters with the baseline ones held.
+  if (n > nb) {
+    const std::size_t m = n - nb;
+    const int per = m == 1 ? 4 : 3;
+    int total = 1;
+    for (std::size_t j = 0; j < m; ++j) total *= per;
+    double best = objective(u0);
+    std::vector<double> ubest = u0;
+    for (int g = 0; g < total; ++g) {
+      std::vector<double> u = u0;
+      int rest = g;
+      for (std::size_t j = 0; j < m; ++j) {
+        const int k = rest % per;
+        rest /= per;
+        u[nb + j] = lo[nb + j] + (hi[nb + j] - lo[nb + j]) * (k + 1.0) / (per + 1.0);
+      }
+      const double f = objective(u);
+      if (f < best) best = f, ubest = u;
+    }
+    u0 = ubest;
+  }
+  const int used = e.count() - first;
+  const std::vector<double> u = nelder_mead(objective, u0, step, lo, hi, std::max(n + 2, std::size_t(max_evaluations - used)));
+  (void)u;
+  fit.evaluations = e.count() - first;
+  fit.n_params = static_cast<int>(n) + 1;
+  fit.bic = bic(fit.best.sse, fit.best.n_fit, fit.n_params);
+  fit.aic = aic(fit.best.sse, fit.best.n_fit, fit.n_params);
+
+  // Gauss-Newton standard errors from the Jacobian of the fitted residuals (the scale
+  // re-fitted at every perturbed point: the profile in the other parameters).
+  std::vector<double> ub(n);
+  for (std::size_t i = 0; i < n; ++i) ub[i] = to_u(c.params[i], fit.best.values[i]);
+  std::vector<int> rows;
+  for (std::size_t k = 0; k < fit.best.residuals.size(); ++k)
+    if (!fit.best.residuals[k].heldout) rows.push_back(static_cast<int>(k));
+  Eigen::MatrixXd J(rows.size(), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> up = ub;
+    double h = c.params[i].log_scale ? 0.05 : 0.02 * (hi[i] - lo[i]);
+    if (up[i] + h > hi[i]) h = -h;
+    up[i] += h;
+    const Evaluation ev = e.evaluate(c, values_of(up));
+    if (ev.residuals.size() != fit.best.residuals.size()) {
+      J.col(i).setConstant(kNaN);
+      continue;
+    }
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      J(r, i) = (ev.residuals[rows[r]].r - fit.best.residuals[rows[r]].r) / h;
+  }
+  fit.std_error.assign(n, kNaN);
+  const int dof = fit.best.n_fit - fit.n_params;
+  if (J.allFinite() && dof > 0) {
+    const Eigen::MatrixXd JtJ = J.transpose() * J;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
+    if (lu.isInvertible()) {
+      const Eigen::MatrixXd cov = lu.inverse() * (fit.best.sse / dof);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double su = std::sqrt(std::max(0.0, cov(i, i)));
+        fit.std_error[i] = c.params[i].log_scale ? fit.best.values[i] * su : su;
+      }
+    }
+  }
+  fit.evaluations = e.count() - first;
+  return fit;
+}
+
+}  // namespace fe2dem

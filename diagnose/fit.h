@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Fitting a candidate (the baseline, or the baseline plus one mechanism) to the measured
+// curves. Residuals are relative, r = ln(s sigma_model / sigma_measured), on every point
+// above the stress floor, on the measured platen and, where a test gives it, the other
+// one; s, the stress scale, is fitted in closed form (ln s = mean of ln(measured/model)).
+// A held-out share of each curve - whole blocks of consecutive points, spread along the
+// branch - is left out of the fit and scored afterwards. The other parameters are found
+// by a bounded Nelder-Mead search (on log scales where a parameter is positive), started
+// from a coarse scan of the mechanism's own parameters; their uncertainty is the
+// Gauss-Newton (asymptotic) standard error from the Jacobian of the profiled residuals.
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "diagnose/forward_model.h"
+#include "diagnose/mechanisms.h"
+
+namespace fe2dem {
+
+/// One residual: a point of a test on one platen.
+struct Residual {
+  int test = 0, point = 0;
+  bool other_platen = false;  ///< true: the platen opposite the one the test reports
+  bool heldout = false;
+  double measured = 0, model = 0;  ///< Pa; model = s sigma_model
+  double r = 0;                    ///< ln(model / measured)
+};
+
+struct Evaluation {
+  std::vector<double> values;  ///< parameter values (baseline, then mechanism)
+  double scale = 1;            ///< the stress scale s
+  std::vector<Residual> residuals;
+  std::vector<ModelCurve> curves;  ///< unscaled model stresses per test
+  double sse = 0;                  ///< sum of r^2 over the fitted points
+  int n_fit = 0, n_heldout = 0;
+  double heldout_rmse_rel = 0, heldout_rmse_pa = 0, heldout_max_pa = 0;
+};
+
+/// A candidate: its parameter list and how values become a compaction setup.
+struct Candidate {
+  std::string name;                ///< "baseline" or the mechanism's name
+  const Mechanism* mechanism = nullptr;
+  std::vector<ParamSpec> params;   ///< baseline's, then the mechanism's
+  CompactionSetup setup(const std::vector<double>& v, int test, const ForwardModel& m) const;
+};
+
+Candidate make_candidate(const Mechanism* mech, const Dataset& d, const ForwardModel& m);
+
+struct Fit {
+  Candidate candidate;
+  Evaluation best;
+  int evaluations = 0;
+  double bic = 0, aic = 0;
+  int n_params = 0;                 ///< fitted parameters, the scale included
+  std::vector<double> std_error;    ///< per parameter, in its own unit (NaN: not estimable)
+};
+
+class Evaluator {
+ public:
+  Evaluator(const ForwardModel& m, std::ostream* log);
+  /// Runs the model for a candidate's values and scores it.
+  Evaluation evaluate(const Candidate& c, const std::vector<double>& values);
+  /// Scores model curves against the data (the scale fitted on the non-held-out points).
+  Evaluation score(std::vector<ModelCurve> curves, std::vector<double> values) const;
+  int count() const { return count_; }
+  const ForwardModel& model() const { return m_; }
+
+ private:
+  const ForwardModel& m_;
+  std::ostream* log_;
+  int count_ = 0;
+};
+
+/// Fits the candidate, starting the baseline part at `start` (empty: its initial values).
+Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
+                  std::ostream* log);
+
+/// Bounded Nelder-Mead minimisation of f over the box [lo, hi] from x0 (initial steps
+/// `step`); at most max_evaluations calls of f. Returns the best point found.
+std::vector<double> nelder_mead(const std::function<double(const std::vector<double>&)>& f,
+                                std::vector<double> x0, const std::vector<double>& step,
+                                const std::vector<double>& lo, const std::vector<double>& hi,
+                                int max_evaluations);
+
+/// Bayesian information criterion n ln(SSE/n) + k ln n, and Akaike's n ln(SSE/n) + 2k.
+double bic(double sse, int n, int k);
+double aic(double sse, int n, int k);
+
+}  // namespace fe2dem

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+#include "diagnose/mechanisms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "micro/base/error.h"
+#include "micro/contact/mastic.h"
+
+namespace fe2dem {
+
+namespace {
+
+constexpr double kReferenceTemperature = 293.15;  // K, the thesis's lab (20 C)
+
+double stiffness_unit(const ForwardModel& m) { return m.units().to_si(dims::stiffness); }
+
+double median_loading_time(const Dataset& d, const ForwardModel& m) {
+  std::vector<double> t;
+  for (std::size_t i = 0; i < d.tests.size(); ++i)
+    if (!d.tests[i].points.empty()) t.push_back(m.physical_loading_time(static_cast<int>(i)));
+  std::sort(t.begin(), t.end());
+  return t.empty() ? 1.0 : t[t.size() / 2];
+}
+
+// The Maxwell mastic with a physical relaxation time tau (s): on the model's clock the
+// test's loading takes model_loading_time instead of its own, so tau is mapped by that
+// ratio (the Deborah number tau * strain rate is kept). Its spring equals the plastic
+// stiffness k1 (the binder film's instantaneous stiffness; one parameter, tau, sets how
+// much of it the test's strain rate engages).
+void add_mastic(double tau, int test, const ForwardModel& m, CompactionSetup& s) {
+  const double tau_model = tau * m.model_loading_time() / m.physical_loading_time(test);
+  for (ContactLaw* law : {&s.particle_law, &s.wall_law}) law->mastic = {s.particle_law.normal.k1, tau_model};
+}
+
+// Friction between the sample and the mold wall (Janssen): the wall carries part of the
+// load by friction, so the far platen sees less than the loaded one, the more the
+// slenderer the sample.
+class WallFriction : public Mechanism {
+ public:
+  std::string name() const override { return "wall_friction"; }
+  std::string cause() const override {
+    return "friction between the sample and the mold wall (Janssen): the wall carries part of the "
+           "load, the bottom platen sees less than the top, the more the taller the sample";
+  }
+  std::vector<ParamSpec> params(const Dataset&, const ForwardModel&) const override {
+    return {{"mu_wall", "-", "particle-wall Coulomb friction coefficient", 0.2, 0.01, 1.0, true}};
+  }
+  std::vector<std::string> covariates() const override {
+    return {covariate::slenderness, covariate::platen};
+  }
+  void apply(const double* v, int, const ForwardModel&, CompactionSetup& s) const override {
+    s.wall_law.sliding.mu_static = s.wall_law.sliding.mu_dynamic = v[0];
+    if (s.wall_law.sliding.k <= 0) s.wall_law.sliding.k = s.particle_law.sliding.k;
+  }
+};
+
+// Rate-dependent mastic: a Maxwell binder film in every contact (micro/contact/mastic.h).
+class RateMastic : public Mechanism {
+ public:
+  std::string name() const override { return "rate_mastic"; }
+  std::string cause() const override {
+    return "rate-dependent (viscoelastic) mastic: a Maxwell binder film in the contacts makes the "
+           "stress rise with the strain rate";
+  }
+  std::vector<ParamSpec> params(const Dataset& d, const ForwardModel& m) const override {
+    const double t = median_loading_time(d, m);
+    return {{"tau", "s", "relaxation time of the mastic (Maxwell, spring = k1)", 0.1 * t, 1e-3 * t, 1e2 * t, true}};
+  }
+  std::vector<std::string> covariates() const override { return {covariate::rate}; }
+  void apply(const double* v, int test, const ForwardModel& m, CompactionSetup& s) const override {
+    add_mastic(v[0], test, m, s);
+  }
+};
+
+// Binder temperature: the mastic's relaxation time shifts with temperature (Arrhenius
+// time-temperature superposition, micro/contact/mastic.h).
+class TemperatureShift : public Mechanism {
+ public:
+  std::string name() const override { return "temperature_shift"; }
+  std::string cause() const override {
+    return "binder temperature: the mastic's relaxation time follows a time-temperature shift "
+           "(Arrhenius), so warmer tests are softer";
+  }
+  std::vector<ParamSpec> params(const Dataset& d, const ForwardModel& m) const override {
+    const double t = median_loading_time(d, m);
+    return {{"tau_ref", "s", "mastic relaxation time at 20 C", 0.1 * t, 1e-3 * t, 1e2 * t, true},
+            {"activation_energy", "J/mol", "Arrhenius activation energy of the binder", 8e4, 1e4, 3e5, true}};
+  }
+  std::vector<std::string> covariates() const override { return {covariate::temperature, covariate::rate}; }
+  std::string not_applicable(const Dataset& d) const override {
+    std::set<long> temps;
+    for (const MeasuredTest& t : d.tests)
+      if (!t.points.empty()) temps.insert(std::lround(t.temperature * 10));
+    return temps.size() >= 2 ? "" : "every test is at one temperature";
+  }
+  void apply(const double* v, int test, const ForwardModel& m, CompactionSetup& s) const override {
+    const double T = m.dataset().tests[test].temperature;
+    add_mastic(v[0] * arrhenius_shift(T, kReferenceTemperature, v[1]), test, m, s);
+  }
+};
+
+// Unloading stiffness: k2* (the elastic stiffness of un- and reloading, Luding's law)
+// fitted instead of the deck's value; it sets the elastic recovery.
+class UnloadingStiffness : public Mechanism {
+ public:
+  std::string name() const override { return "unloading_stiffness"; }
+  std::string cause() const override {
+    return "unloading stiffness k2* differs from the model's: the elastic recovery on unloading "
+           "is larger or smaller than the model's";
+  }
+  std::vector<ParamSpec> params(const Dataset&, const ForwardModel& m) const override {
+    const double r = m.deck_particle_law().normal.k2_max / m.deck_particle_law().normal.k1;
+    return {{"k2_over_k1", "-", "k2* / k1", r, 1.5, 50.0, true}};
+  }
+  std::vector<std::string> covariates() const override { return {covariate::branch}; }
+  std::string not_applicable(const Dataset& d) const override {
+    for (const MeasuredTest& t : d.tests)
+      if (t.has_unloading) return "";
+    return "no test has an unloading branch";
+  }
+  void apply(const double* v, int, const ForwardModel&, CompactionSetup& s) const override {
+    for (ContactLaw* law : {&s.particle_law, &s.wall_law}) law->normal.k2_max = v[0] * s.particle_law.normal.k1;
+  }
+};
+
+}  // namespace
+
+const std::vector<std::unique_ptr<Mechanism>>& mechanism_registry() {
+  static const std::vector<std::unique_ptr<Mechanism>> r = [] {
+    std::vector<std::unique_ptr<Mechanism>> v;
+    v.push_back(std::make_unique<WallFriction>());
+    v.push_back(std::make_unique<RateMastic>());
+    v.push_back(std::make_unique<TemperatureShift>());
+    v.push_back(std::make_unique<UnloadingStiffness>());
+    return v;
+  }();
+  return r;
+}
+
+const Mechanism& find_mechanism(const std::string& name) {
+  std::ostringstream known;
+  for (const auto& m : mechanism_registry()) {
+    if (m->name() == name) return *m;
+    known << " " << m->name();
+  }
+  FE2DEM_FAIL("unknown mechanism '" << name << "' (registered:" << known.str() << ")");
+}
+
+std::vector<ParamSpec> baseline_params(const ForwardModel& m) {
+  const LudingNormalParams& n = m.deck_particle_law().normal;
+  const double u = stiffness_unit(m);
+  const double k1 = n.k1 / u;
+  const double mu = std::max(0.02, m.deck_particle_law().sliding.mu_static);
+  return {{"k1", "model stiffness unit", "plastic (loading) stiffness k1 (k2* as in the model deck)", k1,
+           0.25 * k1, std::min(4 * k1, 0.95 * n.k2_max / u), true},
+          {"mu", "-", "particle-particle Coulomb friction during the test", mu, 0.01, 1.0, true}};
+}
+
+CompactionSetup baseline_setup(const double* v, const ForwardModel& m) {
+  CompactionSetup s{m.deck_particle_law(), m.deck_wall_law()};
+  const double k1 = v[0] * stiffness_unit(m);
+  s.particle_law.normal.k1 = k1;
+  s.wall_law.normal.k1 = k1;
+  s.particle_law.sliding.mu_static = s.particle_law.sliding.mu_dynamic = v[1];
+  return s;
+}
+
+}  // namespace fe2dem

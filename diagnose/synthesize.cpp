@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+#include "diagnose/synthesize.h"
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "diagnose/dataset.h"
+#include "diagnose/fit.h"
+#include "diagnose/forward_model.h"
+#include "diagnose/mechanisms.h"
+#include "micro/base/error.h"
+#include "micro/io/input.h"
+#include "micro/io/output.h"
+
+namespace fe2dem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Standard normal deviates from a seeded splitmix64 stream (Box-Muller), the same on
+// every platform and library.
+class Normal {
+ public:
+  explicit Normal(std::uint64_t seed) : state_(seed) {}
+  double operator()() {
+    const double u1 = (next() >> 11) * 0x1.0p-53, u2 = (next() >> 11) * 0x1.0p-53;
+    return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * M_PI * u2);
+  }
+
+ private:
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  std::uint64_t state_;
+};
+
+std::string g17(double x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << x;
+  return os.str();
+}
+
+}  // namespace
+
+nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::path& out_dir,
+                                  const std::vector<std::string>& overrides, std::ostream* log) {
+  InputMap root = InputMap::load(generator_file, overrides);
+  const std::string base = fs::path(generator_file).parent_path().string();
+  Dataset d;
+  d.file = generator_file;
+  d.name = root.string("name");
+  auto sm = root.map("diagnosis");
+  d.settings = read_diagnosis_settings(sm, base);
+  std::vector<bool> other;
+  for (InputMap& m : root.map_list("tests")) {
+    MeasuredTest t;
+    t.name = m.string("name");
+    t.mold_diameter = m.number("mold_diameter", dims::length, Range::positive());
+    t.l0 = m.number("l0", dims::length, Range::positive());
+    t.nu0 = m.number("initial_volume_fraction", dims::none, Range::open(0, 1));
+    t.press_speed = m.number("press_speed", dims::velocity, Range::positive());
+    t.strain_rate = *t.press_speed / t.l0;
+    t.temperature = 273.15 + m.number("temperature_C", dims::none, Range{-60, 250}, 20.0);
+    t.measured_at = m.choice("measured_at", {"top", "bottom"}, "top") == "top" ? Platen::Top : Platen::Bottom;
+    other.push_back(m.boolean("other_platen", false));
+    t.has_other_platen = other.back();
+    auto s = m.map("strain");
+    const double emax = s.number("max", dims::none, Range::open(0, 0.6));
+    const int n = static_cast<int>(s.integer("points", 5, 100000));
+    for (int k = 1; k <= n; ++k) {
+      MeasuredPoint p;
+      p.strain = emax * k / n;
+      t.points.push_back(p);
+    }
+    if (s.has("unload_to")) {
+      const double to = s.number("unload_to", dims::none, Range::open(0, emax));
+      const int nu = static_cast<int>(s.integer("unload_points", 2, 100000, 10));
+      for (int k = 1; k <= nu; ++k) {
+        MeasuredPoint p;
+        p.strain = emax - (emax - to) * k / nu;
+        p.branch = 1;
+        t.points.push_back(p);
+      }
+      t.has_unloading = true;
+    }
+    s.finish();
+    m.finish();
+    d.tests.push_back(std::move(t));
+  }
+  auto truth = root.map("truth");
+  auto noise = root.map("noise");
+  const double rel = noise.number("relative", dims::none, Range{0, 0.5});
+  const auto seed = static_cast<std::uint64_t>(noise.integer("seed", 0, (1LL << 62)));
+  noise.finish();
+
+  OutputDir out(out_dir);
+  fs::create_directories(out.path("model"));
+  ForwardModel fm(d, out.path("model"), log);
+  const Mechanism* mech = nullptr;
+  std::string mech_name = "none";
+  std::optional<InputMap> mm = truth.optional_map("mechanism");
+  if (mm) {
+    mech_name = mm->string("name");
+    mech = &find_mechanism(mech_name);
+  }
+  const Candidate c = make_candidate(mech, d, fm);
+  std::vector<double> values;
+  nlohmann::json truth_json = {{"mechanism", mech_name}};
+  const std::size_t nb = baseline_params(fm).size();
+  for (std::size_t i = 0; i < c.params.size(); ++i) {
+    InputMap& from = i < nb ? truth : *mm;
+    const ParamSpec& p = c.params[i];
+    const double v = from.number(p.name, dims::none, Range{p.lo, p.hi});
+    values.push_back(v);
+    truth_json[p.name] = v;
+  }
+  if (mm) mm->finish();
+  const double scale = truth.number("scale", dims::none, Range::positive());
+  truth_json["scale"] = scale;
+  truth.finish();
+  root.finish();
+  if (log) *log << "[synthesize] " << d.name << ": model runs with mechanism " << mech_name << std::endl;
+  const std::vector<ModelCurve> curves = fm.run([&](int test) { return c.setup(values, test, fm); });
+
+  Normal normal(seed);
+  std::ostringstream y;
+  y << "# Synthetic compaction data made by `fe2dem synthesize " << generator_file << "`\n"
+    << "# (the generator's settings are in truth.json, which a diagnosis never reads).\n"
+    << "# run: fe2dem diagnose dataset.yaml --out diagnosis\n"
+    << "name: " << d.name << "\nsource: \"fe2dem synthesize\"\ntests:\n";
+  for (std::size_t ti = 0; ti < d.tests.size(); ++ti) {
+    const MeasuredTest& t = d.tests[ti];
+    const std::string csv = t.name + ".csv";
+    std::ofstream f(out.path(csv));
+    f << "# synthetic test " << t.name << ": strain, stress on the " << (t.measured_at == Platen::Top ? "top" : "bottom")
+      << " platen (kPa), time (s)" << (t.has_other_platen ? ", the other platen (kPa)" : "") << ", branch\n";
+    f << "strain,stress_kPa,time_s" << (t.has_other_platen ? ",other_kPa" : "") << ",branch\n";
+    f.precision(8);
+    double time = 0, last = 0;
+    const std::vector<double> meas = curves[ti].measured(t), oth = curves[ti].other(t);
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      const MeasuredPoint& p = t.points[k];
+      time += std::abs(p.strain - last) / t.strain_rate;
+      last = p.strain;
+      const double s1 = std::max(0.0, scale * meas[k] * (1 + rel * normal()));
+      f << p.strain << "," << s1 / 1e3 << "," << time;
+      if (t.has_other_platen) f << "," << std::max(0.0, scale * oth[k] * (1 + rel * normal())) / 1e3;
+      f << "," << (p.branch ? "unloading" : "loading") << "\n";
+    }
+    y << "  - name: " << t.name << "\n"
+      << "    curve:\n      file: " << csv << "\n      strain: {column: strain, unit: \"1\"}\n"
+      << "      stress: {column: stress_kPa, unit: kPa}\n      time: {column: time_s, unit: s}\n";
+    if (t.has_other_platen) y << "      other_platen_stress: {column: other_kPa, unit: kPa}\n";
+    y << "      branch: branch\n"
+      << "    measured_at: " << (t.measured_at == Platen::Top ? "top" : "bottom") << "\n"
+      << "    mold_diameter: " << g17(t.mold_diameter) << "\n    l0: " << g17(t.l0) << "\n"
+      << "    initial_volume_fraction: " << g17(t.nu0) << "\n    press_speed: " << g17(*t.press_speed) << "\n"
+      << "    temperature_C: " << g17(t.temperature - 273.15) << "\n";
+  }
+  const DiagnosisSettings& st = d.settings;
+  y << "diagnosis:\n  model: " << fs::absolute(st.model).lexically_normal().string() << "\n  box: " << g17(st.box)
+    << "\n  particles_per_box: " << st.particles_per_box << "\n  loading_time: " << g17(st.loading_time)
+    << "\n  stress_floor: " << g17(st.stress_floor) << "\n  max_evaluations: " << st.max_evaluations
+    << "\n  heldout_fraction: " << g17(st.heldout_fraction) << "\n";
+  if (!st.candidates.empty()) {
+    y << "  candidates: [";
+    for (std::size_t k = 0; k < st.candidates.size(); ++k) y << (k ? ", " : "") << st.candidates[k];
+    y << "]\n";
+  }
+  write_text_atomically(out.path("dataset.yaml"), y.str());
+  truth_json["noise_relative"] = rel;
+  truth_json["noise_seed"] = seed;
+  nlohmann::json summary = {{"fe2dem_version", FE2DEM_VERSION}, {"input_file", generator_file},
+                            {"dataset", (out_dir / "dataset.yaml").string()}, {"tests", d.tests.size()}};
+  write_json(out.path("truth.json"), truth_json);
+  write_json(out.path("summary.json"), summary);
+  out.commit();
+  return summary;
+}
+
+}  // namespace fe2dem
