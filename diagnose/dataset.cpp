@@ -258,8 +258,9 @@ void check_consistency(const MeasuredTest& t, std::vector<Finding>& out) {
     r.compaction_decimals = t.compaction_decimals;
     const MoldRowCheck c = check_mold_row(r);
     add("mass_conservation", c.consistent,
-        "nu_f l_f / (nu0 l0) - 1 = " + fmt(c.mass_ratio_minus_one, 3) + " (printed digits allow " +
-            fmt(c.rounding_bound, 2) + ")" + (c.consistent ? "" : ": " + c.explanation));
+        c.consistent ? "nu_f l_f / (nu0 l0) - 1 = " + fmt(c.mass_ratio_minus_one, 3) + " (printed digits allow " +
+                           fmt(c.rounding_bound, 2) + ")"
+                     : c.explanation);
     if (t.printed_compaction_percent)
       add("printed_compaction", c.printed_compaction_follows != "neither",
           "printed " + fmt(*t.printed_compaction_percent) + " %; from heights " +

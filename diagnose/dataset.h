@@ -71,7 +71,7 @@ struct DiagnosisSettings {
   double box = 0.05;           ///< model box cross-section side, m
   int particles_per_box = 216; ///< particles in a cube of side `box` (count ~ height)
   double loading_time = 1.0;   ///< duration of the model's loading, in the model deck's time unit
-  double stress_floor = 0.02;  ///< points below this fraction of a test's peak are not fitted
+  double stress_floor = 0.02;  ///< c / peak: residuals ln((model + c)/(measured + c)) are relative above c
   int max_evaluations = 60;    ///< forward-model evaluations per candidate fit
   std::vector<std::string> candidates;  ///< mechanisms to try (empty: every registered one)
   double heldout_fraction = 0.2;  ///< share of each curve held out (whole strain blocks)

@@ -82,6 +82,7 @@ nlohmann::json params_json(const Fit& f) {
     j[p.name] = {{"value", v}, {"std_error", std::isfinite(se) ? nlohmann::json(se) : nlohmann::json()},
                  {"unit", p.unit}, {"description", p.description},
                  {"interval_2se", std::isfinite(se) ? nlohmann::json::array({std::max(p.lo, v - 2 * se), v + 2 * se}) : nlohmann::json()}};
+    if (p.model_stress) j[p.name]["physical_Pa"] = f.best.scale * v;
   }
   return j;
 }
@@ -194,7 +195,7 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
   const DiagnosisSettings& st = d.settings;
   fs::create_directories(out.path("model"));
   ForwardModel fm(d, out.path("model"), log);
-  Evaluator ev(fm, log);
+  Evaluator ev(fm);
   const Candidate base_c = make_candidate(nullptr, d, fm);
   if (log) *log << "[diagnose] candidate 1: baseline (k1, mu, stress scale)" << std::endl;
   Fit base = fit_candidate(ev, base_c, {}, st.max_evaluations, log);
@@ -217,8 +218,40 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
   std::vector<Fit> fits;
   for (std::size_t k = 0; k < mechs.size(); ++k) {
     if (log) *log << "[diagnose] candidate " << k + 2 << "/" << mechs.size() + 1 << ": " << mechs[k]->name() << std::endl;
-    fits.push_back(fit_candidate(ev, make_candidate(mechs[k], d, fm), base.best.values, st.max_evaluations, log));
+    // Starts from the fits of mechanisms this one contains.
+    std::vector<std::vector<double>> starts;
+    for (const Fit& f : fits) {
+      const std::size_t nb = base_c.params.size();
+      const std::vector<double> own(f.best.values.begin() + nb, f.best.values.end());
+      const std::vector<double> v = mechs[k]->start_from(*f.candidate.mechanism, own);
+      if (v.empty()) continue;
+      std::vector<double> full(f.best.values.begin(), f.best.values.begin() + nb);
+      full.insert(full.end(), v.begin(), v.end());
+      starts.push_back(full);
+    }
+    fits.push_back(fit_candidate(ev, make_candidate(mechs[k], d, fm), base.best.values, st.max_evaluations, log, starts));
   }
+  // Nested mechanisms: each fit continued from the other's optimum when that start is
+  // better than where its own search stopped.
+  for (std::size_t k = 0; k < fits.size(); ++k)
+    for (std::size_t o = 0; o < fits.size(); ++o) {
+      if (o == k) continue;
+      const std::size_t nb = base_c.params.size();
+      const Fit& f = fits[o];
+      const std::vector<double> own(f.best.values.begin() + nb, f.best.values.end());
+      const std::vector<double> v = mechs[k]->start_from(*f.candidate.mechanism, own);
+      if (v.empty()) continue;
+      std::vector<double> full(f.best.values.begin(), f.best.values.begin() + nb);
+      full.insert(full.end(), v.begin(), v.end());
+      if (log) *log << "[diagnose] " << mechs[k]->name() << " continued from " << f.candidate.name << "'s optimum" << std::endl;
+      Fit again = fit_candidate(ev, fits[k].candidate, full, std::max(8, st.max_evaluations / 2), log, {full});
+      if (again.best.sse < fits[k].best.sse) {
+        again.evaluations += fits[k].evaluations;
+        fits[k] = std::move(again);
+      } else {
+        fits[k].evaluations += again.evaluations;
+      }
+    }
   // The baseline searched again from the best candidate's baseline parameters, so that a
   // candidate's gain is not the baseline search stopping early.
   if (!fits.empty()) {
@@ -255,7 +288,7 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
     }
   bool separable = true;
   std::string separating;
-  if (winner && runner && significant(*runner) && runner->bic - winner->bic < kSeparableBic) {
+  if (winner && runner && runner->bic < base.bic && runner->bic - winner->bic < kSeparableBic) {
     separable = false;
     separating = separating_test(*winner->candidate.mechanism, *runner->candidate.mechanism);
   }
@@ -328,8 +361,8 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
   rep << "\n## Model\n\nDEM uniaxial compaction (deck `" << st.model << "`), reduced to a box of " << num(st.box)
       << " m side at the mold's cross-section area and each test's l0/D; particles per test:";
   for (auto it = np.begin(); it != np.end(); ++it) rep << " " << it.key() << " " << it.value();
-  rep << ". Loading over " << num(st.loading_time) << " model time units. Residuals r = ln(model/measured) on points above "
-      << pct(st.stress_floor) << " of each test's peak; " << pct(st.heldout_fraction)
+  rep << ". Loading over " << num(st.loading_time) << " model time units. Residuals r = ln((model + c)/(measured + c)), c = "
+      << pct(st.stress_floor) << " of each test's peak (relative errors above c); " << pct(st.heldout_fraction)
       << " of each curve (whole blocks of consecutive points) held out of every fit.\n";
   rep << "\n## 1. Baseline calibration\n\n" << params_text(base) << "; stress scale s = " << num(base.best.scale)
       << " (physical k1 = s k1_model = " << num(base.best.scale * base.best.values[0] * fm.units().to_si(dims::stiffness))
@@ -363,7 +396,8 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
           << num(runner->bic - winner->bic, 4) << " in BIC). ";
     rep << (separable ? "The data separate the winner from the runner-up." :
                         "**The data cannot separate " + winner->candidate.name + " from " + runner->candidate.name +
-                            "** (BIC margin below " + num(kSeparableBic) + "; both beat the baseline). Test that would: " + separating + ".")
+                            "** (BIC margin below " + num(kSeparableBic) + "; both improve on the baseline). To s" +
+                            separating.substr(4) + ".")
         << "\n";
   } else {
     rep << "**No significant discrepancy**: no candidate lowers the BIC by " << num(kSignificantBic)

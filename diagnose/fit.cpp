@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <ostream>
+#include <sstream>
 
 #include "micro/base/error.h"
 
@@ -53,15 +54,15 @@ Candidate make_candidate(const Mechanism* mech, const Dataset& d, const ForwardM
 double bic(double sse, int n, int k) { return n * std::log(sse / n) + k * std::log(double(n)); }
 double aic(double sse, int n, int k) { return n * std::log(sse / n) + 2.0 * k; }
 
-Evaluator::Evaluator(const ForwardModel& m, std::ostream* log) : m_(m), log_(log) {}
+Evaluator::Evaluator(const ForwardModel& m) : m_(m) {}
 
 Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> values) const {
   const Dataset& d = m_.dataset();
   Evaluation e;
   e.values = std::move(values);
   e.curves = std::move(curves);
-  // Residual candidates with their unscaled model stresses.
-  std::vector<double> raw;
+  // Every point, with its unscaled model stress and its test's floor c.
+  std::vector<double> raw, floor_of;
   for (std::size_t ti = 0; ti < d.tests.size(); ++ti) {
     const MeasuredTest& t = d.tests[ti];
     if (t.points.empty()) continue;
@@ -77,31 +78,56 @@ Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> 
       const MeasuredPoint& p = t.points[k];
       const bool held = heldout_block(k_branch[p.branch]++, n_branch[p.branch], d.settings.heldout_fraction);
       const auto add = [&](bool other, double measured, double model) {
-        if (!(measured >= floor) || measured <= 0) return;
+        if (!std::isfinite(measured)) return;
         Residual r;
         r.test = static_cast<int>(ti);
         r.point = static_cast<int>(k);
         r.other_platen = other;
         r.heldout = held;
-        r.measured = measured;
+        r.measured = std::max(measured, 0.0);
         e.residuals.push_back(r);
-        raw.push_back(std::max(model, 1e-6 * peak));
+        raw.push_back(std::max(model, 0.0));  // a platen pulled by adhesion carries no load
+        // On unloading, where the stress falls to zero within a fraction of a percent of
+        // strain, errors are measured against the peak (c = peak): relative errors there
+        // would make a recovery off by a hair dominate the whole fit.
+        floor_of.push_back(p.branch == 1 ? peak : floor);
       };
       add(false, p.stress, mod[k]);
       if (t.has_other_platen) add(true, p.stress_other, oth[k]);
     }
   }
-  double sum = 0;
-  int n = 0;
-  for (std::size_t k = 0; k < e.residuals.size(); ++k)
-    if (!e.residuals[k].heldout) sum += std::log(e.residuals[k].measured / raw[k]), ++n;
-  FE2DEM_CHECK(n > 0, "no measured point above the stress floor to fit");
-  e.scale = std::exp(sum / n);
+  // The stress scale: Gauss-Newton on ln s for the fitted points, from the estimate that
+  // ignores the floors.
+  double lns = 0;
+  {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < e.residuals.size(); ++k)
+      if (!e.residuals[k].heldout && raw[k] > 0 && e.residuals[k].measured > floor_of[k])
+        sum += std::log(e.residuals[k].measured / raw[k]), ++n;
+    lns = n > 0 ? sum / n : 0.0;  // n = 0: the model carries no load at all; any scale fits as badly
+    for (int it = 0; it < 30; ++it) {
+      double g = 0, h = 0;
+      for (std::size_t k = 0; k < e.residuals.size(); ++k) {
+        if (e.residuals[k].heldout) continue;
+        const double m = std::exp(lns) * raw[k], c = floor_of[k];
+        const double r = std::log((m + c) / (e.residuals[k].measured + c));
+        const double w = m / (m + c);
+        g += r * w;
+        h += w * w;
+      }
+      if (h <= 0) break;
+      const double step = -g / h;
+      lns += step;
+      if (std::abs(step) < 1e-12) break;
+    }
+  }
+  e.scale = std::exp(lns);
   double ho2 = 0, ho2pa = 0;
   for (std::size_t k = 0; k < e.residuals.size(); ++k) {
     Residual& r = e.residuals[k];
     r.model = e.scale * raw[k];
-    r.r = std::log(r.model / r.measured);
+    r.r = std::log((r.model + floor_of[k]) / (r.measured + floor_of[k]));
     if (r.heldout) {
       ++e.n_heldout;
       ho2 += r.r * r.r;
@@ -122,7 +148,13 @@ Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> 
 
 Evaluation Evaluator::evaluate(const Candidate& c, const std::vector<double>& values) {
   ++count_;
-  return score(m_.run([&](int test) { return c.setup(values, test, m_); }), values);
+  try {
+    return score(m_.run([&](int test) { return c.setup(values, test, m_); }), values);
+  } catch (const Error& err) {
+    std::ostringstream os;
+    for (std::size_t i = 0; i < values.size(); ++i) os << (i ? ", " : "") << c.params[i].name << " = " << values[i];
+    FE2DEM_FAIL(c.name << " at " << os.str() << ": " << err.what());
+  }
 }
 
 std::vector<double> nelder_mead(const std::function<double(const std::vector<double>&)>& f,
@@ -198,7 +230,7 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
 }
 
 Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
-                  std::ostream* log) {
+                  std::ostream* log, const std::vector<std::vector<double>>& starts) {
   const std::size_t nb = baseline_params(e.model()).size();
   const std::size_t n = c.params.size();
   Fit fit;
@@ -210,8 +242,23 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     for (std::size_t i = 0; i < n; ++i) v[i] = from_u(c.params[i], u[i]);
     return v;
   };
+  int failed = 0;
   const auto objective = [&](const std::vector<double>& u) {
-    Evaluation ev = e.evaluate(c, values_of(u));
+    // A run that goes unstable at a corner of the parameter box is a rejected point, not
+    // the end of the diagnosis.
+    Evaluation ev;
+    try {
+      ev = e.evaluate(c, values_of(u));
+    } catch (const Error& err) {
+      ++failed;
+      if (log) *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << " rejected: " << err.what() << std::endl;
+      return std::numeric_limits<double>::infinity();
+    }
+    if (!std::isfinite(ev.sse)) {
+      ++failed;
+      if (log) *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << " rejected: non-finite residuals" << std::endl;
+      return std::numeric_limits<double>::infinity();
+    }
     if (log) {
       *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << ":";
       for (std::size_t i = 0; i < n; ++i) *log << " " << c.params[i].name << " = " << std::setprecision(4) << ev.values[i];
@@ -230,31 +277,48 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     hi[i] = u_hi(p);
     step[i] = i < nb ? std::min(0.15, 0.25 * (hi[i] - lo[i])) : 0.15 * (hi[i] - lo[i]);
   }
-  // Coarse scan of the mechanism's parameters with the baseline ones held.
+  // Coarse scan of the mechanism's parameters with the baseline ones held, from two
+  // baseline starts: the given one (the baseline's optimum, which may have compensated
+  // for the missing mechanism) and the model deck's own values.
   if (n > nb) {
     const std::size_t m = n - nb;
     const int per = m == 1 ? 4 : 3;
     int total = 1;
     for (std::size_t j = 0; j < m; ++j) total *= per;
+    std::vector<std::vector<double>> base_starts = {u0};
+    std::vector<double> deck = u0;
+    for (std::size_t i = 0; i < nb; ++i) deck[i] = to_u(c.params[i], c.params[i].initial);
+    if (deck != u0) base_starts.push_back(deck);
     double best = objective(u0);
     std::vector<double> ubest = u0;
-    for (int g = 0; g < total; ++g) {
-      std::vector<double> u = u0;
-      int rest = g;
-      for (std::size_t j = 0; j < m; ++j) {
-        const int k = rest % per;
-        rest /= per;
-        u[nb + j] = lo[nb + j] + (hi[nb + j] - lo[nb + j]) * (k + 1.0) / (per + 1.0);
+    for (const std::vector<double>& s0 : base_starts)
+      for (int g = 0; g < total; ++g) {
+        std::vector<double> u = s0;
+        int rest = g;
+        for (std::size_t j = 0; j < m; ++j) {
+          const int k = rest % per;
+          rest /= per;
+          u[nb + j] = lo[nb + j] + (hi[nb + j] - lo[nb + j]) * (k + 1.0) / (per + 1.0);
+        }
+        const double f = objective(u);
+        if (f < best) best = f, ubest = u;
       }
+    for (const std::vector<double>& v : starts) {
+      std::vector<double> u(n);
+      for (std::size_t i = 0; i < n; ++i) u[i] = std::clamp(to_u(c.params[i], v[i]), lo[i], hi[i]);
       const double f = objective(u);
       if (f < best) best = f, ubest = u;
     }
     u0 = ubest;
   }
+  // The simplex search gets the rest of the budget, and at least 10 evaluations per
+  // parameter of the mechanism beyond the scan.
   const int used = e.count() - first;
-  const std::vector<double> u = nelder_mead(objective, u0, step, lo, hi, std::max(n + 2, std::size_t(max_evaluations - used)));
-  (void)u;
+  const int budget = std::max(max_evaluations - used, 10 * static_cast<int>(n - nb) + static_cast<int>(n) + 2);
+  nelder_mead(objective, u0, step, lo, hi, budget);
   fit.evaluations = e.count() - first;
+  FE2DEM_CHECK(std::isfinite(fit.best.sse), c.name << ": every one of " << fit.evaluations
+                                                   << " model evaluations failed (see the log)");
   fit.n_params = static_cast<int>(n) + 1;
   fit.bic = bic(fit.best.sse, fit.best.n_fit, fit.n_params);
   fit.aic = aic(fit.best.sse, fit.best.n_fit, fit.n_params);
@@ -272,7 +336,13 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     double h = c.params[i].log_scale ? 0.05 : 0.02 * (hi[i] - lo[i]);
     if (up[i] + h > hi[i]) h = -h;
     up[i] += h;
-    const Evaluation ev = e.evaluate(c, values_of(up));
+    Evaluation ev;
+    try {
+      ev = e.evaluate(c, values_of(up));
+    } catch (const Error&) {
+      J.col(i).setConstant(kNaN);
+      continue;
+    }
     if (ev.residuals.size() != fit.best.residuals.size()) {
       J.col(i).setConstant(kNaN);
       continue;

@@ -25,7 +25,7 @@ struct Residual {
   bool other_platen = false;  ///< true: the platen opposite the one the test reports
   bool heldout = false;
   double measured = 0, model = 0;  ///< Pa; model = s sigma_model
-  double r = 0;                    ///< ln(model / measured)
+  double r = 0;                    ///< ln((model + c) / (measured + c)), c the test's stress floor
 };
 
 struct Evaluation {
@@ -59,7 +59,7 @@ struct Fit {
 
 class Evaluator {
  public:
-  Evaluator(const ForwardModel& m, std::ostream* log);
+  explicit Evaluator(const ForwardModel& m);
   /// Runs the model for a candidate's values and scores it.
   Evaluation evaluate(const Candidate& c, const std::vector<double>& values);
   /// Scores model curves against the data (the scale fitted on the non-held-out points).
@@ -69,13 +69,13 @@ class Evaluator {
 
  private:
   const ForwardModel& m_;
-  std::ostream* log_;
   int count_ = 0;
 };
 
-/// Fits the candidate, starting the baseline part at `start` (empty: its initial values).
+/// Fits the candidate, starting the baseline part at `start` (empty: its initial values);
+/// `starts` are further complete starting points (all parameters, values).
 Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
-                  std::ostream* log);
+                  std::ostream* log, const std::vector<std::vector<double>>& starts = {});
 
 /// Bounded Nelder-Mead minimisation of f over the box [lo, hi] from x0 (initial steps
 /// `step`); at most max_evaluations calls of f. Returns the best point found.

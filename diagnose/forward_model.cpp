@@ -36,11 +36,13 @@ struct Branch {
 
 // Advances `steps` steps, recording the window-averaged platen stresses against the
 // window's mean strain every `stride` steps.
-void run_branch(System& s, std::int64_t steps, std::int64_t stride, double h0, Branch& b) {
+void run_branch(System& s, const CrushingParams& crush, std::int64_t steps, std::int64_t stride, double h0,
+                Branch& b) {
   double sum_top = 0, sum_bottom = 0, sum_strain = 0;
   int n = 0;
   for (std::int64_t k = 1; k <= steps; ++k) {
     s.advance();
+    if (crush.active() && s.step % crush.check_every == 0) crush_particles(s, crush);
     const WallBox& w = *s.walls;
     sum_top += w.normal_stress(5);
     sum_bottom += w.normal_stress(4);
@@ -93,6 +95,11 @@ ForwardModel::ForwardModel(const Dataset& d, const fs::path& work, std::ostream*
     run_dem(deck, opt);
     prepared_[i] = std::move(deck.system);
   }
+  double sum = 0;
+  std::size_t n = 0;
+  for (const System& s : prepared_)
+    for (double a : s.particles.radius) sum += a, ++n;
+  mean_radius_ = n ? sum / n : 0;
 }
 
 double ForwardModel::physical_loading_time(int test) const {
@@ -121,14 +128,14 @@ ModelCurve ForwardModel::run_test(int test, const CompactionSetup& setup) const 
   motion[5].speed = speed;
   s.begin_stage(Growth{}, &motion, nullptr);
   Branch load;
-  run_branch(s, steps, stride, h0, load);
+  run_branch(s, setup.crushing, steps, stride, h0, load);
   Branch unload;
   if (t.has_unloading) {
     const double range = 1.02 * (peak - lowest) + 1e-3;
     motion[5].speed = -speed;
     s.begin_stage(Growth{}, &motion, nullptr);
     const std::int64_t back = std::max<std::int64_t>(2, std::llround(range * h0 / speed / s.dt));
-    run_branch(s, back, std::max<std::int64_t>(1, stride), h0, unload);
+    run_branch(s, setup.crushing, back, stride, h0, unload);
   }
   ModelCurve c;
   for (const MeasuredPoint& p : t.points) {

@@ -16,6 +16,7 @@
 
 #include "diagnose/dataset.h"
 #include "micro/contact/contact_law.h"
+#include "micro/crushing.h"
 #include "micro/io/units.h"
 #include "micro/system.h"
 
@@ -24,6 +25,7 @@ namespace fe2dem {
 /// What a candidate model changes in one test's DEM compaction.
 struct CompactionSetup {
   ContactLaw particle_law, wall_law;
+  CrushingParams crushing;  ///< off unless a mechanism sets it
 };
 
 /// The model's platen stresses at the measured points of one test, Pa, before the
@@ -50,6 +52,8 @@ class ForwardModel {
   double model_loading_time() const { return loading_time_; }
   double physical_loading_time(int test) const;
   int particles(int test) const { return static_cast<int>(prepared_[test].particles.size()); }
+  /// Mean particle radius of the prepared samples, m.
+  double mean_radius() const { return mean_radius_; }
 
   /// Runs every test with curves; setup(i) gives test i's laws.
   std::vector<ModelCurve> run(const std::function<CompactionSetup(int)>& setup) const;
@@ -60,7 +64,7 @@ class ForwardModel {
   const Dataset& d_;
   Units units_;
   ContactLaw particle_law_, wall_law_;
-  double loading_time_ = 0;
+  double loading_time_ = 0, mean_radius_ = 0;
   std::vector<System> prepared_;
   int threads_ = 1;
 };

@@ -70,6 +70,12 @@ class RateMastic : public Mechanism {
     return {{"tau", "s", "relaxation time of the mastic (Maxwell, spring = k1)", 0.1 * t, 1e-3 * t, 1e2 * t, true}};
   }
   std::vector<std::string> covariates() const override { return {covariate::rate}; }
+  // The temperature shift without its temperature dependence (its relaxation time at the
+  // reference temperature).
+  std::vector<double> start_from(const Mechanism& other, const std::vector<double>& v) const override {
+    if (other.name() != "temperature_shift") return {};
+    return {v[0]};
+  }
   void apply(const double* v, int test, const ForwardModel& m, CompactionSetup& s) const override {
     add_mastic(v[0], test, m, s);
   }
@@ -87,7 +93,7 @@ class TemperatureShift : public Mechanism {
   std::vector<ParamSpec> params(const Dataset& d, const ForwardModel& m) const override {
     const double t = median_loading_time(d, m);
     return {{"tau_ref", "s", "mastic relaxation time at 20 C", 0.1 * t, 1e-3 * t, 1e2 * t, true},
-            {"activation_energy", "J/mol", "Arrhenius activation energy of the binder", 8e4, 1e4, 3e5, true}};
+            {"activation_energy", "J/mol", "Arrhenius activation energy of the binder", 8e4, 0.0, 3e5, false}};
   }
   std::vector<std::string> covariates() const override { return {covariate::temperature, covariate::rate}; }
   std::string not_applicable(const Dataset& d) const override {
@@ -95,6 +101,11 @@ class TemperatureShift : public Mechanism {
     for (const MeasuredTest& t : d.tests)
       if (!t.points.empty()) temps.insert(std::lround(t.temperature * 10));
     return temps.size() >= 2 ? "" : "every test is at one temperature";
+  }
+  // The rate-dependent mastic is the limit of no temperature dependence, E_a = 0.
+  std::vector<double> start_from(const Mechanism& other, const std::vector<double>& v) const override {
+    if (other.name() != "rate_mastic") return {};
+    return {v[0], 0.0};
   }
   void apply(const double* v, int test, const ForwardModel& m, CompactionSetup& s) const override {
     const double T = m.dataset().tests[test].temperature;
@@ -126,6 +137,30 @@ class UnloadingStiffness : public Mechanism {
   }
 };
 
+// Particle crushing: stones split above a Weibull strength (micro/crushing.h).
+class Crushing : public Mechanism {
+ public:
+  std::string name() const override { return "crushing"; }
+  std::string cause() const override {
+    return "particle crushing above a strength (Weibull, size-dependent): broken stones split, the "
+           "packing rearranges and the stress grows more slowly above the crushing stress";
+  }
+  std::vector<ParamSpec> params(const Dataset&, const ForwardModel&) const override {
+    ParamSpec p{"strength", "Pa", "characteristic crushing strength sigma_0 = F/d^2 of a mean-sized stone (model stress)",
+                3e6, 1e5, 1e8, true};
+    p.model_stress = true;
+    return {p};
+  }
+  std::vector<std::string> covariates() const override { return {covariate::stress}; }
+  void apply(const double* v, int, const ForwardModel& m, CompactionSetup& s) const override {
+    s.crushing.strength = v[0];
+    s.crushing.weibull_modulus = 3;
+    s.crushing.reference_radius = m.mean_radius();
+    s.crushing.min_radius = 0.25 * m.mean_radius();
+    s.crushing.check_every = 50;
+  }
+};
+
 }  // namespace
 
 const std::vector<std::unique_ptr<Mechanism>>& mechanism_registry() {
@@ -135,6 +170,7 @@ const std::vector<std::unique_ptr<Mechanism>>& mechanism_registry() {
     v.push_back(std::make_unique<RateMastic>());
     v.push_back(std::make_unique<TemperatureShift>());
     v.push_back(std::make_unique<UnloadingStiffness>());
+    v.push_back(std::make_unique<Crushing>());
     return v;
   }();
   return r;
@@ -160,7 +196,7 @@ std::vector<ParamSpec> baseline_params(const ForwardModel& m) {
 }
 
 CompactionSetup baseline_setup(const double* v, const ForwardModel& m) {
-  CompactionSetup s{m.deck_particle_law(), m.deck_wall_law()};
+  CompactionSetup s{m.deck_particle_law(), m.deck_wall_law(), CrushingParams{}};
   const double k1 = v[0] * stiffness_unit(m);
   s.particle_law.normal.k1 = k1;
   s.wall_law.normal.k1 = k1;

@@ -23,6 +23,8 @@ struct ParamSpec {
   std::string name, unit, description;
   double initial = 0, lo = 0, hi = 0;
   bool log_scale = true;
+  /// A stress of the model: the physical value is the stress scale s times it.
+  bool model_stress = false;
 };
 
 /// The covariates residuals are examined along (and mechanisms act along).
@@ -47,6 +49,15 @@ class Mechanism {
   virtual std::vector<std::string> covariates() const = 0;
   /// "" when the dataset can inform the mechanism, else why it cannot.
   virtual std::string not_applicable(const Dataset&) const { return ""; }
+  /// This mechanism's parameter values that reproduce (or approach) `other`'s fit with
+  /// values `v` (params() order of each), when one contains the other as a limit; empty
+  /// otherwise. Starts for the fits, so that nested mechanisms are compared at their
+  /// optima rather than at where the search stopped.
+  virtual std::vector<double> start_from(const Mechanism& other, const std::vector<double>& v) const {
+    (void)other;
+    (void)v;
+    return {};
+  }
   /// Changes test `test`'s compaction for the parameter values `v` (params() order).
   virtual void apply(const double* v, int test, const ForwardModel& m, CompactionSetup& s) const = 0;
 };

@@ -145,7 +145,7 @@ ResidualStructure analyse_residuals(const Evaluation& e, const Dataset& d) {
     ce.between_tests = c == covariate::rate || c == covariate::slenderness || c == covariate::temperature;
     std::vector<double> xs, rs;
     for (const Residual& x : e.residuals) {
-      xs.push_back(c == covariate::stress ? std::log(x.measured) : covariate_value(c, x, d));
+      xs.push_back(c == covariate::stress ? std::log(std::max(x.measured, 1.0)) : covariate_value(c, x, d));
       rs.push_back(x.r);
     }
     if (ce.between_tests || c == covariate::branch || c == covariate::platen) {
@@ -195,13 +195,17 @@ ResidualStructure analyse_residuals(const Evaluation& e, const Dataset& d) {
     for (std::size_t b = a + 1; b < between.size(); ++b) {
       const auto va = per_test_values(between[a]), vb = per_test_values(between[b]);
       std::vector<double> xa, xb;
-      for (const auto& [t, v] : va) xa.push_back(std::log(std::abs(v) + 1e-12)), xb.push_back(std::log(std::abs(vb.at(t)) + 1e-12));
+      // Logarithms of rate and slenderness, 1/T for temperature (the Arrhenius variable).
+      const auto x = [](const std::string& c, double v) {
+        return c == covariate::temperature ? 1.0 / (v + 273.15) : std::log(v);
+      };
+      for (const auto& [t, v] : va) xa.push_back(x(between[a], v)), xb.push_back(x(between[b], vb.at(t)));
       std::set<double> da(xa.begin(), xa.end()), db(xb.begin(), xb.end());
       if (da.size() < 2 || db.size() < 2) continue;
       const double rho = pearson(xa, xb);
       if (std::abs(rho) > 0.9)
         s.collinear.push_back(std::string(label(between[a])) + " and " + label(between[b]) +
-                              " vary together across the tests (correlation of their logarithms " + num(rho) + ")");
+                              " vary together across the tests (correlation " + num(rho) + " of ln rate, ln l0/D, 1/T)");
     }
   // Words.
   std::ostringstream w;

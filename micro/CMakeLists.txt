@@ -6,6 +6,7 @@ add_library(fe2dem_micro
   cell/periodic_cell.cpp
   system.cpp
   measurements.cpp
+  crushing.cpp
   run.cpp
   io/input.cpp
   io/units.cpp

@@ -11,6 +11,7 @@
 
 #include "micro/base/clock.h"
 #include "micro/base/error.h"
+#include "micro/crushing.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/output.h"
 #include "micro/lab/preparation.h"
@@ -269,6 +270,8 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
     const std::int64_t stage_end = stage_first + stage_steps[k];
     while (s.step < stage_end) {
       s.advance();
+      const CrushingParams& crush = deck.stages[k].crushing;
+      if (crush.active() && s.step % crush.check_every == 0) crush_particles(s, crush);
       if (s.step % run.record_every == 0 || s.step == stage_end) record(k);
       if (run.snapshot_every > 0 && s.step % run.snapshot_every == 0) snaps.write(s);
       if (run.checkpoint_every > 0 && s.step % run.checkpoint_every == 0) {

@@ -2,6 +2,8 @@
 #include "micro/system.h"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -160,6 +162,65 @@ bool System::needs_rebuild() const {
     bound += dw;
   }
   return bound > skin;
+}
+
+void System::split_particle(std::size_t i, const Vec3& e) {
+  Particles& P = particles;
+  FE2DEM_CHECK(i < P.size(), "split_particle: no particle " << i);
+  // The parent's contacts, keyed by the partner and the image-invariant shift as seen from
+  // the partner: both fragments lie inside the parent, so each continues these contacts
+  // with the parent's histories (overlaps can only be smaller than the parent's).
+  std::map<std::tuple<std::uint32_t, int, int, int>, ContactHistory> parent;
+  for (const ParticlePair& p : pairs_) {
+    if (!p.touching || (p.i != i && p.j != i)) continue;
+    const Int3 K = p.shift + P.image[p.i] - P.image[p.j];
+    const Int3 Kk = p.i == i ? Int3(-K) : K;
+    parent[{p.i == i ? p.j : p.i, Kk[0], Kk[1], Kk[2]}] = p.history;
+  }
+  std::map<int, ContactHistory> parent_wall;
+  for (const WallPair& p : wall_pairs_)
+    if (p.touching && p.i == i) parent_wall[p.wall] = p.history;
+  const double a = P.radius[i], af = a * std::cbrt(0.5), d = a - af;
+  const Vec3 x = P.x[i], v = P.v[i], w = P.omega[i];
+  const Vec3 u = e.normalized();
+  const double m = P.mass[i];
+  P.x[i] = x + d * u;
+  P.set_radius(i, af, density);
+  P.mass[i] = 0.5 * m;  // exactly half, whatever the rounding of af^3
+  P.inertia[i] = 0.4 * P.mass[i] * af * af;
+  P.add(x - d * u, af, density);
+  const std::size_t j = P.size() - 1;
+  P.mass[j] = 0.5 * m;
+  P.inertia[j] = P.inertia[i];
+  P.v[j] = v;
+  P.omega[j] = w;
+  // Until the next force evaluation each half carries half the parent's load (the same
+  // acceleration), so the integrator's next half-kick does not pull them apart.
+  P.f[i] *= 0.5;
+  P.f[j] = P.f[i];
+  P.torque[i] *= 0.5;
+  P.torque[j] = P.torque[i];
+  P.image[j] = P.image[i];
+  rebuild_lists();
+  for (ParticlePair& p : pairs_) {
+    if (p.j != j) continue;
+    const Int3 K = p.shift + P.image[p.i] - P.image[p.j];
+    if (p.i == i && K == Int3::Zero()) {
+      // The two fragments: their overlap 2 a_f - 2 d is absorbed.
+      p.touching = true;
+      p.history = ContactHistory{};
+      p.history.offset = 2 * af - 2 * d;
+    } else if (auto it = parent.find({p.i, K[0], K[1], K[2]}); it != parent.end()) {
+      p.touching = true;
+      p.history = it->second;
+    }
+  }
+  for (WallPair& p : wall_pairs_)
+    if (p.i == j)
+      if (auto it = parent_wall.find(p.wall); it != parent_wall.end()) {
+        p.touching = true;
+        p.history = it->second;
+      }
 }
 
 void System::rebuild_lists() {

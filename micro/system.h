@@ -110,6 +110,11 @@ class System {
   double elastic_energy() const;
   /// Contact duration of the stiffest, lightest pair (undamped), s.
   double shortest_contact_duration() const;
+  /// Splits particle i into two spheres of half its volume each (mass and momentum
+  /// conserved), centred inside its envelope at +-(a - a/2^(1/3)) e (e a unit vector);
+  /// the first keeps index i, the second is appended. Their mutual overlap is absorbed by
+  /// the pair's overlap offset; the lists are rebuilt.
+  void split_particle(std::size_t i, const Vec3& e);
   /// Number of list rebuilds so far.
   std::int64_t n_rebuilds() const { return n_rebuilds_; }
 

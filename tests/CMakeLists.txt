@@ -4,6 +4,7 @@ add_executable(fe2dem_tests
   micro/contact/test_mastic.cpp
   micro/test_collisions.cpp
   micro/test_conservation.cpp
+  micro/test_crushing.cpp
   micro/cell/test_periodic_cell.cpp
   micro/cell/test_walls.cpp
   micro/io/test_deck.cpp
@@ -19,10 +20,12 @@ add_executable(fe2dem_tests
   macro/test_thesis_camclay.cpp
   coupling/test_dem_rve.cpp
   coupling/test_fe2.cpp
+  diagnose/test_dataset.cpp
+  diagnose/test_diagnose.cpp
   test_inputs.cpp
 )
 target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro GTest::gtest_main)
+target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro fe2dem_diagnose GTest::gtest_main)
 target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>" FE2DEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(fe2dem_tests fe2dem)

@@ -6,7 +6,7 @@
 # fitted k1 and test friction mu (the root values below are the starting guesses), the
 # mold wall smooth (wall friction is a candidate mechanism, not part of the baseline).
 # run: fe2dem dem inputs/diagnose/compaction_model.yaml --out out/compaction_model
-# test: --set sample.generate.count=64 --set boundary.walls.box=[0.03,0.03,0.03] --set stages[0].duration=3
+# test: --set sample.generate.count=27 --set boundary.walls.box=[0.04,0.04,0.04] --set stages[0].duration=8
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -4,14 +4,14 @@
 # run: fe2dem synthesize inputs/diagnose/generate_wall_friction.yaml --out out/synthetic_wall_friction
 # then: fe2dem diagnose out/synthetic_wall_friction/dataset.yaml --out out/diagnose_wall_friction
 name: synthetic_wall_friction
-diagnosis: {model: compaction_model.yaml, box: 0.055, particles_per_box: 125, loading_time: 3, max_evaluations: 40}
+diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}
 tests:
-  - {name: normal, mold_diameter: 0.1125, l0: 0.065, initial_volume_fraction: 0.62, press_speed: 0.87e-3,
-     strain: {max: 0.18, points: 60}}
-  - {name: normal_repeat, mold_diameter: 0.1125, l0: 0.060, initial_volume_fraction: 0.62, press_speed: 0.87e-3,
-     strain: {max: 0.17, points: 60}}
-  - {name: tall, mold_diameter: 0.1125, l0: 0.122, initial_volume_fraction: 0.62, press_speed: 0.87e-3,
-     other_platen: true, strain: {max: 0.18, points: 60}}
+  - {name: normal, mold_diameter: 0.1125, l0: 0.065, initial_volume_fraction: 0.62, press_speed: 0.00087, temperature_C: 20,
+     strain: {max: 0.18, points: 50}}
+  - {name: normal_repeat, mold_diameter: 0.1125, l0: 0.06, initial_volume_fraction: 0.62, press_speed: 0.00087, temperature_C: 20,
+     strain: {max: 0.17, points: 50}}
+  - {name: tall, mold_diameter: 0.1125, l0: 0.122, initial_volume_fraction: 0.62, press_speed: 0.00087, temperature_C: 20,
+     other_platen: true, strain: {max: 0.18, points: 50}}
 truth:
   k1: 25
   mu: 0.15

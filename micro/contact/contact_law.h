@@ -6,6 +6,7 @@
 // with the corrected radii a' = a - delta/2 (Luding 2008), so that forces and torques
 // conserve angular momentum exactly. For a wall, j is the wall (a_j = inf) and the contact
 // point lies on the wall plane (a'_i = a_i - delta, a'_j = 0).
+#include <algorithm>
 #include <cmath>
 
 #include "micro/base/types.h"
@@ -31,6 +32,10 @@ struct ContactHistory {
   NormalHistory normal;
   TangentialHistory sliding, rolling, torsion;
   MasticHistory mastic;
+  /// Overlap the law does not see, m: the two fragments of a split particle start
+  /// overlapping (System::split_particle). It follows the overlap down as they separate,
+  /// so they never push each other apart, and resist only renewed approach.
+  double offset = 0;
 };
 
 /// Kinematics of one contact.
@@ -64,8 +69,14 @@ struct ContactSwitches {
 template <bool wall>
 [[gnu::always_inline]] inline ContactForce evaluate_contact(const ContactLaw& law,
                                                             const ContactSwitches& on,
-                                                            const ContactKinematics& k, double dt,
+                                                            const ContactKinematics& kin, double dt,
                                                             ContactHistory& h) {
+  ContactKinematics k = kin;
+  if (h.offset > 0) [[unlikely]] {
+    h.offset = std::min(h.offset, k.delta);
+    k.delta -= h.offset;
+    if (k.delta <= 0) return ContactForce{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
+  }
   // The contact point splits the overlap between two spheres; against a wall it lies on
   // the wall plane, so that the Love-Weber sum over contact points is the wall traction.
   const double ai = k.a_i - (wall ? k.delta : 0.5 * k.delta);

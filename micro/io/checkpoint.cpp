@@ -38,8 +38,8 @@ Mat3 unflat_mat(const std::vector<double>& f) {
 }
 
 // Contact histories: delta_max, 3 springs (9), 3 sliding flags, delta, fn, force (3),
-// Maxwell mastic force.
-constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3 + 1;
+// Maxwell mastic force, overlap offset (split fragments).
+constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3 + 1 + 1;
 
 void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& f, double* row) {
   row[0] = h.normal.delta_max;
@@ -52,6 +52,7 @@ void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& 
   row[14] = fn;
   for (int d = 0; d < 3; ++d) row[15 + d] = f[d];
   row[18] = h.mastic.force;
+  row[19] = h.offset;
 }
 
 void unpack_history(const double* row, ContactHistory& h, double& delta, double& fn, Vec3& f) {
@@ -65,6 +66,7 @@ void unpack_history(const double* row, ContactHistory& h, double& delta, double&
   fn = row[14];
   f = Vec3(row[15], row[16], row[17]);
   h.mastic.force = row[18];
+  h.offset = row[19];
 }
 
 void write_state(H5Group& g, const System& s) {

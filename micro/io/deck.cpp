@@ -386,6 +386,16 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
       spec.gamma_br = b->number("rotation", dims::viscosity, Range::non_negative(), s.gamma_br / unit);
       b->finish();
     }
+    if (auto c = st.optional_map("crushing")) {
+      CrushingParams& cp = spec.crushing;
+      cp.strength = c->number("strength", dims::stress, Range::positive());
+      cp.weibull_modulus = c->number("weibull_modulus", dims::none, Range::positive(), cp.weibull_modulus);
+      cp.reference_radius = c->number("reference_radius", dims::length, Range::positive());
+      cp.min_radius = c->number("min_radius", dims::length, Range::non_negative(), 0.0);
+      cp.check_every = static_cast<int>(c->integer("check_every", 1, 1000000, cp.check_every));
+      cp.seed = static_cast<std::uint64_t>(c->integer("seed", 0, (1LL << 62), 1));
+      c->finish();
+    }
     spec.analysis = st.choice("analysis", {"none", "compaction", "hydrostatic", "triaxial"}, "none");
     if (spec.analysis == "none") spec.analysis.clear();
     if (!spec.analysis.empty() && !s.walls)

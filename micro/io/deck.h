@@ -11,6 +11,7 @@
 
 #include "micro/cell/periodic_cell.h"
 #include "micro/cell/walls.h"
+#include "micro/crushing.h"
 #include "micro/io/units.h"
 #include "micro/system.h"
 
@@ -34,6 +35,7 @@ struct StageSpec {
   /// Post-processing of the stage's records: "", "compaction", "hydrostatic", "triaxial".
   std::string analysis;
   int hardening_points = 11;  ///< hydrostatic: rows of the Table-7-form hardening table
+  CrushingParams crushing;    ///< particle crushing during the stage (off unless given)
 };
 
 struct RunSpec {

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+#include "micro/crushing.h"
+
+#include <bit>
+#include <cmath>
+#include <vector>
+
+#include "micro/system.h"
+
+namespace fe2dem {
+
+namespace {
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+double particle_strength(const CrushingParams& p, std::size_t i, double a) {
+  const std::uint64_t h = mix(mix(mix(p.seed) ^ i) ^ std::bit_cast<std::uint64_t>(a));
+  const double u = ((h >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
+  return p.strength * std::pow(a / p.reference_radius, -3.0 / p.weibull_modulus) *
+         std::pow(-std::log(u), 1.0 / p.weibull_modulus);
+}
+
+int crush_particles(System& s, const CrushingParams& p) {
+  const std::size_t n = s.particles.size();
+  std::vector<double> fmax(n, 0.0);
+  std::vector<Vec3> normal(n, Vec3::UnitZ());
+  const auto consider = [&](std::uint32_t i, double fn, const Vec3& nv) {
+    if (fn > fmax[i]) fmax[i] = fn, normal[i] = nv;
+  };
+  for (const ParticlePair& c : s.pairs()) {
+    if (!c.touching || c.fn <= 0 || c.history.offset > 0) continue;
+    const Vec3 nv = s.branch(c).normalized();
+    consider(c.i, c.fn, nv);
+    consider(c.j, c.fn, nv);
+  }
+  for (const WallPair& c : s.wall_pairs())
+    if (c.touching && c.fn > 0) consider(c.i, c.fn, s.walls->wall(c.wall).inward_normal());
+  std::vector<std::size_t> broken;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = s.particles.radius[i];
+    if (fmax[i] <= 0 || a * std::cbrt(0.5) < p.min_radius) continue;
+    if (fmax[i] / (4 * a * a) > particle_strength(p, i, a)) broken.push_back(i);
+  }
+  for (std::size_t i : broken) {
+    // Split perpendicular to the breaking force: the fracture plane contains its line.
+    const Vec3& nv = normal[i];
+    const Vec3 t = std::abs(nv.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    s.split_particle(i, nv.cross(t));
+  }
+  return static_cast<int>(broken.size());
+}
+
+}  // namespace fe2dem

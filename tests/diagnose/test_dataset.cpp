@@ -1,0 +1,142 @@
+// The dataset reader: a valid dataset is read in SI; every kind of bad input is an error
+// naming the file, line or key and what was expected; consistency checks are findings
+// (the thesis's Table 1 as shipped: the same four rows as the mold check).
+#include "diagnose/dataset.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "micro/base/error.h"
+#include "micro/lab/mold_check.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+class DatasetFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("fe2dem_dataset_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  // A dataset with one test whose curve is `csv`; `extra` adds test keys.
+  std::string dataset(const std::string& csv, const std::string& extra = "", const std::string& curve_extra = "") {
+    write("t.csv", csv);
+    const std::string model = std::string(FE2DEM_SOURCE_DIR) + "/inputs/diagnose/compaction_model.yaml";
+    return write("d.yaml", "name: d\ntests:\n  - name: t\n    curve: {file: t.csv, strain: {column: eps, unit: percent}, "
+                           "stress: {column: s, unit: kPa}" + curve_extra + "}\n"
+                           "    mold_diameter: 0.1125\n    l0: 0.065\n    initial_volume_fraction: 0.62\n"
+                           "    press_speed: 0.87e-3\n" + extra + "diagnosis: {model: " + model + "}\n");
+  }
+  std::string error_of(const std::string& file) {
+    try {
+      read_dataset(file);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(DatasetFiles, ValidCurveIsReadInSiWithItsMetadata) {
+  const Dataset d = read_dataset(dataset("eps,s,h_mm\n0,10,65\n5,200,61.75\n10,900,58.5\n12,1500,57.2\n",
+                                         "    temperature_C: 35\n", ", height: {column: h_mm, unit: mm}"));
+  ASSERT_EQ(d.tests.size(), 1u);
+  const MeasuredTest& t = d.tests[0];
+  ASSERT_EQ(t.points.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.points[1].strain, 0.05);
+  EXPECT_DOUBLE_EQ(t.points[1].stress, 2e5);
+  EXPECT_DOUBLE_EQ(t.points[2].height, 0.0585);
+  EXPECT_NEAR(t.strain_rate, 0.87e-3 / 0.065, 1e-15);
+  EXPECT_NEAR(t.temperature, 308.15, 1e-12);
+  EXPECT_FALSE(t.has_unloading);
+  for (const Finding& f : d.findings) EXPECT_EQ(f.severity, "ok") << f.check << ": " << f.message;
+}
+
+TEST_F(DatasetFiles, BadInputNamesFileLineKeyAndWhatWasExpected) {
+  // A missing column: the key and the CSV's header.
+  std::string e = error_of(dataset("eps,stress\n0,1\n1,2\n2,3\n"));
+  EXPECT_NE(e.find("'tests[0].curve.stress"), std::string::npos) << e;
+  EXPECT_NE(e.find("header has: eps stress"), std::string::npos) << e;
+  // Strain in percent given as a fraction unit: the hint.
+  write("t2.csv", "eps,s\n0,1\n5,2\n10,3\n");
+  std::string y = dataset("eps,s\n0,1\n5,2\n10,3\n");
+  {
+    std::ifstream f(y);
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    text.replace(text.find("unit: percent"), 13, "unit: \"1\"");
+    write("d.yaml", text);
+  }
+  e = error_of(y);
+  EXPECT_NE(e.find("t.csv:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("unit: percent"), std::string::npos) << e;
+  // Loading strain going back: the line.
+  e = error_of(dataset("eps,s\n0,1\n5,2\n4,3\n6,4\n"));
+  EXPECT_NE(e.find("t.csv:4"), std::string::npos) << e;
+  EXPECT_NE(e.find("must not decrease"), std::string::npos) << e;
+  // Tensile stress.
+  e = error_of(dataset("eps,s\n0,1\n5,-20\n6,100\n"));
+  EXPECT_NE(e.find("compression positive"), std::string::npos) << e;
+  // An unknown unit.
+  e = error_of(dataset("eps,s\n0,1\n5,2\n6,3\n", "", ", time: {column: eps, unit: hours}"));
+  EXPECT_NE(e.find("'tests[0].curve.time.unit'"), std::string::npos) << e;
+  // A height in mm where m is expected.
+  write("t.csv", "eps,s\n0,1\n5,2\n6,3\n");
+  write("d.yaml", "name: d\ntests:\n  - {name: t, mold_diameter: 112.5, l0: 0.065, initial_volume_fraction: 0.6, "
+                  "press_speed: 0.001}\n");
+  e = error_of((dir_ / "d.yaml").string());
+  EXPECT_NE(e.find("mold_diameter"), std::string::npos) << e;
+  EXPECT_NE(e.find("in m (SI)"), std::string::npos) << e;
+  // No press speed nor strain rate.
+  write("d.yaml", "name: d\ntests:\n  - {name: t, mold_diameter: 0.1, l0: 0.065, initial_volume_fraction: 0.6}\n");
+  e = error_of((dir_ / "d.yaml").string());
+  EXPECT_NE(e.find("press_speed"), std::string::npos) << e;
+  // A curve without a diagnosis block.
+  write("d.yaml", "name: d\ntests:\n  - {name: t, mold_diameter: 0.1, l0: 0.065, initial_volume_fraction: 0.6, "
+                  "press_speed: 0.001, curve: {file: t.csv, strain: {column: eps, unit: percent}, "
+                  "stress: {column: s}}}\n");
+  e = error_of((dir_ / "d.yaml").string());
+  EXPECT_NE(e.find("diagnosis"), std::string::npos) << e;
+}
+
+TEST_F(DatasetFiles, ConsistencyChecksAreFindingsNotErrors) {
+  // Strain from the height column disagrees (l0 in the curve was 60 mm), the stated strain
+  // rate disagrees with press speed / l0, the final height disagrees with the last strain.
+  const Dataset d = read_dataset(dataset("eps,s,h_mm\n0,10,60\n5,200,57\n10,900,54\n",
+                                         "    strain_rate: 0.02\n    final: {height: 0.0560}\n",
+                                         ", height: {column: h_mm, unit: mm}"));
+  std::map<std::string, std::string> sev;
+  for (const Finding& f : d.findings) sev[f.check] = f.severity;
+  EXPECT_EQ(sev["strain_vs_height"], "warning");
+  EXPECT_EQ(sev["strain_rate"], "warning");
+  EXPECT_EQ(sev["final_strain"], "warning");
+}
+
+TEST(ThesisTable1, DatasetFindsTheRowsTheMoldCheckFinds) {
+  const Dataset d = read_dataset(std::string(FE2DEM_SOURCE_DIR) + "/inputs/datasets/thesis_table1.yaml");
+  const MoldCheck table = check_mold_table(std::string(FE2DEM_SOURCE_DIR) + "/../shared/data/table1_lab_compaction.csv");
+  ASSERT_EQ(d.tests.size(), table.rows.size());
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto it = std::find_if(d.findings.begin(), d.findings.end(), [&](const Finding& f) {
+      return f.test == d.tests[i].name && f.check == "mass_conservation";
+    });
+    ASSERT_NE(it, d.findings.end());
+    EXPECT_EQ(it->severity == "ok", table.rows[i].consistent) << d.tests[i].name;
+  }
+  EXPECT_FALSE(d.has_curves());
+}
+
+}  // namespace
+}  // namespace fe2dem

@@ -1,0 +1,114 @@
+// The diagnosis finds an effect hidden in data. Each test makes "measured" data with the
+// forward model, one hidden mechanism and 2 % noise (fe2dem synthesize; the diagnosis
+// reads only the dataset file and its CSVs, never the generator's settings), then
+// requires the right cause, its key parameter within a stated tolerance and a held-out
+// gain of at least 30 %; a control without a mechanism must give "no significant
+// discrepancy", and a design that confounds strain rate with temperature must be
+// reported as not separable, with the test that would separate the two. The hidden
+// values and noise seeds differ from the generator files' own (set here), so the
+// diagnosis is not tuned to one dataset.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "diagnose/diagnose.h"
+#include "diagnose/synthesize.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  nlohmann::json summary;
+  std::string report;
+};
+
+Result diagnose_hidden(const std::string& generator, const std::vector<std::string>& sets) {
+  const fs::path dir = fs::temp_directory_path() / ("fe2dem_diagnose_" + std::to_string(::getpid()) + "_" +
+                                                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  const std::string gen = std::string(FE2DEM_SOURCE_DIR) + "/inputs/diagnose/" + generator;
+  synthesize_dataset(gen, dir / "data", sets, nullptr);
+  DiagnoseOptions opt;
+  opt.out = dir / "diagnosis";
+  Result r;
+  r.summary = run_diagnosis((dir / "data" / "dataset.yaml").string(), opt);
+  std::ifstream f(opt.out / "report.md");
+  r.report.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  fs::remove_all(dir);
+  return r;
+}
+
+double cause_value(const Result& r, const std::string& name) {
+  return r.summary["cause_parameters"][name]["value"].get<double>();
+}
+
+void expect_named(const Result& r, const std::string& cause) {
+  EXPECT_EQ(r.summary["cause"], cause) << r.summary.dump(1);
+  EXPECT_GE(r.summary["heldout_gain"].get<double>(), 0.30);
+  EXPECT_LT(r.summary["extended_rmse"].get<double>(), r.summary["baseline_rmse"].get<double>());
+  EXPECT_NE(r.report.find("**Cause: " + cause + "**"), std::string::npos);
+}
+
+TEST(Diagnose, HiddenWallFrictionIsNamedAndItsCoefficientRecovered) {
+  const Result r = diagnose_hidden("generate_wall_friction.yaml",
+                                   {"truth.mechanism.mu_wall=0.25", "noise.seed=11"});
+  expect_named(r, "wall_friction");
+  EXPECT_NEAR(cause_value(r, "mu_wall"), 0.25, 0.25 * 0.25);  // within 25 %
+  EXPECT_TRUE(r.summary["separable"].get<bool>());
+}
+
+TEST(Diagnose, HiddenRateDependentMasticIsNamedAndItsRelaxationTimeRecovered) {
+  const Result r = diagnose_hidden("generate_rate.yaml", {"truth.mechanism.tau=3.0", "noise.seed=12"});
+  expect_named(r, "rate_mastic");
+  EXPECT_LT(std::abs(std::log(cause_value(r, "tau") / 3.0)), std::log(2.0));  // within a factor 2
+}
+
+TEST(Diagnose, HiddenTemperatureShiftIsNamedAndItsActivationEnergyRecovered) {
+  const Result r = diagnose_hidden("generate_temperature.yaml",
+                                   {"truth.mechanism.activation_energy=1.0e5", "noise.seed=13"});
+  expect_named(r, "temperature_shift");
+  EXPECT_NEAR(cause_value(r, "activation_energy"), 1.0e5, 0.35e5);  // within 35 %
+}
+
+TEST(Diagnose, HiddenUnloadingStiffnessIsNamedAndRecovered) {
+  const Result r = diagnose_hidden("generate_unloading.yaml", {"truth.mechanism.k2_over_k1=12", "noise.seed=14"});
+  expect_named(r, "unloading_stiffness");
+  EXPECT_NEAR(cause_value(r, "k2_over_k1"), 12.0, 0.3 * 12.0);  // within 30 %
+}
+
+TEST(Diagnose, HiddenCrushingIsNamedAndItsStrengthRecovered) {
+  const Result r = diagnose_hidden("generate_crushing.yaml", {"truth.mechanism.strength=1.5e7", "noise.seed=15"});
+  expect_named(r, "crushing");
+  EXPECT_LT(std::abs(std::log(cause_value(r, "strength") / 1.5e7)), std::log(1.5));  // within a factor 1.5
+}
+
+TEST(Diagnose, ControlWithoutMechanismGivesNoSignificantDiscrepancy) {
+  const Result r = diagnose_hidden("generate_rate.yaml", {"truth={k1: 22, mu: 0.12, scale: 2.0}", "noise.seed=16"});
+  EXPECT_EQ(r.summary["cause"], "no significant discrepancy") << r.summary.dump(1);
+  EXPECT_EQ(r.summary["heldout_gain"].get<double>(), 0.0);
+  EXPECT_NE(r.report.find("No significant discrepancy"), std::string::npos);
+}
+
+TEST(Diagnose, ConfoundedDesignIsReportedAsNotSeparableWithTheTestThatWould) {
+  // Strain rate and temperature rise together across the tests; a rate-dependent mastic
+  // without temperature dependence is hidden.
+  const Result r = diagnose_hidden("generate_confounded.yaml", {"truth.mechanism.tau=2.5", "noise.seed=17"});
+  const std::string cause = r.summary["cause"];
+  EXPECT_TRUE(cause == "rate_mastic" || cause == "temperature_shift") << r.summary.dump(1);
+  EXPECT_FALSE(r.summary["separable"].get<bool>()) << r.summary.dump(1);
+  const std::string s = r.summary["separating_test"];
+  EXPECT_NE(s.find("another temperature with the same height and press speed"), std::string::npos) << s;
+  EXPECT_NE(r.summary["residual_structure"]["collinear"].dump().find("strain rate and temperature"), std::string::npos)
+      << r.summary["residual_structure"].dump(1);
+  EXPECT_NE(r.report.find("cannot separate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fe2dem
