@@ -2,11 +2,11 @@
 #include "micro/system.h"
 
 #include <algorithm>
-#include <map>
-#include <tuple>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
+#include <tuple>
 #include <unordered_map>
 
 #include "micro/base/error.h"
