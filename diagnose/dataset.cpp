@@ -46,8 +46,7 @@ ColumnSpec read_column(InputMap& curve, const std::string& key, const CsvTable& 
   c.name = m.string("column");
   std::vector<std::string> names;
   for (const auto& [u, f] : units) names.push_back(u);
-  c.unit = units.size() == 1 ? m.string("unit", default_unit) : m.choice("unit", names, default_unit);
-  if (!units.count(c.unit)) m.fail("unit", "one of the units listed");
+  c.unit = m.choice("unit", names, default_unit);
   c.factor = units.at(c.unit);
   m.finish();
   const auto& h = csv.header();
@@ -204,9 +203,6 @@ MeasuredTest read_test(InputMap& m, const fs::path& base) {
     s->finish();
   }
   if (auto c = m.optional_map("curve")) read_curve(*c, base, t);
-  if (t.measured_at == Platen::Bottom && t.has_other_platen) {
-    // Keep `stress` the measured platen named by measured_at; nothing to swap.
-  }
   m.finish();
   return t;
 }

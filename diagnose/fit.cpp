@@ -242,7 +242,6 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     for (std::size_t i = 0; i < n; ++i) v[i] = from_u(c.params[i], u[i]);
     return v;
   };
-  int failed = 0;
   const auto objective = [&](const std::vector<double>& u) {
     // A run that goes unstable at a corner of the parameter box is a rejected point, not
     // the end of the diagnosis.
@@ -250,12 +249,10 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     try {
       ev = e.evaluate(c, values_of(u));
     } catch (const Error& err) {
-      ++failed;
       if (log) *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << " rejected: " << err.what() << std::endl;
       return std::numeric_limits<double>::infinity();
     }
     if (!std::isfinite(ev.sse)) {
-      ++failed;
       if (log) *log << "[diagnose] " << c.name << " evaluation " << e.count() - first << " rejected: non-finite residuals" << std::endl;
       return std::numeric_limits<double>::infinity();
     }

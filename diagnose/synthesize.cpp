@@ -13,6 +13,7 @@
 #include "diagnose/forward_model.h"
 #include "diagnose/mechanisms.h"
 #include "micro/base/error.h"
+#include "micro/base/hash.h"
 #include "micro/io/input.h"
 #include "micro/io/output.h"
 
@@ -22,24 +23,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Standard normal deviates from a seeded splitmix64 stream (Box-Muller), the same on
+// Standard normal deviates from a seeded SplitMix64 stream (Box-Muller), the same on
 // every platform and library.
 class Normal {
  public:
-  explicit Normal(std::uint64_t seed) : state_(seed) {}
+  explicit Normal(std::uint64_t seed) : stream_(seed) {}
   double operator()() {
-    const double u1 = (next() >> 11) * 0x1.0p-53, u2 = (next() >> 11) * 0x1.0p-53;
+    const double u1 = (stream_.next() >> 11) * 0x1.0p-53, u2 = (stream_.next() >> 11) * 0x1.0p-53;
     return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * M_PI * u2);
   }
 
  private:
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t state_;
+  SplitMix64 stream_;
 };
 
 std::string g17(double x) {

@@ -5,24 +5,14 @@
 #include <cmath>
 #include <vector>
 
+#include "micro/base/hash.h"
 #include "micro/system.h"
 
 namespace fe2dem {
 
-namespace {
-
-std::uint64_t mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
 double particle_strength(const CrushingParams& p, std::size_t i, double a) {
-  const std::uint64_t h = mix(mix(mix(p.seed) ^ i) ^ std::bit_cast<std::uint64_t>(a));
-  const double u = ((h >> 11) + 0.5) * 0x1.0p-53;  // in (0, 1)
+  const std::uint64_t h = splitmix64(splitmix64(splitmix64(p.seed) ^ i) ^ std::bit_cast<std::uint64_t>(a));
+  const double u = open_unit_interval(h);
   return p.strength * std::pow(a / p.reference_radius, -3.0 / p.weibull_modulus) *
          std::pow(-std::log(u), 1.0 / p.weibull_modulus);
 }

@@ -13,6 +13,7 @@
 #include "macro/fe/petsc_check.h"
 #include "micro/base/clock.h"
 #include "micro/base/error.h"
+#include "micro/base/hash.h"
 
 // A public PETSc function (manual page PetscObjectStateGet) that 3.18 declares only in
 // petsc/private/petscimpl.h.
@@ -21,13 +22,6 @@ PETSC_EXTERN PetscErrorCode PetscObjectStateGet(PetscObject, PetscObjectState*);
 namespace fe2dem {
 
 namespace {
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 std::vector<std::unique_ptr<MaterialPoint>> one(const MaterialPoint& p) {
   std::vector<std::unique_ptr<MaterialPoint>> v;
