@@ -231,8 +231,9 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
     }
     fits.push_back(fit_candidate(ev, make_candidate(mechs[k], d, fm), base.best.values, st.max_evaluations, log, starts));
   }
-  // Nested mechanisms: each fit continued from the other's optimum when that start is
-  // better than where its own search stopped.
+  // Nested mechanisms: each fit continued from the other's optimum, both ways, twice
+  // (each may improve on the other's continuation), keeping whatever is better.
+  for (int round = 0; round < 2; ++round)
   for (std::size_t k = 0; k < fits.size(); ++k)
     for (std::size_t o = 0; o < fits.size(); ++o) {
       if (o == k) continue;

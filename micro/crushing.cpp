@@ -38,12 +38,14 @@ int crush_particles(System& s, const CrushingParams& p) {
     if (fmax[i] <= 0 || a * std::cbrt(0.5) < p.min_radius) continue;
     if (fmax[i] / (4 * a * a) > particle_strength(p, i, a)) broken.push_back(i);
   }
+  // Split perpendicular to the breaking force: the fracture plane contains its line.
+  std::vector<std::pair<std::size_t, Vec3>> splits;
   for (std::size_t i : broken) {
-    // Split perpendicular to the breaking force: the fracture plane contains its line.
     const Vec3& nv = normal[i];
     const Vec3 t = std::abs(nv.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    s.split_particle(i, nv.cross(t));
+    splits.emplace_back(i, nv.cross(t));
   }
+  s.split_particles(splits);
   return static_cast<int>(broken.size());
 }
 

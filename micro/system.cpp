@@ -164,63 +164,87 @@ bool System::needs_rebuild() const {
   return bound > skin;
 }
 
-void System::split_particle(std::size_t i, const Vec3& e) {
+void System::split_particles(const std::vector<std::pair<std::size_t, Vec3>>& splits) {
+  if (splits.empty()) return;
   Particles& P = particles;
-  FE2DEM_CHECK(i < P.size(), "split_particle: no particle " << i);
-  // The parent's contacts, keyed by the partner and the image-invariant shift as seen from
-  // the partner: both fragments lie inside the parent, so each continues these contacts
-  // with the parent's histories (overlaps can only be smaller than the parent's).
-  std::map<std::tuple<std::uint32_t, int, int, int>, ContactHistory> parent;
-  for (const ParticlePair& p : pairs_) {
-    if (!p.touching || (p.i != i && p.j != i)) continue;
-    const Int3 K = p.shift + P.image[p.i] - P.image[p.j];
-    const Int3 Kk = p.i == i ? Int3(-K) : K;
-    parent[{p.i == i ? p.j : p.i, Kk[0], Kk[1], Kk[2]}] = p.history;
+  // The parents' contacts, keyed by the parent, the partner and the image-invariant shift
+  // as seen from the partner: both fragments lie inside the parent, so each continues
+  // these contacts with the parent's histories (overlaps can only be smaller).
+  using Key = std::tuple<std::uint32_t, std::uint32_t, int, int, int>;  // parent, partner, K
+  std::unordered_map<std::uint32_t, std::uint32_t> fragment_of;         // parent -> new index
+  std::uint32_t next = static_cast<std::uint32_t>(P.size());
+  for (const auto& [i, e] : splits) {
+    FE2DEM_CHECK(i < P.size(), "split_particles: no particle " << i);
+    FE2DEM_CHECK(fragment_of.emplace(static_cast<std::uint32_t>(i), next++).second,
+                 "split_particles: particle " << i << " given twice");
   }
-  std::map<int, ContactHistory> parent_wall;
+  std::map<Key, ContactHistory> parent;
+  for (const ParticlePair& p : pairs_) {
+    if (!p.touching) continue;
+    const Int3 K = p.shift + P.image[p.i] - P.image[p.j];
+    if (fragment_of.count(p.i)) parent[{p.i, p.j, -K[0], -K[1], -K[2]}] = p.history;
+    if (fragment_of.count(p.j)) parent[{p.j, p.i, K[0], K[1], K[2]}] = p.history;
+  }
+  std::map<std::pair<std::uint32_t, int>, ContactHistory> parent_wall;
   for (const WallPair& p : wall_pairs_)
-    if (p.touching && p.i == i) parent_wall[p.wall] = p.history;
-  const double a = P.radius[i], af = a * std::cbrt(0.5), d = a - af;
-  const Vec3 x = P.x[i], v = P.v[i], w = P.omega[i];
-  const Vec3 u = e.normalized();
-  const double m = P.mass[i];
-  P.x[i] = x + d * u;
-  P.set_radius(i, af, density);
-  P.mass[i] = 0.5 * m;  // exactly half, whatever the rounding of af^3
-  P.inertia[i] = 0.4 * P.mass[i] * af * af;
-  P.add(x - d * u, af, density);
-  const std::size_t j = P.size() - 1;
-  P.mass[j] = 0.5 * m;
-  P.inertia[j] = P.inertia[i];
-  P.v[j] = v;
-  P.omega[j] = w;
-  // Until the next force evaluation each half carries half the parent's load (the same
-  // acceleration), so the integrator's next half-kick does not pull them apart.
-  P.f[i] *= 0.5;
-  P.f[j] = P.f[i];
-  P.torque[i] *= 0.5;
-  P.torque[j] = P.torque[i];
-  P.image[j] = P.image[i];
+    if (p.touching && fragment_of.count(p.i)) parent_wall[{p.i, p.wall}] = p.history;
+  std::unordered_map<std::uint32_t, std::uint32_t> parent_of;  // new index -> parent
+  std::unordered_map<std::uint32_t, double> sibling_overlap;
+  for (const auto& [i, e] : splits) {
+    const double a = P.radius[i], af = a * std::cbrt(0.5), d = a - af;
+    const Vec3 x = P.x[i], v = P.v[i], w = P.omega[i];
+    const Vec3 u = e.normalized();
+    const double m = P.mass[i];
+    P.x[i] = x + d * u;
+    P.set_radius(i, af, density);
+    P.mass[i] = 0.5 * m;  // exactly half, whatever the rounding of af^3
+    P.inertia[i] = 0.4 * P.mass[i] * af * af;
+    P.add(x - d * u, af, density);
+    const std::uint32_t j = static_cast<std::uint32_t>(P.size() - 1);
+    P.mass[j] = 0.5 * m;
+    P.inertia[j] = P.inertia[i];
+    P.v[j] = v;
+    P.omega[j] = w;
+    // Until the next force evaluation each half carries half the parent's load (the same
+    // acceleration), so the integrator's next half-kick does not pull them apart.
+    P.f[i] *= 0.5;
+    P.f[j] = P.f[i];
+    P.torque[i] *= 0.5;
+    P.torque[j] = P.torque[i];
+    P.image[j] = P.image[i];
+    parent_of[j] = static_cast<std::uint32_t>(i);
+    sibling_overlap[j] = 2 * af - 2 * d;
+  }
   rebuild_lists();
+  // A partner that split too is looked up as its parent (its own fragment inherits the
+  // same contact).
+  const auto as_parent = [&](std::uint32_t k) {
+    const auto it = parent_of.find(k);
+    return it == parent_of.end() ? k : it->second;
+  };
   for (ParticlePair& p : pairs_) {
-    if (p.j != j) continue;
+    const auto it = parent_of.find(p.j);
+    if (it == parent_of.end()) continue;
+    const std::uint32_t i = it->second;
     const Int3 K = p.shift + P.image[p.i] - P.image[p.j];
     if (p.i == i && K == Int3::Zero()) {
       // The two fragments: their overlap 2 a_f - 2 d is absorbed.
       p.touching = true;
       p.history = ContactHistory{};
-      p.history.offset = 2 * af - 2 * d;
-    } else if (auto it = parent.find({p.i, K[0], K[1], K[2]}); it != parent.end()) {
+      p.history.offset = sibling_overlap.at(p.j);
+    } else if (auto h = parent.find({i, as_parent(p.i), K[0], K[1], K[2]}); h != parent.end()) {
       p.touching = true;
-      p.history = it->second;
+      p.history = h->second;
     }
   }
-  for (WallPair& p : wall_pairs_)
-    if (p.i == j)
-      if (auto it = parent_wall.find(p.wall); it != parent_wall.end()) {
-        p.touching = true;
-        p.history = it->second;
-      }
+  for (WallPair& p : wall_pairs_) {
+    const auto it = parent_of.find(p.i);
+    if (it == parent_of.end()) continue;
+    if (auto h = parent_wall.find({it->second, p.wall}); h != parent_wall.end()) {
+      p.touching = true;
+      p.history = h->second;
+    }
+  }
 }
 
 void System::rebuild_lists() {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "micro/base/types.h"
@@ -112,9 +113,11 @@ class System {
   double shortest_contact_duration() const;
   /// Splits particle i into two spheres of half its volume each (mass and momentum
   /// conserved), centred inside its envelope at +-(a - a/2^(1/3)) e (e a unit vector);
-  /// the first keeps index i, the second is appended. Their mutual overlap is absorbed by
-  /// the pair's overlap offset; the lists are rebuilt.
-  void split_particle(std::size_t i, const Vec3& e);
+  /// the first keeps index i, the second is appended. Both continue the parent's contact
+  /// histories; their mutual overlap is absorbed by the pair's overlap offset.
+  void split_particle(std::size_t i, const Vec3& e) { split_particles({{i, e}}); }
+  /// Several splits at once (distinct particles), with one rebuild of the lists.
+  void split_particles(const std::vector<std::pair<std::size_t, Vec3>>& splits);
   /// Number of list rebuilds so far.
   std::int64_t n_rebuilds() const { return n_rebuilds_; }
 
