@@ -222,7 +222,11 @@ ResidualStructure analyse_residuals(const Evaluation& e, const Dataset& d) {
                                         [](double a, double b) { return std::abs(a) < std::abs(b); }) - top.mean.begin();
     const double m = top.mean[worst];
     w << " Residuals track " << label(top.name) << " most (spread " << pct(top.spread) << ", Spearman " << num(top.spearman) << "): ";
-    if (top.between_tests || top.name == covariate::branch || top.name == covariate::platen) {
+    if (top.name == covariate::platen) {
+      w << "on the " << (top.centre[worst] > 0.5 ? "bottom" : "top") << " platen";
+    } else if (top.name == covariate::branch) {
+      w << "on " << (top.centre[worst] > 0.5 ? "unloading" : "loading");
+    } else if (top.between_tests) {
       w << "at " << label(top.name) << " = " << num(top.centre[worst]);
     } else {
       w << "for " << label(top.name) << " from " << num(top.lo[worst]) << " to " << num(top.hi[worst]);
