@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "micro/base/error.h"
+#include "micro/base/format.h"
 #include "micro/io/csv_table.h"
 #include "micro/io/input.h"
 #include "micro/lab/mold_check.h"
@@ -227,12 +228,7 @@ DiagnosisSettings read_diagnosis_settings(InputMap& m, const std::string& base) 
 
 namespace {
 
-std::string fmt(double x, int precision = 4) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << x;
-  return os.str();
-}
+std::string fmt(double x, int precision = 4) { return format_number(x, precision); }
 
 }  // namespace
 

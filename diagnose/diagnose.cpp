@@ -18,6 +18,7 @@
 #include "diagnose/structure.h"
 #include "micro/base/clock.h"
 #include "micro/base/error.h"
+#include "micro/base/format.h"
 #include "micro/io/output.h"
 
 namespace fe2dem {
@@ -26,13 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double x, int precision = 4) {
-  if (!std::isfinite(x)) return "n/a";
-  std::ostringstream os;
-  os.precision(precision);
-  os << x;
-  return os.str();
-}
+std::string num(double x, int precision = 4) { return std::isfinite(x) ? format_number(x, precision) : "n/a"; }
 
 std::string pct(double f) {
   if (!std::isfinite(f)) return "n/a";
@@ -72,6 +67,17 @@ std::string separating_test(const Mechanism& a, const Mechanism& b) {
   if (ways.empty()) return os.str() + "no covariate tells them apart; compare their fitted parameters with independent measurements";
   for (std::size_t k = 0; k < ways.size(); ++k) os << (k ? "; or " : "") << ways[k];
   return os.str();
+}
+
+// A complete start (baseline values, then the mechanism's) for `m` from another fit of a
+// mechanism it contains or is contained in (Mechanism::start_from); empty when unrelated.
+std::vector<double> nested_start(const Mechanism& m, const Fit& f, std::size_t n_baseline) {
+  const std::vector<double> own(f.best.values.begin() + n_baseline, f.best.values.end());
+  const std::vector<double> v = m.start_from(*f.candidate.mechanism, own);
+  if (v.empty()) return {};
+  std::vector<double> full(f.best.values.begin(), f.best.values.begin() + n_baseline);
+  full.insert(full.end(), v.begin(), v.end());
+  return full;
 }
 
 nlohmann::json params_json(const Fit& f) {
@@ -220,15 +226,9 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
     if (log) *log << "[diagnose] candidate " << k + 2 << "/" << mechs.size() + 1 << ": " << mechs[k]->name() << std::endl;
     // Starts from the fits of mechanisms this one contains.
     std::vector<std::vector<double>> starts;
-    for (const Fit& f : fits) {
-      const std::size_t nb = base_c.params.size();
-      const std::vector<double> own(f.best.values.begin() + nb, f.best.values.end());
-      const std::vector<double> v = mechs[k]->start_from(*f.candidate.mechanism, own);
-      if (v.empty()) continue;
-      std::vector<double> full(f.best.values.begin(), f.best.values.begin() + nb);
-      full.insert(full.end(), v.begin(), v.end());
-      starts.push_back(full);
-    }
+    for (const Fit& f : fits)
+      if (std::vector<double> full = nested_start(*mechs[k], f, base_c.params.size()); !full.empty())
+        starts.push_back(std::move(full));
     fits.push_back(fit_candidate(ev, make_candidate(mechs[k], d, fm), base.best.values, st.max_evaluations, log, starts));
   }
   // Nested mechanisms: each fit continued from the other's optimum, both ways, twice
@@ -237,13 +237,9 @@ nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOpti
   for (std::size_t k = 0; k < fits.size(); ++k)
     for (std::size_t o = 0; o < fits.size(); ++o) {
       if (o == k) continue;
-      const std::size_t nb = base_c.params.size();
       const Fit& f = fits[o];
-      const std::vector<double> own(f.best.values.begin() + nb, f.best.values.end());
-      const std::vector<double> v = mechs[k]->start_from(*f.candidate.mechanism, own);
-      if (v.empty()) continue;
-      std::vector<double> full(f.best.values.begin(), f.best.values.begin() + nb);
-      full.insert(full.end(), v.begin(), v.end());
+      const std::vector<double> full = nested_start(*mechs[k], f, base_c.params.size());
+      if (full.empty()) continue;
       if (log) *log << "[diagnose] " << mechs[k]->name() << " continued from " << f.candidate.name << "'s optimum" << std::endl;
       Fit again = fit_candidate(ev, fits[k].candidate, full, std::max(8, st.max_evaluations / 2), log, {full});
       if (again.best.sse < fits[k].best.sse) {

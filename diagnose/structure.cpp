@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "diagnose/mechanisms.h"
+#include "micro/base/format.h"
 
 namespace fe2dem {
 
@@ -53,12 +54,7 @@ std::string pct(double f) {
   return os.str();
 }
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(3);
-  os << x;
-  return os.str();
-}
+std::string num(double x) { return format_number(x, 3); }
 
 const char* label(const std::string& c) {
   if (c == covariate::strain) return "strain";

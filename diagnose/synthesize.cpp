@@ -13,6 +13,7 @@
 #include "diagnose/forward_model.h"
 #include "diagnose/mechanisms.h"
 #include "micro/base/error.h"
+#include "micro/base/format.h"
 #include "micro/base/hash.h"
 #include "micro/io/input.h"
 #include "micro/io/output.h"
@@ -37,12 +38,6 @@ class Normal {
   SplitMix64 stream_;
 };
 
-std::string g17(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
 
 }  // namespace
 
@@ -157,15 +152,15 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
     if (t.has_other_platen) y << "      other_platen_stress: {column: other_kPa, unit: kPa}\n";
     y << "      branch: branch\n"
       << "    measured_at: " << (t.measured_at == Platen::Top ? "top" : "bottom") << "\n"
-      << "    mold_diameter: " << g17(t.mold_diameter) << "\n    l0: " << g17(t.l0) << "\n"
-      << "    initial_volume_fraction: " << g17(t.nu0) << "\n    press_speed: " << g17(*t.press_speed) << "\n"
-      << "    temperature_C: " << g17(t.temperature - 273.15) << "\n";
+      << "    mold_diameter: " << format_number(t.mold_diameter, 10) << "\n    l0: " << format_number(t.l0, 10) << "\n"
+      << "    initial_volume_fraction: " << format_number(t.nu0, 10) << "\n    press_speed: " << format_number(*t.press_speed, 10) << "\n"
+      << "    temperature_C: " << format_number(t.temperature - 273.15, 10) << "\n";
   }
   const DiagnosisSettings& st = d.settings;
-  y << "diagnosis:\n  model: " << fs::absolute(st.model).lexically_normal().string() << "\n  box: " << g17(st.box)
-    << "\n  particles_per_box: " << st.particles_per_box << "\n  loading_time: " << g17(st.loading_time)
-    << "\n  stress_floor: " << g17(st.stress_floor) << "\n  max_evaluations: " << st.max_evaluations
-    << "\n  heldout_fraction: " << g17(st.heldout_fraction) << "\n";
+  y << "diagnosis:\n  model: " << fs::absolute(st.model).lexically_normal().string() << "\n  box: " << format_number(st.box, 10)
+    << "\n  particles_per_box: " << st.particles_per_box << "\n  loading_time: " << format_number(st.loading_time, 10)
+    << "\n  stress_floor: " << format_number(st.stress_floor, 10) << "\n  max_evaluations: " << st.max_evaluations
+    << "\n  heldout_fraction: " << format_number(st.heldout_fraction, 10) << "\n";
   if (!st.candidates.empty()) {
     y << "  candidates: [";
     for (std::size_t k = 0; k < st.candidates.size(); ++k) y << (k ? ", " : "") << st.candidates[k];

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "micro/base/error.h"
+#include "micro/base/format.h"
 #include "micro/io/csv_table.h"
 #include "micro/io/units.h"
 
@@ -135,12 +136,6 @@ Dim parse_unit(const std::string& u, const std::string& where) {
   return d;
 }
 
-std::string format(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 }  // namespace
 
@@ -200,20 +195,20 @@ UnitsCheck check_units_table(const std::string& file, double tolerance) {
       ++out.n_inconsistent;
       std::ostringstream why;
       why << "printed " << r.dimensional_text << " " << r.si_unit << ", but " << r.dimensionless_text
-          << " in the table's units is " << format(r.converted[0]) << " " << r.si_unit << " ("
-          << format(100 * (r.printed[0] / r.converted[0] - 1)) << "%)";
+          << " in the table's units is " << format_number(r.converted[0], 6) << " " << r.si_unit << " ("
+          << format_number(100 * (r.printed[0] / r.converted[0] - 1), 6) << "%)";
       if (d.time != 0) {
         // The time unit that reproduces the printed value (other units as stated).
         const double rest = units.to_si(Dim{d.mass, d.length, 0});
         const double implied = std::pow(r.printed[0] / (r.dimensionless[0] * rest), 1.0 / d.time);
-        why << "; it follows from t_u = " << format(implied) << " s instead of " << format(out.time_unit)
+        why << "; it follows from t_u = " << format_number(implied, 6) << " s instead of " << format_number(out.time_unit, 6)
             << " s";
         for (int digits = 1; digits <= 4; ++digits) {
           const double scale = std::pow(10.0, digits - 1 - std::floor(std::log10(out.time_unit)));
           const double rounded = std::round(out.time_unit * scale) / scale;
           if (std::abs(implied - rounded) <= 1e-3 * rounded) {
             why << ", i.e. the stated t_u rounded to " << digits << " significant digit"
-                << (digits > 1 ? "s" : "") << " (1/t_u = " << format(1.0 / rounded) << " 1/s)";
+                << (digits > 1 ? "s" : "") << " (1/t_u = " << format_number(1.0 / rounded, 6) << " 1/s)";
             break;
           }
         }
