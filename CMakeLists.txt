@@ -29,9 +29,23 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Layering (docs/design.md): base <- {micro, macro} <- coupling; lab and diagnose above
+# them; apps on top. A library's headers are reachable only through its include root, a
+# folder in the build tree that holds one link to the library's source folder, and a target
+# sees that root only by linking the library: a target that does not link a library cannot
+# include its headers (the Layering test shows it).
+function(fe2dem_include_root target folder)
+  set(root "${PROJECT_BINARY_DIR}/include/${folder}")
+  file(MAKE_DIRECTORY "${root}")
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${folder}" "${root}/${folder}" SYMBOLIC)
+  target_include_directories(${target} PUBLIC "${root}")
+endfunction()
+
+add_subdirectory(base)
 add_subdirectory(micro)
-add_subdirectory(coupling)
 add_subdirectory(macro)
+add_subdirectory(coupling)
+add_subdirectory(lab)
 add_subdirectory(diagnose)
 add_subdirectory(apps)
 

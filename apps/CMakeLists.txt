@@ -1,4 +1,5 @@
 add_executable(fe2dem fe2dem.cpp lab_commands.cpp sweep_command.cpp macro_command.cpp probe_command.cpp
   diagnose_command.cpp)
-target_link_libraries(fe2dem PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro fe2dem_diagnose)
-target_include_directories(fe2dem PRIVATE ${PROJECT_SOURCE_DIR})
+fe2dem_include_root(fe2dem apps)
+target_link_libraries(fe2dem PRIVATE fe2dem_base fe2dem_micro fe2dem_macro fe2dem_coupling fe2dem_lab
+  fe2dem_diagnose)

@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "micro/base/error.h"
+#include "base/error.h"
+#include "coupling/dem_rve_material.h"
 #include "micro/io/deck.h"
-#include "micro/io/output.h"
-#include "micro/io/units_check.h"
+#include "base/output.h"
+#include "lab/protocols.h"
+#include "lab/units_check.h"
 #include "micro/run.h"
 
 namespace {
@@ -76,6 +78,7 @@ int run_dem_command(const std::vector<std::string>& args) {
   opt.out = out;
   if (j.options.count("--restart")) opt.restart = j.options.at("--restart").back();
   opt.log = quiet ? nullptr : &std::cout;
+  opt.analyses = fe2dem::thesis_analyses();
   if (!quiet)
     std::cout << "[dem] " << input << ": " << deck.system.particles.size() << " particles, "
               << deck.stages.size() << " stage(s), dt = " << deck.system.dt << " s -> " << out
@@ -119,6 +122,8 @@ int run_units_check_command(const std::vector<std::string>& args) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
+    // Materials of libraries above macro/ (FE2) join the registry before any deck is read.
+    fe2dem::register_dem_rve_material();
     if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
       std::cout << kUsage;
       return args.empty() ? 2 : 0;

@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.h"
-#include "micro/base/error.h"
-#include "micro/io/output.h"
-#include "micro/lab/mix_design.h"
-#include "micro/lab/mold_check.h"
+#include "base/error.h"
+#include "base/output.h"
+#include "lab/mix_design.h"
+#include "lab/mold_check.h"
 
 namespace fe2dem::cli {
 

@@ -7,7 +7,7 @@
 #include "apps/commands.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem::cli {
 

@@ -4,7 +4,7 @@
 
 #include "apps/commands.h"
 #include "coupling/probe.h"
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem::cli {
 

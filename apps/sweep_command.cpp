@@ -18,11 +18,11 @@
 
 #include "apps/commands.h"
 #include "macro/fe/deck.h"
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
+#include "base/clock.h"
+#include "base/error.h"
 #include "micro/io/deck.h"
-#include "micro/io/output.h"
-#include "micro/lab/sweep.h"
+#include "base/output.h"
+#include "lab/sweep.h"
 
 extern char** environ;
 

@@ -1,8 +1,11 @@
+# FE2: the DEM RVE as a material point (registered as `dem_rve`), its network tangent and
+# the RVE probe.
 add_library(fe2dem_coupling
   network_tangent.cpp
   dem_rve.cpp
+  dem_rve_material.cpp
   rve_spec.cpp
   probe.cpp
 )
-target_include_directories(fe2dem_coupling PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_coupling PUBLIC fe2dem_micro MPI::MPI_CXX)
+fe2dem_include_root(fe2dem_coupling coupling)
+target_link_libraries(fe2dem_coupling PUBLIC fe2dem_micro fe2dem_macro MPI::MPI_CXX)

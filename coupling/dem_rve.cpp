@@ -9,7 +9,7 @@
 #include <limits>
 #include <map>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "micro/io/checkpoint.h"
 
 namespace fe2dem {
@@ -194,23 +194,6 @@ const double* DemRve::unpack(const double* in, const double* end) {
   committed_.begin_stage(Growth{}, nullptr, nullptr);
   has_trial_ = false;
   return next;
-}
-
-void DemRve::save(H5Group& g) const {
-  std::vector<double> st;
-  pack(st);
-  g.write_string("format", "fe2dem-dem-rve-1");
-  g.write("state", st);
-}
-
-void DemRve::load(const H5Group& g) {
-  const std::string format = g.read_string("format");
-  FE2DEM_CHECK(format == "fe2dem-dem-rve-1",
-               "not a DEM RVE state: format '" << format << "', expected 'fe2dem-dem-rve-1'");
-  const std::vector<double> st = g.read_doubles("state");
-  const double* end = unpack(st.data(), st.data() + st.size());
-  FE2DEM_CHECK(end == st.data() + st.size(),
-               "DEM RVE state has " << (st.data() + st.size() - end) << " values too many");
 }
 
 }  // namespace fe2dem

@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "coupling/material_point.h"
+#include "macro/material/material_point.h"
 #include "coupling/network_tangent.h"
 #include "micro/system.h"
 
@@ -51,8 +51,6 @@ class DemRve final : public MaterialPoint {
 
   MaterialResponse trial(const Mat3& F_new, double dt) override;
   void commit() override;
-  void save(H5Group& g) const override;
-  void load(const H5Group& g) override;
   void pack(std::vector<double>& out) const override;
   const double* unpack(const double* in, const double* end) override;
   double stiffness_scale() const override;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 

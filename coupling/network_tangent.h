@@ -17,7 +17,7 @@
 //   d(sigma V)/dG = S_G                           (affine, Voigt: q = 0).
 #include <vector>
 
-#include "coupling/material_point.h"
+#include "macro/material/material_point.h"
 #include "micro/system.h"
 
 namespace fe2dem {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <ostream>
 
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
-#include "micro/io/hdf5_file.h"
-#include "micro/io/output.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
+#include "base/output.h"
 
 namespace fe2dem {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <ostream>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "micro/io/checkpoint.h"
 #include "micro/io/deck.h"
 #include "micro/run.h"

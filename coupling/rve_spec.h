@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "coupling/dem_rve.h"
-#include "micro/io/input.h"
+#include "base/input.h"
 
 namespace fe2dem {
 

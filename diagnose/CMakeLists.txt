@@ -1,3 +1,4 @@
+# Measured data -> what the DEM gets wrong -> cause -> extension -> gain.
 add_library(fe2dem_diagnose
   dataset.cpp
   forward_model.cpp
@@ -7,6 +8,6 @@ add_library(fe2dem_diagnose
   diagnose.cpp
   synthesize.cpp
 )
-target_include_directories(fe2dem_diagnose PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_diagnose PUBLIC fe2dem_micro Threads::Threads)
+fe2dem_include_root(fe2dem_diagnose diagnose)
+target_link_libraries(fe2dem_diagnose PUBLIC fe2dem_lab fe2dem_micro Threads::Threads)
 target_compile_definitions(fe2dem_diagnose PRIVATE FE2DEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

@@ -9,11 +9,11 @@
 #include <set>
 #include <sstream>
 
-#include "micro/base/error.h"
-#include "micro/base/format.h"
-#include "micro/io/csv_table.h"
-#include "micro/io/input.h"
-#include "micro/lab/mold_check.h"
+#include "base/error.h"
+#include "base/format.h"
+#include "base/csv_table.h"
+#include "base/input.h"
+#include "lab/mold_check.h"
 
 namespace fe2dem {
 

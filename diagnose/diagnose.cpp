@@ -16,10 +16,10 @@
 #include "diagnose/forward_model.h"
 #include "diagnose/mechanisms.h"
 #include "diagnose/structure.h"
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
-#include "micro/base/format.h"
-#include "micro/io/output.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/format.h"
+#include "base/output.h"
 
 namespace fe2dem {
 

@@ -10,7 +10,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <thread>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "micro/io/deck.h"
 #include "micro/run.h"
 

@@ -17,7 +17,7 @@
 #include "diagnose/dataset.h"
 #include "micro/contact/contact_law.h"
 #include "micro/crushing.h"
-#include "micro/io/units.h"
+#include "base/units.h"
 #include "micro/system.h"
 
 namespace fe2dem {

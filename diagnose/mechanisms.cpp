@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "micro/contact/mastic.h"
 
 namespace fe2dem {

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "diagnose/mechanisms.h"
-#include "micro/base/format.h"
+#include "base/format.h"
 
 namespace fe2dem {
 

@@ -12,11 +12,11 @@
 #include "diagnose/fit.h"
 #include "diagnose/forward_model.h"
 #include "diagnose/mechanisms.h"
-#include "micro/base/error.h"
-#include "micro/base/format.h"
-#include "micro/base/hash.h"
-#include "micro/io/input.h"
-#include "micro/io/output.h"
+#include "base/error.h"
+#include "base/format.h"
+#include "base/hash.h"
+#include "base/input.h"
+#include "base/output.h"
 
 namespace fe2dem {
 

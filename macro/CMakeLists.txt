@@ -1,12 +1,16 @@
+# The finite-strain FE solver (PETSc): mesh, boundaries, element integrator over the
+# material-point interface, SNES driver and step control, fields and checkpoints; the
+# materials it owns (Hencky elasticity, Cam Clay) and the registry others add to.
 add_library(fe2dem_macro
   material/hardening.cpp
   material/cam_clay.cpp
+  material/cam_clay_material.cpp
+  material/registry.cpp
   fe/element.cpp
   fe/deck.cpp
   fe/solid.cpp
   fe/fields.cpp
   fe/run.cpp
 )
-target_include_directories(fe2dem_macro PUBLIC ${PROJECT_SOURCE_DIR})
-# fe2dem_micro provides the shared I/O layer (HDF5, input maps, output folders).
-target_link_libraries(fe2dem_macro PUBLIC fe2dem_coupling fe2dem_micro PkgConfig::PETSC MPI::MPI_CXX)
+fe2dem_include_root(fe2dem_macro macro)
+target_link_libraries(fe2dem_macro PUBLIC fe2dem_base PkgConfig::PETSC MPI::MPI_CXX)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "micro/base/hash.h"
+#include "base/hash.h"
 #include "micro/system.h"
 
 namespace fe2dem {

@@ -6,7 +6,7 @@
 // M = M_pp + M_pw. Both are reported.
 #include <array>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 #include "micro/cell/walls.h"
 
 namespace fe2dem {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 
 namespace fe2dem {
 

@@ -9,13 +9,13 @@
 #include <limits>
 #include <ostream>
 
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
+#include "base/clock.h"
+#include "base/error.h"
 #include "micro/crushing.h"
 #include "micro/io/checkpoint.h"
-#include "micro/io/output.h"
-#include "micro/lab/preparation.h"
-#include "micro/lab/protocols.h"
+#include "base/output.h"
+#include "micro/io/snapshots.h"
+#include "micro/preparation.h"
 #include "micro/measurements.h"
 
 namespace fe2dem {
@@ -129,20 +129,14 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
   return what + (same > 1 ? "_" + stage : "") + ".csv";
 }
 
-nlohmann::json analyse_stage(const Deck& deck, int k, const StageRecord& rec, const OutputDir& out) {
-  const StageSpec& st = deck.stages[k];
-  const auto file = [&](const char* what) { return out.path(analysis_file(deck, k, what)); };
-  if (st.analysis == "compaction") return analyse_compaction(rec, file("compaction"));
-  if (st.analysis == "hydrostatic")
-    return analyse_hydrostatic(rec, st.hardening_points, file("hydrostatic"), file("hardening"));
-  if (st.analysis == "triaxial") return analyse_triaxial(rec, file("triaxial"));
-  return nullptr;
-}
-
 }  // namespace
 
 nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
   using clock = std::chrono::steady_clock;
+  for (const StageSpec& st : deck.stages)
+    FE2DEM_CHECK(st.analysis.empty() || opt.analyses.count(st.analysis),
+                 deck.file << ": stage '" << st.name << "' names the analysis '" << st.analysis
+                           << "', which this run does not provide");
   OutputDir out(opt.out);
   System& s = deck.system;
   const RunSpec& run = deck.run;
@@ -306,7 +300,10 @@ nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
       sj["grown_to_volume_fraction"] = growth_target;
       if (!search_trials.is_null()) sj["relaxed_pressure_search"] = search_trials;
     }
-    if (!deck.stages[k].analysis.empty()) sj[deck.stages[k].analysis] = analyse_stage(deck, k, rec, out);
+    if (const std::string& a = deck.stages[k].analysis; !a.empty())
+      sj[a] = opt.analyses.at(a)(deck.stages[k], rec, [&](const std::string& what) {
+        return out.path(analysis_file(deck, k, what));
+      });
     stages.push_back(sj);
     csv.flush();
   }

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <unordered_map>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 

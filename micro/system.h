@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 #include "micro/cell/periodic_cell.h"
 #include "micro/cell/walls.h"
 #include "micro/contact/contact_law.h"

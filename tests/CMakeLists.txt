@@ -9,10 +9,10 @@ add_executable(fe2dem_tests
   micro/cell/test_walls.cpp
   micro/io/test_deck.cpp
   micro/io/test_restart_units.cpp
-  micro/io/test_units_check.cpp
-  micro/lab/test_mix_design.cpp
-  micro/lab/test_protocols.cpp
-  micro/lab/test_thesis_lab.cpp
+  lab/test_mix_design.cpp
+  lab/test_protocols.cpp
+  lab/test_thesis_lab.cpp
+  lab/test_units_check.cpp
   macro/material/test_cam_clay.cpp
   macro/fe/test_solid.cpp
   macro/fe/test_ranks.cpp
@@ -23,9 +23,11 @@ add_executable(fe2dem_tests
   diagnose/test_dataset.cpp
   diagnose/test_diagnose.cpp
   test_inputs.cpp
+  register_materials.cpp
 )
-target_include_directories(fe2dem_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe2dem_tests PRIVATE fe2dem_micro fe2dem_coupling fe2dem_macro fe2dem_diagnose GTest::gtest_main)
+fe2dem_include_root(fe2dem_tests tests)
+target_link_libraries(fe2dem_tests PRIVATE fe2dem_base fe2dem_micro fe2dem_macro fe2dem_coupling fe2dem_lab
+  fe2dem_diagnose GTest::gtest_main)
 target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>" FE2DEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(fe2dem_tests fe2dem)
@@ -39,3 +41,40 @@ add_test(NAME xdmf_snapshots_open_in_paraview
 add_test(NAME xdmf_fields_open_in_paraview
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:fe2dem>
           ${PROJECT_SOURCE_DIR}/inputs/examples/macro_tilted_platen.yaml macro)
+
+# Layering (docs/design.md): probe targets that each link one library and include one
+# header, built by the test; those the graph forbids must fail for want of the header.
+set(layering_probes)
+foreach(probe IN ITEMS
+    "base:fe2dem_base:base/types.h:ok"
+    "base_micro:fe2dem_base:micro/system.h:fail"
+    "micro:fe2dem_micro:micro/system.h:ok"
+    "micro_macro:fe2dem_micro:macro/fe/solid.h:fail"
+    "macro:fe2dem_macro:macro/material/material_point.h:ok"
+    "macro_micro:fe2dem_macro:micro/system.h:fail"
+    "macro_coupling:fe2dem_macro:coupling/dem_rve.h:fail"
+    "coupling:fe2dem_coupling:coupling/dem_rve.h:ok"
+    "lab_macro:fe2dem_lab:macro/fe/deck.h:fail"
+    "diagnose_coupling:fe2dem_diagnose:coupling/dem_rve.h:fail")
+  string(REPLACE ":" ";" parts "${probe}")
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  list(GET parts 2 header)
+  list(GET parts 3 expect)
+  add_library(layering_probe_${name} OBJECT EXCLUDE_FROM_ALL layering/probe.cpp)
+  target_link_libraries(layering_probe_${name} PRIVATE ${lib})
+  target_compile_definitions(layering_probe_${name} PRIVATE FE2DEM_PROBE_HEADER="${header}")
+  list(APPEND layering_probes "layering_probe_${name}:${expect}")
+endforeach()
+string(JOIN "," layering_probes ${layering_probes})
+add_test(NAME Layering.ForbiddenIncludesFailToCompile
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          "-DPROBES=${layering_probes}" -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check.cmake)
+# It runs the build tool on this tree: alone, not beside another build.
+set_tests_properties(Layering.ForbiddenIncludesFailToCompile PROPERTIES RUN_SERIAL TRUE)
+
+# The project stands on its own: the README's commands run from a copy of the tree with
+# nothing beside it and read nothing outside it (strace).
+add_test(NAME Standalone.ReadmeCommandsRunWithoutTheSharedFolder
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.py ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:fe2dem>)

@@ -7,7 +7,7 @@
 # curves (Figs. 6, 8, 9) are not transcribed, so no model is fitted to this dataset.
 # run: fe2dem diagnose inputs/datasets/thesis_table1.yaml --out out/diagnose_table1
 name: thesis_table1
-source: "thesis Table 1 (shared/data/table1_lab_compaction.csv)"
+source: "thesis Table 1 (data/thesis/table1_lab_compaction.csv)"
 tests:
   - {name: aggregate_0pct_oil, mold_diameter: 0.1125, l0: 0.0691, initial_volume_fraction: 0.552, press_speed: 0.87e-3,
      final: {height: 0.0619, volume_fraction: 0.616, compaction_percent: 10.5}, stop: {force: 50000}}

@@ -16,9 +16,7 @@ material:
   initial_plastic_strain: 1.0e-5
   hardening:
     measures: engineering_cauchy
-    points: [[0.000, 5.084e3], [0.007, 1.327e5], [0.028, 3.202e5], [0.061, 8.315e5],
-             [0.100, 2.161e6], [0.143, 4.586e6], [0.184, 8.934e6], [0.220, 1.411e7],
-             [0.248, 1.907e7], [0.265, 2.278e7], [0.271, 2.418e7]]
+    file: ../../data/thesis/table7_camclay_hardening.csv  # Table 7: eps_vol_pl, p_c_Pa
 boundary:
   - {name: base, where: {y: min}, displacement: {y: 0}}
   - {name: ends, where: {x: both}, displacement: {x: 0}}

@@ -5,9 +5,8 @@
 #include <filesystem>
 #include <numbers>
 
-#include "micro/base/error.h"
-#include "micro/io/csv_table.h"
-#include "micro/io/input.h"
+#include "base/error.h"
+#include "base/input.h"
 
 namespace fe2dem {
 
@@ -139,48 +138,6 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   return s;
 }
 
-std::shared_ptr<CamClayParams> read_material(InputMap& m, const std::filesystem::path& deck_dir) {
-  auto p = std::make_shared<CamClayParams>();
-  const std::string model = m.choice("model", {"cam_clay", "elastic", "dem_rve"}, "cam_clay");
-  p->E = m.number("E", dims::stress, Range::positive());
-  p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
-  p->plastic = model == "cam_clay";
-  if (p->plastic) {
-    p->M = m.number("M", dims::none, Range::positive());
-    p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
-    p->K = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
-    p->initial_plastic_strain =
-        m.number("initial_plastic_strain", dims::none, Range::non_negative(), 0.0);
-    InputMap h = m.map("hardening");
-    const std::string measures =
-        h.choice("measures", {"log_kirchhoff", "engineering_cauchy"}, "log_kirchhoff");
-    std::vector<double> eps, pc;
-    std::string where = h.file() + ": " + h.path();
-    if (h.one_of({"points", "file"}) == "points") {
-      for (const auto& r : h.rows("points", {dims::none, dims::stress})) {
-        eps.push_back(r[0]);
-        pc.push_back(r[1]);
-      }
-    } else {
-      const std::filesystem::path f = deck_dir / h.string("file");
-      const CsvTable t = CsvTable::read(f.string());
-      const int ce = t.column("eps_vol_pl"), cp = t.column("p_c_Pa");
-      for (const auto& r : t.rows()) {
-        eps.push_back(t.number(r, ce, -1e-300, 1));
-        pc.push_back(t.number(r, cp, 0, 1e300));
-      }
-      where = f.string();
-    }
-    h.finish();
-    p->hardening = measures == "engineering_cauchy"
-                       ? HardeningTable::from_engineering_cauchy(eps, pc, where)
-                       : HardeningTable(eps, pc, where);
-  }
-  m.finish();
-  p->validate(m.file() + ": material");
-  return p;
-}
-
 }  // namespace
 
 MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string>& overrides) {
@@ -219,12 +176,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   mesh.finish();
 
   InputMap mat = root.map("material");
-  if (mat.has("model") && mat.string("model") == "dem_rve") {
-    d.rve = read_rve_spec(mat, dir);
-    mat.finish();
-  } else {
-    d.material = read_material(mat, dir);
-  }
+  d.material = MaterialRegistry::instance().read(mat, dir);
 
   for (InputMap& b : root.map_list("boundary")) d.boundary.push_back(read_boundary(b, ms.dim));
   for (std::size_t i = 0; i < d.boundary.size(); ++i)

@@ -9,9 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "coupling/rve_spec.h"
-#include "macro/material/cam_clay.h"
-#include "micro/base/types.h"
+#include "macro/material/registry.h"
+#include "base/types.h"
 
 namespace fe2dem {
 
@@ -76,10 +75,9 @@ struct StepControl {
 struct MacroDeck {
   std::string file, title;
   MeshSpec mesh;
-  /// The material: Cam Clay / elastic parameters, or (model dem_rve, FE2) the DEM RVE that
-  /// every Gauss point owns a copy of.
-  std::shared_ptr<CamClayParams> material;
-  std::optional<RveSpec> rve;
+  /// The material, by its registry name (macro/material/registry.h): elastic, Cam Clay, or
+  /// (FE2, registered by coupling/) the DEM RVE that every Gauss point owns a copy of.
+  std::shared_ptr<const MaterialModel> material;
   std::vector<BoundarySpec> boundary;
   StepControl steps;
   std::string petsc_options;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 

@@ -6,8 +6,8 @@
 
 #include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
-#include "micro/io/hdf5_file.h"
-#include "micro/io/output.h"
+#include "base/hdf5_file.h"
+#include "base/output.h"
 
 namespace fe2dem {
 

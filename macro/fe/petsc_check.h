@@ -3,7 +3,7 @@
 // PETSc calls outside PETSc callbacks: an error code becomes a fe2dem::Error.
 #include <petscsys.h>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 #define FE2DEM_PETSC(call)                                                              \
   do {                                                                                  \

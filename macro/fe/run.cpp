@@ -7,40 +7,16 @@
 #include <memory>
 #include <ostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "macro/fe/fields.h"
 #include "macro/fe/solid.h"
-#include "coupling/dem_rve.h"
 #include "macro/material/cam_clay.h"
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
-#include "micro/io/checkpoint.h"
-#include "micro/io/hdf5_file.h"
-#include "micro/io/output.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
+#include "base/output.h"
 
 namespace fe2dem {
-
-namespace {
-
-/// The materials the Gauss points clone: Cam Clay, or the prepared sample of every RVE
-/// variant (docs/fe2.md), made in per-rank scratch folders and broadcast.
-std::vector<std::unique_ptr<MaterialPoint>> make_prototypes(const MacroDeck& deck, MPI_Comm comm,
-                                                            std::ostream* log) {
-  std::vector<std::unique_ptr<MaterialPoint>> p;
-  if (!deck.rve) {
-    p.push_back(std::make_unique<HenckyCamClay>(deck.material));
-    return p;
-  }
-  const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
-                                        ("fe2dem_rve_prepare_" + std::to_string(::getpid()));
-  std::vector<System> samples = prepare_rve_samples(*deck.rve, scratch, comm, log);
-  std::filesystem::remove_all(scratch);
-  for (System& s : samples) p.push_back(std::make_unique<DemRve>(std::move(s), deck.rve->settings));
-  return p;
-}
-
-}  // namespace
 
 nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
   int rank, size;
@@ -49,14 +25,14 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   std::ostream* log = rank == 0 ? opt.log : nullptr;
   const auto t_start = std::chrono::steady_clock::now();
 
-  const std::vector<std::unique_ptr<MaterialPoint>> prototypes = make_prototypes(deck, comm, log);
+  const Prototypes prototypes = deck.material->make_prototypes(comm, log);
   Solid solid(deck, prototypes, comm, opt.petsc_options);
   const int dim = solid.dim();
   if (log)
     *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
          << (dim == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", " << solid.global_dofs()
          << " dofs, " << size << " rank" << (size > 1 ? "s" : "") << ", material "
-         << (deck.rve ? "dem_rve" : deck.material->plastic ? "cam_clay" : "elastic")
+         << deck.material->name()
          << ", linear solver "
          << solid.linear_solver() << std::endl;
 
@@ -72,15 +48,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   staging.resize(static_cast<std::size_t>(len));
   MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
   const std::filesystem::path stage_dir(staging);
-  // Samples prepared for this run are kept with its outputs (rve_sample.h5, then
-  // rve_sample_1.h5, ... for the variants), usable as `sample:` of later runs: the
-  // prototypes' committed packings, which are the samples.
-  if (rank == 0 && deck.rve && !deck.rve->sample)
-    for (std::size_t k = 0; k < prototypes.size(); ++k)
-      save_checkpoint((stage_dir / (k == 0 ? std::string("rve_sample.h5")
-                                           : "rve_sample_" + std::to_string(k) + ".h5"))
-                          .string(),
-                      dynamic_cast<const DemRve&>(*prototypes[k]).committed_system(), RunPosition{});
+  if (rank == 0) deck.material->write_outputs(prototypes, stage_dir);
 
   std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
   // Per boundary: the mean displacement of its nodes (the components it names), the
@@ -309,14 +277,7 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
         {"residual_evaluations", solid.residual_evaluations()},
         {"jacobian_evaluations", solid.jacobian_evaluations()},
         {"linear_iterations", solid.linear_iterations()}}}};
-  if (deck.rve) {
-    long unsettled = DemRve::unsettled_trials();
-    MPI_Allreduce(MPI_IN_PLACE, &unsettled, 1, MPI_LONG, MPI_SUM, comm);
-    summary["rve"] = {{"particles", dynamic_cast<const DemRve&>(*prototypes[0]).committed_system().particles.size()},
-                      {"variants", prototypes.size()},
-                      {"tangent", tangent_name(deck.rve->settings->tangent)},
-                      {"unsettled_trials", unsettled}};
-  }
+  if (const nlohmann::json m = deck.material->summary(prototypes, comm); m.is_object()) summary.update(m);
   if (rank == 0) {
     curve.reset();
     newton.reset();

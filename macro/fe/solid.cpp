@@ -11,9 +11,9 @@
 
 #include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
-#include "micro/base/clock.h"
-#include "micro/base/error.h"
-#include "micro/base/hash.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/hash.h"
 
 // A public PETSc function (manual page PetscObjectStateGet) that 3.18 declares only in
 // petsc/private/petscimpl.h.

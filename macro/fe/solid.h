@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "coupling/material_point.h"
-#include "micro/io/hdf5_file.h"
+#include "macro/material/material_point.h"
+#include "base/hdf5_file.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/element.h"
 

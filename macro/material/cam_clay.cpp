@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 
@@ -316,11 +316,6 @@ void HenckyCamClay::commit() {
   kappa_ = kappa_trial_;
 }
 
-void HenckyCamClay::save(H5Group& g) const {
-  g.write("Cp_inv", std::vector<double>(Cp_inv_.data(), Cp_inv_.data() + 9), 3);
-  g.write_scalar("plastic_volumetric_strain", kappa_);
-}
-
 void HenckyCamClay::pack(std::vector<double>& out) const {
   out.insert(out.end(), Cp_inv_.data(), Cp_inv_.data() + 9);
   out.push_back(kappa_);
@@ -332,14 +327,6 @@ const double* HenckyCamClay::unpack(const double* in, const double* end) {
   kappa_ = in[9];
   has_trial_ = false;
   return in + 10;
-}
-
-void HenckyCamClay::load(const H5Group& g) {
-  const std::vector<double> c = g.read_doubles("Cp_inv", 3);
-  FE2DEM_CHECK(c.size() == 9, "Cp_inv has " << c.size() << " values, expected 9");
-  Cp_inv_ = Eigen::Map<const Mat3>(c.data());
-  kappa_ = g.read_double("plastic_volumetric_strain");
-  has_trial_ = false;
 }
 
 }  // namespace fe2dem

@@ -15,9 +15,9 @@
 #include <memory>
 #include <string>
 
-#include "coupling/material_point.h"
+#include "macro/material/material_point.h"
 #include "macro/material/hardening.h"
-#include "micro/base/types.h"
+#include "base/types.h"
 
 namespace fe2dem {
 
@@ -76,8 +76,6 @@ class HenckyCamClay final : public MaterialPoint {
   explicit HenckyCamClay(std::shared_ptr<const CamClayParams> p);
   MaterialResponse trial(const Mat3& F_new, double dt) override;
   void commit() override;
-  void save(H5Group& g) const override;
-  void load(const H5Group& g) override;
   std::unique_ptr<MaterialPoint> clone() const override {
     return std::make_unique<HenckyCamClay>(*this);
   }

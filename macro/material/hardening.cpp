@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 

@@ -9,7 +9,7 @@
 #include <array>
 #include <optional>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 
 namespace fe2dem {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 
 namespace fe2dem {
 

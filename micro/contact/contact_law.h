@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 #include "micro/contact/luding_normal.h"
 #include "micro/contact/mastic.h"
 #include "micro/contact/tangential.h"

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "micro/base/types.h"
+#include "base/types.h"
 
 namespace fe2dem {
 

@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "micro/base/error.h"
-#include "micro/io/hdf5_file.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
 
 namespace fe2dem {
 

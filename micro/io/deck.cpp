@@ -12,11 +12,11 @@
 #include <random>
 #include <sstream>
 
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "micro/io/checkpoint.h"
-#include "micro/io/csv_table.h"
-#include "micro/io/input.h"
-#include "micro/io/output.h"
+#include "base/csv_table.h"
+#include "base/input.h"
+#include "base/output.h"
 
 namespace fe2dem {
 

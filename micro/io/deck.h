@@ -12,7 +12,7 @@
 #include "micro/cell/periodic_cell.h"
 #include "micro/cell/walls.h"
 #include "micro/crushing.h"
-#include "micro/io/units.h"
+#include "base/units.h"
 #include "micro/system.h"
 
 namespace fe2dem {

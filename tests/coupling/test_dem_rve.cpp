@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "coupling/dem_rve.h"
-#include "micro/base/error.h"
+#include "base/error.h"
 #include "tests/coupling/rve_helpers.h"
 
 namespace fe2dem {

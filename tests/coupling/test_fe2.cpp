@@ -11,12 +11,13 @@
 #include <sstream>
 
 #include "coupling/dem_rve.h"
+#include "coupling/dem_rve_material.h"
 #include "coupling/probe.h"
 #include "macro/fe/solid.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
-#include "micro/base/error.h"
-#include "micro/io/csv_table.h"
+#include "base/error.h"
+#include "base/csv_table.h"
 #include "tests/coupling/rve_helpers.h"
 #include "tests/macro/fe/macro_helpers.h"
 
@@ -146,7 +147,7 @@ TEST(Fe2, RejectedStepLeavesEveryRveAtItsCommittedState) {
   System sys = test::small_sample();
   sys.particle_law.sliding.mu_static = sys.particle_law.sliding.mu_dynamic = 1.0;
   std::vector<std::unique_ptr<MaterialPoint>> proto;
-  proto.push_back(std::make_unique<DemRve>(sys, deck.rve->settings));
+  proto.push_back(std::make_unique<DemRve>(sys, dynamic_cast<const DemRveMaterial&>(*deck.material).spec().settings));
 
   const auto run = [&](bool with_rejection) {
     Solid solid(deck, proto, PETSC_COMM_WORLD);

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "micro/base/error.h"
-#include "micro/lab/mold_check.h"
+#include "base/error.h"
+#include "lab/mold_check.h"
 
 namespace fe2dem {
 namespace {
@@ -126,7 +126,7 @@ TEST_F(DatasetFiles, ConsistencyChecksAreFindingsNotErrors) {
 
 TEST(ThesisTable1, DatasetFindsTheRowsTheMoldCheckFinds) {
   const Dataset d = read_dataset(std::string(FE2DEM_SOURCE_DIR) + "/inputs/datasets/thesis_table1.yaml");
-  const MoldCheck table = check_mold_table(std::string(FE2DEM_SOURCE_DIR) + "/../shared/data/table1_lab_compaction.csv");
+  const MoldCheck table = check_mold_table(std::string(FE2DEM_SOURCE_DIR) + "/data/thesis/table1_lab_compaction.csv");
   ASSERT_EQ(d.tests.size(), table.rows.size());
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto it = std::find_if(d.findings.begin(), d.findings.end(), [&](const Finding& f) {

@@ -10,7 +10,7 @@
 
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
-#include "micro/io/csv_table.h"
+#include "base/csv_table.h"
 
 namespace fe2dem {
 namespace {

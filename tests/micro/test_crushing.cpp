@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "lab/protocols.h"
 #include "micro/io/deck.h"
 #include "micro/measurements.h"
 #include "micro/run.h"
@@ -74,6 +75,7 @@ nlohmann::json compaction(const std::string& tag, const std::vector<std::string>
   sets.insert(sets.end(), crushing.begin(), crushing.end());
   Deck deck = load_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/diagnose/compaction_model.yaml", sets);
   RunOptions opt;
+  opt.analyses = thesis_analyses();
   opt.out = std::filesystem::temp_directory_path() / ("fe2dem_crushing_" + tag + std::to_string(::getpid()));
   nlohmann::json s = run_dem(deck, opt);
   double mass = 0;

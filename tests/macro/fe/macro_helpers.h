@@ -11,7 +11,15 @@
 #include <sstream>
 #include <string>
 
+#include "macro/fe/deck.h"
+#include "macro/material/cam_clay_material.h"
+
 namespace fe2dem::test {
+
+/// The Cam Clay / elastic parameters of a deck's material.
+inline std::shared_ptr<const CamClayParams> cam_clay_params(const MacroDeck& deck) {
+  return dynamic_cast<const CamClayMaterial&>(*deck.material).params();
+}
 
 /// PETSc (and MPI) once for the whole test binary.
 class PetscEnvironment : public ::testing::Environment {

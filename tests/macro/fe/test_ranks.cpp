@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "micro/io/csv_table.h"
+#include "base/csv_table.h"
 
 namespace {
 

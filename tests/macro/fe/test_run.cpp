@@ -10,8 +10,8 @@
 
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
-#include "micro/base/error.h"
-#include "micro/io/hdf5_file.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
 #include "tests/macro/fe/macro_helpers.h"
 
 namespace fe2dem {

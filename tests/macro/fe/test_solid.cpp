@@ -63,9 +63,9 @@ void patch_test(int dim, const char* material, double scale) {
   d << "steps: {end_time: 1, dt: 0.25}\n";
   const MacroDeck deck = deck_from("patch" + std::to_string(dim), d.str(),
                                    {"mesh.msh", test::distorted_gmsh(dim, 3)});
-  HenckyCamClay proto(deck.material);
+  HenckyCamClay proto(test::cam_clay_params(deck));
   Solid s(deck, proto, PETSC_COMM_WORLD);
-  HenckyCamClay ref(deck.material);
+  HenckyCamClay ref(test::cam_clay_params(deck));
   MaterialResponse rr;
   Mat3 F = Mat3::Identity();
   for (double t : {0.25, 0.5, 0.75, 1.0}) {
@@ -94,7 +94,7 @@ void patch_test(int dim, const char* material, double scale) {
     const double e[6] = {sigma(0, 0), sigma(0, 1), sigma(0, 2), sigma(1, 1), sigma(1, 2), sigma(2, 2)};
     for (int k = 0; k < 6; ++k) EXPECT_NEAR(sc[k], e[k], 1e-9 * smax) << "cell " << c;
   }
-  if (deck.material->plastic) EXPECT_TRUE(rr.plastic);
+  if (test::cam_clay_params(deck)->plastic) EXPECT_TRUE(rr.plastic);
 }
 
 TEST(MacroSolid, PatchTest3DElastic) { patch_test(3, kElastic, 1.0); }
@@ -113,7 +113,7 @@ TEST(MacroSolid, TractionBalancesReactionAndFaceSetsSelectTheFace) {
       << "  - {name: top, where: " << where << ", traction: {x: {rate: 2.0e3}, z: {rate: -1.0e4}}}\n"
       << "steps: {end_time: 1, dt: 0.5}\n";
     const MacroDeck deck = deck_from("traction", d.str(), {"mesh.msh", test::distorted_gmsh(3, 2)});
-    HenckyCamClay proto(deck.material);
+    HenckyCamClay proto(test::cam_clay_params(deck));
     Solid s(deck, proto, PETSC_COMM_WORLD);
     for (double t : {0.5, 1.0}) {
       const Solid::StepResult r = s.solve(t, 0.5);
@@ -154,7 +154,7 @@ TEST(MacroSolid, NewtonConvergesQuadraticallyWithTheConsistentTangent) {
                std::string("conf_z, where: {z: max}, traction: {z: {table: [[0, 0], [1, -3.0e5]]}}}").size(),
                "conf_z, where: {z: max}, traction: {z: {table: [[0, 0], [1, -3.0e5], [2, -5.0e5]]}}}");
   const MacroDeck deck = deck_from("newton", text);
-  HenckyCamClay proto(deck.material);
+  HenckyCamClay proto(test::cam_clay_params(deck));
   Solid s(deck, proto, PETSC_COMM_WORLD);
   int checked = 0;
   for (int k = 1; k <= 20; ++k) {
@@ -178,7 +178,7 @@ TEST(MacroSolid, RejectedStepsLeaveTheCommittedStateUnchanged) {
   // A step solved, rejected and solved again gives bit-for-bit the result of a fresh solve.
   const std::string text = std::string(kTriaxial) + kCamClay;
   const MacroDeck deck = deck_from("reject", text);
-  HenckyCamClay proto(deck.material);
+  HenckyCamClay proto(test::cam_clay_params(deck));
   Solid a(deck, proto, PETSC_COMM_WORLD), b(deck, proto, PETSC_COMM_WORLD);
   for (int k = 1; k <= 12; ++k) {
     ASSERT_TRUE(a.solve(0.1 * k, 0.1).converged);
@@ -212,7 +212,7 @@ boundary:
   - {name: top, where: {y: max}, displacement: {y: {rate: -0.01}}}
 steps: {end_time: 1, dt: 1}
 )"));
-  HenckyCamClay proto(deck.material);
+  HenckyCamClay proto(test::cam_clay_params(deck));
   Solid s(deck, proto, PETSC_COMM_WORLD);
   std::set<double> ys;
   for (const auto& [X, u] : s.nodal_displacements()) ys.insert(std::round(X[1] * 1e12) / 1e12);

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "macro/material/cam_clay.h"
-#include "micro/base/error.h"
+#include "base/error.h"
 
 namespace fe2dem {
 namespace {

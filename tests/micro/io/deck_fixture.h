@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "lab/protocols.h"
 #include "micro/io/deck.h"
 #include "micro/run.h"
 
@@ -63,6 +64,7 @@ class DeckTest : public ::testing::Test {
                      const std::vector<std::string>& overrides = {}) {
     Deck d = load_deck(deck_file, overrides);
     RunOptions o;
+    o.analyses = thesis_analyses();
     o.out = dir_ / out;
     if (!restart.empty()) o.restart = restart;
     return run_dem(d, o);

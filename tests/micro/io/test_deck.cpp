@@ -7,8 +7,8 @@
 #include <regex>
 #include <sstream>
 
-#include "micro/base/error.h"
-#include "micro/io/output.h"
+#include "base/error.h"
+#include "base/output.h"
 #include "tests/micro/io/deck_fixture.h"
 
 namespace fe2dem {

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <sstream>
 
-#include "micro/base/error.h"
-#include "micro/io/hdf5_file.h"
-#include "micro/io/output.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
+#include "base/output.h"
 #include "tests/micro/io/deck_fixture.h"
 
 namespace fe2dem {

@@ -1,0 +1,14 @@
+# What every part uses and nothing of the physics: errors, formatting, hashing, types,
+# clocks, the YAML input layer and units, HDF5, CSV, output staging.
+add_library(fe2dem_base
+  input.cpp
+  units.cpp
+  output.cpp
+  hdf5_file.cpp
+  csv_table.cpp
+)
+fe2dem_include_root(fe2dem_base base)
+target_include_directories(fe2dem_base PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(fe2dem_base PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+  ${HDF5_C_LIBRARIES} MPI::MPI_C)
+target_compile_definitions(fe2dem_base PUBLIC FE2DEM_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Tables transcribed as CSV (the thesis's tables in data/thesis): '#' comment lines, one
+// header line, rows of plain comma-separated cells. Columns are found by name; every
+// error names the file, the line and the column.
+#include <string>
+#include <vector>
+
+namespace fe2dem {
+
+class CsvTable {
+ public:
+  struct Row {
+    int line = 0;  ///< 1-based line number in the file
+    std::vector<std::string> cells;
+  };
+
+  /// Reads `file`; throws fe2dem::Error when it cannot be read or has no header.
+  static CsvTable read(const std::string& file);
+
+  const std::string& file() const { return file_; }
+  const std::vector<std::string>& header() const { return header_; }
+  const std::vector<Row>& rows() const { return rows_; }
+
+  /// Index of a column; throws naming the file and the header when it is missing.
+  int column(const std::string& name) const;
+  /// The cell of a row (throws when the row is short).
+  const std::string& cell(const Row& r, int column) const;
+  /// The cell as a number in the open interval (lo, hi); throws naming file:line, column, value.
+  double number(const Row& r, int column, double lo, double hi) const;
+
+ private:
+  std::string file_;
+  std::vector<std::string> header_;
+  std::vector<Row> rows_;
+  int header_line_ = 0;
+};
+
+/// Decimals printed after the point ("0.0888" -> 4, "2432" -> 0): a printed value's
+/// rounding interval is +-0.5 10^-decimals.
+int printed_decimals(const std::string& text);
+
+}  // namespace fe2dem

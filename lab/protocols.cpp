@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: MIT
+#include "lab/protocols.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "base/error.h"
+#include "base/output.h"
+
+namespace fe2dem {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+std::size_t argmax(const std::vector<double>& v) {
+  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+
+// Linear interpolation of y at x on the first segment of a (loading) branch that
+// brackets it; NaN when x is outside the branch.
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, std::size_t end, double at) {
+  for (std::size_t i = 1; i < end; ++i) {
+    const double a = x[i - 1], b = x[i];
+    if ((a <= at && at <= b) || (b <= at && at <= a)) {
+      if (b == a) return y[i];
+      return y[i - 1] + (y[i] - y[i - 1]) * (at - a) / (b - a);
+    }
+  }
+  return kNaN;
+}
+
+// Least-squares slope dy/dx.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  if (n < 2) return kNaN;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
+  const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxx > 0 ? sxy / sxx : kNaN;
+}
+
+void require_rows(const StageRecord& r, std::size_t n, const char* what) {
+  FE2DEM_CHECK(r.size() >= n, what << " analysis needs at least " << n << " records of the stage, got "
+                                   << r.size() << "; lower run.record_every");
+}
+
+}  // namespace
+
+nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::path& csv) {
+  require_rows(r, 4, "the compaction");
+  const auto eps = r.column("stage_volumetric_strain");
+  const auto sb = r.column("wall_stress_z_min_Pa"), st = r.column("wall_stress_z_max_Pa");
+  const auto com = r.column("com_z_m"), zb = r.column("wall_position_z_min_m"), zt = r.column("wall_position_z_max_m");
+  const auto nb = r.column("volume_fraction_bottom_half"), nt = r.column("volume_fraction_top_half");
+  const auto energy = r.column("elastic_energy_J");
+  const std::size_t n = eps.size(), peak = argmax(eps);
+  const double eps_max = eps[peak];
+  const double sb_max = *std::max_element(sb.begin(), sb.end());
+  const double st_max = *std::max_element(st.begin(), st.end());
+
+  // Unloading: the strain at which the top wall leaves the sample (its stress falls
+  // below 1 % of the largest) is the residual compaction; the rest was recovered.
+  double eps_residual = eps.back();
+  bool separated = false;
+  for (std::size_t i = peak; i < n; ++i)
+    if (st[i] <= 0.01 * st_max) {
+      eps_residual = eps[i];
+      separated = true;
+      break;
+    }
+
+  // Centre of mass under homogeneous compaction: every height scaled towards the bottom
+  // wall with the box (from the stage's own start, so a sample that starts uneven is
+  // measured against itself).
+  std::vector<double> com_h(n);
+  for (std::size_t i = 0; i < n; ++i)
+    com_h[i] = zb[i] + (com.front() - zb.front()) * (zt[i] - zb[i]) / (zt.front() - zb.front());
+  {
+    CsvWriter out(csv, {"volumetric_strain", "stress_bottom_Pa", "stress_top_Pa", "com_z_m",
+                        "com_z_homogeneous_m", "volume_fraction_bottom_half",
+                        "volume_fraction_top_half", "elastic_energy_J", "unloading"});
+    for (std::size_t i = 0; i < n; ++i)
+      out.row({eps[i], sb[i], st[i], com[i], com_h[i], nb[i], nt[i], energy[i], i > peak ? 1.0 : 0.0});
+  }
+  nlohmann::json j;
+  j["volumetric_strain_max"] = eps_max;
+  j["stress_bottom_max_Pa"] = sb_max;
+  j["stress_top_max_Pa"] = st_max;
+  j["stress_bottom_over_top_at_max"] = st[peak] > 0 ? sb[peak] / st[peak] : kNaN;
+  j["stress_bottom_start_Pa"] = sb.front();
+  // Soft and stiff regions (thesis section 4.3.4): secant moduli below and above the
+  // region boundary eps_vol = 0.1. (Key names hold no dots: sweeps address them by path.)
+  if (eps_max > 0.12) {
+    const double s01 = interpolate(eps, sb, peak + 1, 0.1);
+    j["region_boundary_volumetric_strain"] = 0.1;
+    j["stress_bottom_at_region_boundary_Pa"] = number(s01);
+    j["soft_region_secant_modulus_Pa"] = number((s01 - sb.front()) / 0.1);
+    j["stiff_region_secant_modulus_Pa"] = number((sb[peak] - s01) / (eps_max - 0.1));
+  }
+  j["volumetric_strain_residual"] = eps_residual;
+  j["elastic_recovery"] = eps_max - eps_residual;
+  j["top_wall_separated"] = separated;
+  // Centre of mass against the height it would have under homogeneous compaction: above
+  // it, the upper part compacted more (thesis Fig. 23: 0.042 m against 0.040 m).
+  j["com_z_start_m"] = com.front();
+  j["com_z_at_max_m"] = com[peak];
+  j["com_z_end_m"] = com.back();
+  j["com_z_homogeneous_at_max_m"] = com_h[peak];
+  j["com_z_excess_at_max_m"] = com[peak] - com_h[peak];
+  j["volume_fraction_bottom_half_start"] = nb.front();
+  j["volume_fraction_top_half_start"] = nt.front();
+  j["volume_fraction_bottom_half_at_max"] = nb[peak];
+  j["volume_fraction_top_half_at_max"] = nt[peak];
+  j["compaction_bottom_half_at_max"] = nb[peak] / nb.front() - 1.0;
+  j["compaction_top_half_at_max"] = nt[peak] / nt.front() - 1.0;
+  j["elastic_energy_at_max_J"] = energy[peak];
+  return j;
+}
+
+nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::filesystem::path& csv,
+                                   const std::filesystem::path& hardening_csv) {
+  require_rows(r, 4, "the hydrostatic");
+  const auto eps = r.column("stage_volumetric_strain");
+  const auto p = r.column("mean_wall_stress_Pa");
+  const std::size_t n = eps.size(), peak = argmax(eps);
+  const double p0 = p.front();
+
+  // Unloading bulk modulus: slope of p vs eps on the unloading branch from the peak down
+  // to half the peak pressure. Without an unloading branch the elastic strain is taken as
+  // zero, the thesis's approximation ("the elastic part is negligible").
+  std::vector<double> ue, up;
+  for (std::size_t i = peak; i < n && p[i] >= 0.5 * p[peak]; ++i) {
+    ue.push_back(eps[i]);
+    up.push_back(p[i]);
+  }
+  const double k_unload = ue.size() >= 3 ? slope(ue, up) : kNaN;
+  const bool elastic_known = std::isfinite(k_unload) && k_unload > 0;
+
+  // Plastic volumetric strain on the loading branch, made monotone (running maxima) so
+  // the hardening table is strictly increasing, as Cam Clay requires.
+  std::vector<double> epl(peak + 1), pc(peak + 1);
+  for (std::size_t i = 0; i <= peak; ++i) {
+    const double e = elastic_known ? eps[i] - (p[i] - p0) / k_unload : eps[i];
+    epl[i] = std::max(i ? epl[i - 1] : 0.0, std::max(e, 0.0));
+    pc[i] = std::max(i ? pc[i - 1] : p0, p[i]);
+  }
+  {
+    CsvWriter out(csv, {"volumetric_strain", "pressure_Pa", "plastic_volumetric_strain", "unloading"});
+    for (std::size_t i = 0; i < n; ++i)
+      out.row({eps[i], p[i], i <= peak ? epl[i] : kNaN, i > peak ? 1.0 : 0.0});
+  }
+  nlohmann::json table = nlohmann::json::array();
+  {
+    CsvWriter out(hardening_csv, {"point", "eps_vol_pl", "p_c_Pa", "eps_vol"});
+    const double top = epl[peak];
+    FE2DEM_CHECK(top > 0, "the hydrostatic stage produced no plastic volumetric strain (largest "
+                          "volumetric strain " << eps[peak] << "); compress further");
+    double last_e = -1;
+    int k = 1;
+    for (int q = 0; q < points; ++q) {
+      const double target = top * q / (points - 1);
+      // The first loading row reaching the target plastic strain, interpolated.
+      std::size_t i = 0;
+      while (i < peak && epl[i] < target) ++i;
+      double value = pc[i], total = eps[i];
+      if (i > 0 && epl[i] > epl[i - 1]) {
+        const double w = (target - epl[i - 1]) / (epl[i] - epl[i - 1]);
+        value = pc[i - 1] + w * (pc[i] - pc[i - 1]);
+        total = eps[i - 1] + w * (eps[i] - eps[i - 1]);
+      }
+      if (q > 0 && !(target > last_e)) continue;
+      out.row({double(k), target, value, total});
+      table.push_back({{"point", k}, {"eps_vol_pl", target}, {"p_c_Pa", value}, {"eps_vol", total}});
+      last_e = target;
+      ++k;
+    }
+  }
+  nlohmann::json j;
+  j["volumetric_strain_max"] = eps[peak];
+  j["pressure_start_Pa"] = p0;
+  j["pressure_max_Pa"] = p[peak];
+  j["bulk_modulus_unloading_Pa"] = number(k_unload);
+  j["plastic_strain_from"] = elastic_known ? "eps_vol - (p - p0)/K_unloading" : "eps_vol (no unloading branch)";
+  j["plastic_volumetric_strain_max"] = epl[peak];
+  j["residual_volumetric_strain"] = eps.back();
+  j["hardening_table"] = table;
+  return j;
+}
+
+nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::path& csv) {
+  require_rows(r, 8, "the triaxial");
+  const auto ea = r.column("stage_axial_strain"), ev = r.column("stage_volumetric_strain");
+  const auto sb = r.column("wall_stress_z_min_Pa"), st = r.column("wall_stress_z_max_Pa");
+  std::vector<std::vector<double>> side;
+  for (const char* w : {"x_min", "x_max", "y_min", "y_max"})
+    side.push_back(r.column(std::string("wall_stress_") + w + "_Pa"));
+  const auto lxx = r.column("stress_xx_Pa"), lyy = r.column("stress_yy_Pa"), lzz = r.column("stress_zz_Pa");
+  const std::size_t n = ea.size();
+  std::vector<double> s1(n), s3(n), p(n), q(n), ratio(n), ratio_lw(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s1[i] = 0.5 * (sb[i] + st[i]);
+    s3[i] = 0.25 * (side[0][i] + side[1][i] + side[2][i] + side[3][i]);
+    p[i] = (s1[i] + 2.0 * s3[i]) / 3.0;  // eq. 40
+    q[i] = s1[i] - s3[i];                // eq. 41
+    ratio[i] = p[i] > 0 ? q[i] / p[i] : kNaN;
+    // The same from the Love-Weber stress of the particles (compression positive): free
+    // of what the walls add (friction and adhesion at the walls, the drag of the
+    // background damping that makes the top and bottom wall stresses differ).
+    const double pl = -(lxx[i] + lyy[i] + lzz[i]) / 3.0, ql = -lzz[i] + 0.5 * (lxx[i] + lyy[i]);
+    ratio_lw[i] = pl > 0 ? ql / pl : kNaN;
+  }
+  {
+    CsvWriter out(csv, {"axial_strain", "volumetric_strain", "sigma_1_Pa", "sigma_3_Pa", "p_Pa", "q_Pa",
+                        "q_over_p", "q_over_p_love_weber"});
+    for (std::size_t i = 0; i < n; ++i) out.row({ea[i], ev[i], s1[i], s3[i], p[i], q[i], ratio[i], ratio_lw[i]});
+  }
+  // Critical state: the last quarter of the axial strain.
+  const double ea_max = *std::max_element(ea.begin(), ea.end());
+  double sum = 0, sum2 = 0, s3sum = 0, s3sum2 = 0, psum = 0, lwsum = 0, topsum = 0, botsum = 0;
+  int m = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (ea[i] >= 0.75 * ea_max && std::isfinite(ratio[i])) {
+      sum += ratio[i];
+      sum2 += ratio[i] * ratio[i];
+      s3sum += s3[i];
+      s3sum2 += s3[i] * s3[i];
+      psum += p[i];
+      lwsum += ratio_lw[i];
+      topsum += st[i];
+      botsum += sb[i];
+      ++m;
+    }
+  FE2DEM_CHECK(m >= 2, "the triaxial analysis needs records over the last quarter of the axial strain; lower run.record_every");
+  const double mean = sum / m, sd = std::sqrt(std::max(0.0, sum2 / m - mean * mean));
+  const double s3mean = s3sum / m, s3sd = std::sqrt(std::max(0.0, s3sum2 / m - s3mean * s3mean));
+  std::size_t ipk = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isfinite(ratio[i]) && (!std::isfinite(ratio[ipk]) || ratio[i] > ratio[ipk])) ipk = i;
+  nlohmann::json j;
+  j["axial_strain_max"] = ea_max;
+  j["M_critical_state"] = mean;
+  j["M_critical_state_std"] = sd;
+  j["M_critical_state_love_weber"] = lwsum / m;
+  j["stress_top_over_bottom_critical_state"] = number(topsum / botsum);
+  j["q_over_p_peak"] = number(ratio[ipk]);
+  j["axial_strain_at_peak"] = ea[ipk];
+  j["p_critical_state_Pa"] = psum / m;
+  j["sigma_3_start_Pa"] = s3.front();
+  j["sigma_3_critical_state_Pa"] = s3mean;
+  j["sigma_3_critical_state_relative_std"] = s3mean > 0 ? s3sd / s3mean : kNaN;
+  j["volumetric_strain_end"] = ev.back();
+  return j;
+}
+
+StageAnalyses thesis_analyses() {
+  using File = std::function<std::filesystem::path(const std::string&)>;
+  return {{"compaction",
+           [](const StageSpec&, const StageRecord& r, const File& file) {
+             return analyse_compaction(r, file("compaction"));
+           }},
+          {"hydrostatic",
+           [](const StageSpec& st, const StageRecord& r, const File& file) {
+             return analyse_hydrostatic(r, st.hardening_points, file("hydrostatic"), file("hardening"));
+           }},
+          {"triaxial", [](const StageSpec&, const StageRecord& r, const File& file) {
+             return analyse_triaxial(r, file("triaxial"));
+           }}};
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The thesis's laboratory tests read from the records of one stage (rows of the run's
+// time series): uniaxial compaction (section 4.3: bottom-wall stress vs volumetric strain,
+// soft and stiff regions, unloading and elastic recovery, centre of mass, top vs bottom
+// half), hydrostatic compression (section 6.2: p vs volumetric strain, the unloading bulk
+// modulus, and a hardening table in the form of Table 7 for Cam Clay) and the triaxial
+// test (section 6.3: p, q, q/p vs axial strain, M at the critical state).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "micro/run.h"
+#include "micro/stage_record.h"
+
+namespace fe2dem {
+
+/// Uniaxial compaction of the top wall (bottom and sides fixed). Writes `csv`
+/// (eps_vol, wall stresses, centre of mass, half volume fractions, branch) and returns
+/// the named results for summary.json.
+nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::path& csv);
+
+/// Hydrostatic compression by the six walls. Writes `csv` (p vs eps_vol and the plastic
+/// part) and `hardening_csv` (Table 7 form: point, eps_vol_pl, p_c_Pa, plus eps_vol) with
+/// `points` rows equally spaced in plastic volumetric strain on the loading branch.
+nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::filesystem::path& csv,
+                                   const std::filesystem::path& hardening_csv);
+
+/// Triaxial test: sides servo-held, bottom fixed, top strain-controlled. Writes `csv`
+/// and returns M = q/p averaged over the last quarter of the axial strain (the critical
+/// state), the peak q/p and how well the lateral stress was held.
+nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::path& csv);
+
+/// The three as the analyses a `fe2dem dem` run provides (`analysis:` compaction,
+/// hydrostatic, triaxial).
+StageAnalyses thesis_analyses();
+
+}  // namespace fe2dem

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+#include "macro/material/cam_clay_material.h"
+
+#include "base/csv_table.h"
+#include "base/error.h"
+
+namespace fe2dem {
+
+Prototypes CamClayMaterial::make_prototypes(MPI_Comm, std::ostream*) const {
+  Prototypes p;
+  p.push_back(std::make_unique<HenckyCamClay>(p_));
+  return p;
+}
+
+std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std::filesystem::path& deck_dir,
+                                                          bool plastic) {
+  auto p = std::make_shared<CamClayParams>();
+  p->E = m.number("E", dims::stress, Range::positive());
+  p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
+  p->plastic = plastic;
+  if (p->plastic) {
+    p->M = m.number("M", dims::none, Range::positive());
+    p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
+    p->K = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
+    p->initial_plastic_strain =
+        m.number("initial_plastic_strain", dims::none, Range::non_negative(), 0.0);
+    InputMap h = m.map("hardening");
+    const std::string measures =
+        h.choice("measures", {"log_kirchhoff", "engineering_cauchy"}, "log_kirchhoff");
+    std::vector<double> eps, pc;
+    std::string where = h.file() + ": " + h.path();
+    if (h.one_of({"points", "file"}) == "points") {
+      for (const auto& r : h.rows("points", {dims::none, dims::stress})) {
+        eps.push_back(r[0]);
+        pc.push_back(r[1]);
+      }
+    } else {
+      const std::filesystem::path f = deck_dir / h.string("file");
+      const CsvTable t = CsvTable::read(f.string());
+      const int ce = t.column("eps_vol_pl"), cp = t.column("p_c_Pa");
+      for (const auto& r : t.rows()) {
+        eps.push_back(t.number(r, ce, -1e-300, 1));
+        pc.push_back(t.number(r, cp, 0, 1e300));
+      }
+      where = f.string();
+    }
+    h.finish();
+    p->hardening = measures == "engineering_cauchy"
+                       ? HardeningTable::from_engineering_cauchy(eps, pc, where)
+                       : HardeningTable(eps, pc, where);
+  }
+  p->validate(m.file() + ": material");
+  return p;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#include "macro/material/registry.h"
+
+#include <algorithm>
+
+#include "macro/material/cam_clay_material.h"
+
+namespace fe2dem {
+
+MaterialRegistry::MaterialRegistry() {
+  for (const bool plastic : {false, true})
+    add(plastic ? "cam_clay" : "elastic", [plastic](InputMap& m, const std::filesystem::path& dir) {
+      return std::make_shared<const CamClayMaterial>(read_cam_clay_params(m, dir, plastic));
+    });
+}
+
+MaterialRegistry& MaterialRegistry::instance() {
+  static MaterialRegistry r;
+  return r;
+}
+
+void MaterialRegistry::add(const std::string& name, MaterialFactory factory) {
+  for (auto& [n, f] : entries_)
+    if (n == name) {
+      f = std::move(factory);
+      return;
+    }
+  entries_.emplace_back(name, std::move(factory));
+}
+
+bool MaterialRegistry::has(const std::string& name) const {
+  return std::any_of(entries_.begin(), entries_.end(), [&](const auto& e) { return e.first == name; });
+}
+
+std::vector<std::string> MaterialRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& e : entries_) n.push_back(e.first);
+  std::sort(n.begin(), n.end());
+  return n;
+}
+
+std::shared_ptr<const MaterialModel> MaterialRegistry::read(InputMap& m, const std::filesystem::path& deck_dir,
+                                                            const std::string& default_model) const {
+  const std::string model = m.choice("model", names(), default_model);
+  for (const auto& [n, f] : entries_)
+    if (n == model) {
+      std::shared_ptr<const MaterialModel> mm = f(m, deck_dir);
+      m.finish();
+      return mm;
+    }
+  return nullptr;  // not reached: choice() accepts registered names only
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Materials by name: the `material:` map of a macro deck names its model, and the registry
+// turns the map into a MaterialModel. macro/ registers `elastic` and `cam_clay`; a library
+// above it adds its own (coupling/ registers `dem_rve`), so the FE core never sees what a
+// material is made of.
+#include <mpi.h>
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "base/input.h"
+#include "macro/material/material_point.h"
+
+namespace fe2dem {
+
+using Prototypes = std::vector<std::unique_ptr<MaterialPoint>>;
+
+/// A material as a deck describes it: read and validated with the deck, it makes the
+/// prototypes that the Gauss points clone when the run starts.
+class MaterialModel {
+ public:
+  virtual ~MaterialModel() = default;
+  /// The registry name ("cam_clay", ...), as the run's log and summary report it.
+  virtual std::string name() const = 0;
+  /// The prototypes: one, or several variants that the Gauss points draw from. Collective
+  /// on `comm` (a DEM RVE prepares its samples on the ranks); progress to `log`.
+  virtual Prototypes make_prototypes(MPI_Comm comm, std::ostream* log) const = 0;
+  /// Files kept with the run's outputs, written by rank 0 into `dir` (prepared samples).
+  virtual void write_outputs(const Prototypes&, const std::filesystem::path& /*dir*/) const {}
+  /// Entries the material adds to the run's summary.json (an object), or null; collective
+  /// on `comm`.
+  virtual nlohmann::json summary(const Prototypes&, MPI_Comm) const { return nullptr; }
+};
+
+/// Reads the rest of a `material:` map (the `model` key already read); paths relative to
+/// `deck_dir`. Throws fe2dem::Error naming the file, key and value.
+using MaterialFactory =
+    std::function<std::shared_ptr<const MaterialModel>(InputMap& m, const std::filesystem::path& deck_dir)>;
+
+class MaterialRegistry {
+ public:
+  /// The registry of the process, with macro/'s own materials in it.
+  static MaterialRegistry& instance();
+  /// Adds (or replaces) `name`.
+  void add(const std::string& name, MaterialFactory factory);
+  bool has(const std::string& name) const;
+  /// Names in alphabetical order.
+  std::vector<std::string> names() const;
+  /// The model a `material:` map names (key `model`, default `default_model`); an unknown
+  /// name is an error that lists the registered ones. The map is finished.
+  std::shared_ptr<const MaterialModel> read(InputMap& m, const std::filesystem::path& deck_dir,
+                                            const std::string& default_model = "cam_clay") const;
+
+ private:
+  MaterialRegistry();
+  std::vector<std::pair<std::string, MaterialFactory>> entries_;
+};
+
+}  // namespace fe2dem
