@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "macro/fe/deck.h"
+#include "macro/fe/petsc_check.h"
 #include "macro/fe/run.h"
 #include "base/error.h"
 
@@ -17,6 +18,7 @@ namespace {
 struct PetscSession {
   PetscSession() {
     if (PetscInitializeNoArguments()) FE2DEM_FAIL("PETSc failed to initialise");
+    capture_petsc_errors();
   }
   ~PetscSession() { PetscFinalize(); }
 };

@@ -8,7 +8,13 @@ add_library(fe2dem_macro
   material/registry.cpp
   fe/element.cpp
   fe/deck.cpp
+  fe/mesh.cpp
+  fe/boundaries.cpp
+  fe/integrator.cpp
   fe/solid.cpp
+  fe/solid_state.cpp
+  fe/solid_post.cpp
+  fe/petsc_check.cpp
   fe/fields.cpp
   fe/run.cpp
 )

@@ -2,15 +2,22 @@
 // subcommand named on its "# run: fe2dem COMMAND ..." line, with the options on its
 // "# test:" line (required for `dem` decks: the overrides that make them small; the way
 // PETSc's /*TEST*/ blocks make each tutorial a regression test). The run must succeed and
-// write its summary.
+// write its summary, and every "# expect: PATH = VALUE +- TOL" line of the input (TOL
+// absolute, or relative with a % sign; PATH as for sweeps' `collect`, e.g.
+// "stages[compaction].compaction.stress_bottom_max_Pa") must hold for that summary.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
+#include <vector>
+
+#include "lab/sweep.h"
 
 namespace {
 
@@ -26,9 +33,41 @@ std::string header_line(const fs::path& deck, const std::string& key) {
   return "";
 }
 
+// Every "# expect:" line of a file.
+std::vector<std::string> expect_lines(const fs::path& deck) {
+  std::ifstream f(deck);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(f, line);)
+    if (line.rfind("# expect:", 0) == 0) out.push_back(line.substr(9));
+  return out;
+}
+
+// Checks one "PATH = VALUE +- TOL[%]" against a summary; returns the number of checks (1).
+int check_expectation(const std::string& spec, const nlohmann::json& summary) {
+  static const std::regex re(R"(^\s*(\S+)\s*=\s*(\S+)\s*\+-\s*([0-9.eE+-]+)(%?)\s*$)");
+  std::smatch m;
+  if (!std::regex_match(spec, m, re)) {
+    ADD_FAILURE() << "malformed '# expect:" << spec << "' (expected PATH = VALUE +- TOL[%])";
+    return 0;
+  }
+  const nlohmann::json v = fe2dem::summary_value(summary, m[1]);
+  if (m[2] == "true" || m[2] == "false") {
+    EXPECT_EQ(v, nlohmann::json(m[2] == "true")) << m[1];
+    return 1;
+  }
+  if (!v.is_number()) {
+    ADD_FAILURE() << m[1] << " is not a number in the summary: " << v.dump();
+    return 0;
+  }
+  const double expected = std::stod(m[2]);
+  const double tol = std::stod(m[3]) * (m[4] == "%" ? std::abs(expected) / 100 : 1.0);
+  EXPECT_NEAR(v.get<double>(), expected, tol) << m[1];
+  return 1;
+}
+
 TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
   const fs::path root = fs::path(FE2DEM_SOURCE_DIR) / "inputs";
-  int n = 0;
+  int n = 0, checks = 0;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
@@ -53,11 +92,13 @@ TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
     ASSERT_TRUE(summary.good()) << cmd;
     const nlohmann::json s = nlohmann::json::parse(summary);
     if (command == "dem") EXPECT_GT(s["steps"].get<long>(), 0);
+    for (const std::string& spec : expect_lines(e.path())) checks += check_expectation(spec, s);
     fs::remove_all(out);
     fs::remove(out.string() + ".log");
     ++n;
   }
   EXPECT_GE(n, 2);
+  std::cout << n << " inputs run, " << checks << " expected values checked\n";
 }
 
 }  // namespace

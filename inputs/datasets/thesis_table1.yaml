@@ -6,6 +6,7 @@
 # rigid mold, the printed compaction against heights and fractions). The stress-strain
 # curves (Figs. 6, 8, 9) are not transcribed, so no model is fitted to this dataset.
 # run: fe2dem diagnose inputs/datasets/thesis_table1.yaml --out out/diagnose_table1
+# expect: n_inconsistent = 4 +- 0
 name: thesis_table1
 source: "thesis Table 1 (data/thesis/table1_lab_compaction.csv)"
 tests:

@@ -7,6 +7,9 @@
 # mold wall smooth (wall friction is a candidate mechanism, not part of the baseline).
 # run: fe2dem dem inputs/diagnose/compaction_model.yaml --out out/compaction_model
 # test: --set sample.generate.count=27 --set boundary.walls.box=[0.04,0.04,0.04] --set stages[0].duration=8
+# expect: volume_fraction_final = 0.4450845029 +- 0.0001%
+# expect: final.pressure_Pa = -189.0796763 +- 0.0001%
+# expect: stress_bottom_max_Pa = 374439.3423 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

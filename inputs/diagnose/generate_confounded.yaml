@@ -5,6 +5,7 @@
 # 2 % noise. The diagnosis must say that the data cannot separate the two and name the
 # test that would (another temperature at the same press speed).
 # run: fe2dem synthesize inputs/diagnose/generate_confounded.yaml --out out/synthetic_confounded
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_confounded/dataset.yaml --out out/diagnose_confounded
 name: synthetic_confounded
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

@@ -1,6 +1,7 @@
 # Synthetic data with particle crushing hidden in it (Weibull strengths, stones split
 # above them), for `fe2dem diagnose`: three tests at the thesis's press speed, 2 % noise.
 # run: fe2dem synthesize inputs/diagnose/generate_crushing.yaml --out out/synthetic_crushing
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_crushing/dataset.yaml --out out/diagnose_crushing
 name: synthetic_crushing
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

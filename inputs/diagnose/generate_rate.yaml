@@ -1,6 +1,7 @@
 # Synthetic data with a rate-dependent (Maxwell) mastic hidden in it, for `fe2dem
 # diagnose`: one sample height pressed at three speeds (strain rate varied alone), 2 % noise.
 # run: fe2dem synthesize inputs/diagnose/generate_rate.yaml --out out/synthetic_rate
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_rate/dataset.yaml --out out/diagnose_rate
 name: synthetic_rate
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

@@ -2,6 +2,7 @@
 # Maxwell binder), for `fe2dem diagnose`: one height and press speed at 10, 20 and 35 C,
 # 2 % noise.
 # run: fe2dem synthesize inputs/diagnose/generate_temperature.yaml --out out/synthetic_temperature
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_temperature/dataset.yaml --out out/diagnose_temperature
 name: synthetic_temperature
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

@@ -2,6 +2,7 @@
 # for `fe2dem diagnose`: three tests loaded to 16-18 % and unloaded (the elastic recovery
 # recorded), 2 % noise.
 # run: fe2dem synthesize inputs/diagnose/generate_unloading.yaml --out out/synthetic_unloading
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_unloading/dataset.yaml --out out/diagnose_unloading
 name: synthetic_unloading
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

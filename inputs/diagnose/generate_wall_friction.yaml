@@ -2,6 +2,7 @@
 # `fe2dem diagnose`: three tests of one mixture at the thesis's press speed, two heights
 # (the taller one also records the bottom platen), 2 % noise.
 # run: fe2dem synthesize inputs/diagnose/generate_wall_friction.yaml --out out/synthetic_wall_friction
+# expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_wall_friction/dataset.yaml --out out/diagnose_wall_friction
 name: synthetic_wall_friction
 diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}

@@ -7,6 +7,9 @@
 #
 # run: fe2dem macro inputs/examples/fe2_one_element.yaml --out out/fe2_one_element
 # test: --set 'material.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set steps.end_time=0.1
+# expect: steps.accepted = 2 +- 0
+# expect: peak_compressive_stress_Pa = 2105942.918 +- 0.0001%
+# expect: final.p_Pa = 1589322.036 +- 0.0001%
 title: FE2 one-element uniaxial compaction
 mesh:
   box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}

@@ -8,6 +8,9 @@
 #
 # run: fe2dem macro inputs/examples/fe2_one_element_triaxial.yaml --out out/fe2_triaxial
 # test: --set 'material.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set boundary[3].traction.x=-7e5 --set boundary[4].traction.y=-7e5 --set steps.end_time=0.025
+# expect: steps.accepted = 1 +- 0
+# expect: peak_compressive_stress_Pa = 1071171.337 +- 0.0001%
+# expect: final.p_Pa = 824669.0609 +- 0.0001%
 title: FE2 one-element triaxial compression
 mesh:
   box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}

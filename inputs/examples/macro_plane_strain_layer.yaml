@@ -5,6 +5,9 @@
 # (volume_fraction) grows towards x = 0.3 m and under the platen. Fields in ParaView.
 #
 # run: fe2dem macro inputs/examples/macro_plane_strain_layer.yaml --out out/macro_layer
+# expect: steps.accepted = 13 +- 0
+# expect: peak_compressive_stress_Pa = 3494245.648 +- 0.0001%
+# expect: final.p_Pa = 3236300.975 +- 0.0001%
 title: Plane-strain layer compacted by a tilting platen
 mesh:
   layer: {dim: 2, cells: [24, 8], lower: [0, 0], upper: [0.3, 0.08], grading: 0.25}

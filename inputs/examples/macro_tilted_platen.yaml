@@ -8,6 +8,9 @@
 # run: fe2dem macro inputs/examples/macro_tilted_platen.yaml --out out/macro_tilted
 # run (2 ranks): mpirun -np 2 fe2dem macro inputs/examples/macro_tilted_platen.yaml --out out/macro_tilted_np2
 # test: --set mesh.box.cells=[3,3,3] --set steps.end_time=0.3
+# expect: steps.accepted = 5 +- 0
+# expect: peak_compressive_stress_Pa = 586930.0412 +- 0.0001%
+# expect: final.p_Pa = 544931.2017 +- 0.0001%
 title: Tilted rough platen in a rigid mold
 mesh:
   box: {dim: 3, cells: [6, 6, 6], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}

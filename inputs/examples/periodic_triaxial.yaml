@@ -5,6 +5,8 @@
 #
 # run: fe2dem dem inputs/examples/periodic_triaxial.yaml --out out/periodic_triaxial
 # test: --set sample.generate.count=216 --set stages[0].duration=2 --set stages[1].duration=0.5 --set stages[2].duration=0.5
+# expect: volume_fraction_final = 0.306808665 +- 0.0001%
+# expect: final.pressure_Pa = 219524.317 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -1,5 +1,7 @@
 # Dense asphalt with hot bitumen 70/100: thesis Table 3.
 # run: fe2dem mix inputs/mixes/dense_bitumen.yaml --out out/mix_dense_bitumen
+# expect: mixtures[0].rho_solid_kg_m3 = 2383.261649 +- 0.0001%
+# expect: mixtures[0].phi = 0.1363110317 +- 0.0001%
 # Masses in kg (the table's grams / 1000), densities in kg/m^3, sieve sizes in m.
 name: dense_bitumen
 source: "thesis Table 3"

@@ -1,5 +1,7 @@
 # Dense asphalt with SAE oil ("fake bitumen"): thesis Table 3 (same masses); the oil density as printed (944).
 # run: fe2dem mix inputs/mixes/dense_oil.yaml --out out/mix_dense_oil
+# expect: mixtures[0].rho_solid_kg_m3 = 2352.035761 +- 0.0001%
+# expect: mixtures[0].phi = 0.1400996919 +- 0.0001%
 # Masses in kg (the table's grams / 1000), densities in kg/m^3, sieve sizes in m.
 name: dense_oil
 source: "thesis Table 3"

@@ -1,5 +1,7 @@
 # Open asphalt with hot bitumen 70/100: thesis Table 2, bitumen column.
 # run: fe2dem mix inputs/mixes/open_bitumen.yaml --out out/mix_open_bitumen
+# expect: mixtures[0].rho_solid_kg_m3 = 2431.61233 +- 0.0001%
+# expect: mixtures[0].phi = 0.08880444315 +- 0.0001%
 # Masses in kg (the table's grams / 1000), densities in kg/m^3, sieve sizes in m.
 name: open_bitumen
 source: "thesis Table 2"

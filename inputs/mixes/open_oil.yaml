@@ -1,5 +1,7 @@
 # Open asphalt with SAE oil ("fake bitumen"): thesis Table 2, oil column; the oil density as printed (944).
 # run: fe2dem mix inputs/mixes/open_oil.yaml --out out/mix_open_oil
+# expect: mixtures[0].rho_solid_kg_m3 = 2406.942407 +- 0.0001%
+# expect: mixtures[0].phi = 0.09189786164 +- 0.0001%
 # Masses in kg (the table's grams / 1000), densities in kg/m^3, sieve sizes in m.
 name: open_oil
 source: "thesis Table 2"

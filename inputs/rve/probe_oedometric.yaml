@@ -4,6 +4,8 @@
 #
 # run: fe2dem probe inputs/rve/probe_oedometric.yaml --out out/probe_oedometric
 # test: --set 'rve.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set path.steps=2 --set path.strain=0.01 --set tangent_check_every=0
+# expect: trials.count = 3 +- 0
+# expect: particles = 100 +- 0
 rve:
   deck: sample.yaml
   inertial_number: 1.0e-3

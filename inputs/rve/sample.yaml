@@ -9,6 +9,8 @@
 #
 # run: fe2dem dem inputs/rve/sample.yaml --out out/rve_sample
 # test: --set sample.generate.count=100 --set stages[0].duration=1 --set stages[1].duration=0.5 --set stages[2].duration=0.5 --set stages[3].duration=1 --set stages[4].duration=1 --set boundary.periodic.box=[0.032,0.032,0.032]
+# expect: volume_fraction_final = 0.4438734287 +- 0.0001%
+# expect: final.pressure_Pa = 0.0003118900462 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -8,6 +8,9 @@
 # strain and Kirchhoff pressure). The parametric study is inputs/thesis/sweeps/camclay_*.yaml.
 #
 # run: fe2dem macro inputs/thesis/camclay_one_element.yaml --out out/camclay_one_element
+# expect: steps.accepted = 200 +- 0
+# expect: peak_compressive_stress_Pa = 11264012.52 +- 0.0001%
+# expect: final.p_Pa = 2309078.789 +- 0.0001%
 title: Cam Clay one-element uniaxial compaction (thesis section 6.4)
 mesh:
   box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}

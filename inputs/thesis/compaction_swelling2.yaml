@@ -9,6 +9,9 @@
 #
 # run: fe2dem dem inputs/thesis/compaction_swelling2.yaml --out out/compaction_swelling2
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=2 --set stages[1].walls.top.sinusoid.amplitude=0.011 --set stages[1].walls.top.sinusoid.period=2
+# expect: volume_fraction_final = 0.4091591273 +- 0.0001%
+# expect: final.pressure_Pa = 13208.49004 +- 0.0001%
+# expect: stress_bottom_max_Pa = 2484254.544 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -9,6 +9,9 @@
 #
 # run: fe2dem dem inputs/thesis/hydrostatic.yaml --out out/hydrostatic
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=4 --set stages[1].walls.all.sinusoid.amplitude=0.0033 --set stages[1].walls.all.sinusoid.period=4
+# expect: volume_fraction_final = 0.4172535809 +- 0.0001%
+# expect: final.pressure_Pa = -166434.9917 +- 0.0001%
+# expect: stress_bottom_max_Pa = 12620541.27 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -8,6 +8,9 @@
 #
 # run: fe2dem dem inputs/thesis/multistep.yaml --out out/multistep
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=0.5 --set stages[1].walls.top.sinusoid.period=0.5 --set stages[2].duration=0.5 --set stages[2].walls.top.sinusoid.period=0.5 --set stages[3].duration=0.5 --set stages[3].walls.top.sinusoid.period=0.5 --set stages[4].duration=0.5 --set stages[4].walls.top.sinusoid.period=0.5 --set stages[5].duration=0.5 --set stages[5].walls.top.sinusoid.period=0.5 --set stages[6].duration=0.5 --set stages[6].walls.top.sinusoid.period=0.5 --set stages[7].duration=0.5 --set stages[7].walls.top.sinusoid.period=0.5 --set stages[8].duration=0.5 --set stages[8].walls.top.sinusoid.period=0.5 --set stages[9].duration=0.5 --set stages[9].walls.top.sinusoid.period=0.5 --set stages[10].duration=0.5 --set stages[10].walls.top.sinusoid.period=0.5
+# expect: volume_fraction_final = 0.4172535809 +- 0.0001%
+# expect: final.pressure_Pa = 129129.8801 +- 0.0001%
+# expect: stress_bottom_max_Pa = 23174498.67 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

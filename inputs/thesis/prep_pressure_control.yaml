@@ -15,6 +15,9 @@
 #
 # run: fe2dem dem inputs/thesis/prep_pressure_control.yaml --out out/prep_pressure_control
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5
+# expect: volume_fraction_final = 0.424297302 +- 0.0001%
+# expect: final.pressure_Pa = 2420.608557 +- 0.0001%
+# expect: stress_bottom_max_Pa = 727029.5726 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -6,6 +6,9 @@
 #
 # run: fe2dem dem inputs/thesis/prep_swelling1.yaml --out out/prep_swelling1
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5
+# expect: volume_fraction_final = 0.5000080232 +- 0.0001%
+# expect: final.pressure_Pa = 2084313.036 +- 0.0001%
+# expect: stress_bottom_max_Pa = 2132899.038 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -10,6 +10,9 @@
 #
 # run: fe2dem dem inputs/thesis/prep_swelling2.yaml --out out/prep_swelling2
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=0.5
+# expect: volume_fraction_final = 0.4091591273 +- 0.0001%
+# expect: final.pressure_Pa = 2028.961947 +- 0.0001%
+# expect: stress_bottom_max_Pa = 453572.4994 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

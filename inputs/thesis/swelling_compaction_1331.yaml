@@ -5,6 +5,9 @@
 #
 # run: fe2dem dem inputs/thesis/swelling_compaction_1331.yaml --out out/swelling_compaction
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[2].walls.top.sinusoid.amplitude=0.011 --set stages[2].walls.top.sinusoid.period=2
+# expect: volume_fraction_final = 0.5000080232 +- 0.0001%
+# expect: final.pressure_Pa = -194421.4942 +- 0.0001%
+# expect: stress_bottom_max_Pa = 16470534.18 +- 0.0001%
 #
 # Stages: swelling (exponential growth a = a0 exp(g_r t) from nu ~ 0.16 until nu = 0.5),
 # relaxation, then the top wall goes down by 0.02 m (eps_vol = 0.2) and back up with the

@@ -14,6 +14,9 @@
 #
 # run: fe2dem dem inputs/thesis/triaxial.yaml --out out/triaxial
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5 --set stages[4].duration=4 --set stages[4].walls.top.velocity=0.001
+# expect: volume_fraction_final = 0.4449690259 +- 0.0001%
+# expect: final.pressure_Pa = 18196.31158 +- 0.0001%
+# expect: stress_bottom_max_Pa = 694041.524 +- 0.0001%
 units: {system: thesis, time_unit: 3.16227766016838e-3}
 species:
   particle:

@@ -8,52 +8,109 @@
 #include <ostream>
 #include <sstream>
 
-#include "macro/fe/fields.h"
-#include "macro/fe/solid.h"
-#include "macro/material/cam_clay.h"
 #include "base/clock.h"
 #include "base/error.h"
 #include "base/hdf5_file.h"
 #include "base/output.h"
+#include "macro/fe/fields.h"
+#include "macro/fe/solid.h"
+#include "macro/material/cam_clay.h"
 
 namespace fe2dem {
 
-nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
-  int rank, size;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  std::ostream* log = rank == 0 ? opt.log : nullptr;
-  const auto t_start = std::chrono::steady_clock::now();
+namespace {
 
-  const Prototypes prototypes = deck.material->make_prototypes(comm, log);
-  Solid solid(deck, prototypes, comm, opt.petsc_options);
-  const int dim = solid.dim();
-  if (log)
-    *log << "[macro] " << deck.file << ": " << solid.global_cells() << " "
-         << (dim == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", " << solid.global_dofs()
-         << " dofs, " << size << " rank" << (size > 1 ? "s" : "") << ", material "
-         << deck.material->name()
-         << ", linear solver "
-         << solid.linear_solver() << std::endl;
+/// One `fe2dem macro` run: the solid, its outputs and the step control.
+class MacroJob {
+ public:
+  MacroJob(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm);
+  /// From the checkpoint of opt.restart, or from the state at t = 0.
+  void start();
+  /// Load steps to the end time, each cut back until it converges.
+  void run_steps();
+  /// final.h5, summary.json, and the outputs moved into DIR.
+  nlohmann::json finish();
 
-  // Outputs (rank 0 writes; the staging folder's name travels to the other ranks).
-  std::unique_ptr<OutputDir> out;
+ private:
+  void open_outputs();
+  std::vector<std::string> curve_columns() const;
+  void record(long step, double t, double dt, int its);
+  void checkpoint(const std::string& name);
+  void restart();
+  /// One accepted step (cut back and retried until it converges); its Newton result.
+  Solid::StepResult step(double& dt_try, int& attempt);
+  /// Releases the unilateral boundaries the converged state pulls on; whether any was.
+  bool release_pulled(double t);
+  nlohmann::json summary_json(double wall);
+
+  const MacroDeck& deck_;
+  const MacroRunOptions& opt_;
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  std::ostream* log_ = nullptr;
+  std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
+  Prototypes prototypes_;
+  std::unique_ptr<Solid> solid_;
+  std::unique_ptr<OutputDir> out_;
+  std::filesystem::path stage_dir_;
+  std::vector<std::string> cols_;
+  std::unique_ptr<CsvWriter> curve_, newton_;
+  std::unique_ptr<FieldWriter> fields_;
+  std::vector<double> curve_rows_;  ///< every row so far (they travel in checkpoints)
+  nlohmann::json last_;
+  double t_ = 0, dt_ = 0, next_output_ = 0, eps_t_ = 0, peak_compression_ = 0;
+  long total_iterations_ = 0, cutbacks_ = 0, steps_ = 0, attempts_ = 0;
+  int max_step_iterations_ = 0;
+};
+
+MacroJob::MacroJob(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm)
+    : deck_(deck), opt_(opt), comm_(comm) {
+  MPI_Comm_rank(comm, &rank_);
+  MPI_Comm_size(comm, &size_);
+  log_ = rank_ == 0 ? opt.log : nullptr;
+  prototypes_ = deck.material->make_prototypes(comm, log_);
+  solid_ = std::make_unique<Solid>(deck, prototypes_, comm, opt.petsc_options);
+  if (log_)
+    *log_ << "[macro] " << deck.file << ": " << solid_->global_cells() << " "
+          << (solid_->dim() == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", "
+          << solid_->global_dofs() << " dofs, " << size_ << " rank" << (size_ > 1 ? "s" : "")
+          << ", material " << deck.material->name() << ", linear solver " << solid_->linear_solver()
+          << std::endl;
+  dt_ = deck.steps.dt;
+  eps_t_ = 1e-12 * deck.steps.end_time;
+  open_outputs();
+}
+
+void MacroJob::open_outputs() {
+  // Rank 0 writes; the staging folder's name travels to the other ranks.
   std::string staging;
-  if (rank == 0) {
-    out = std::make_unique<OutputDir>(opt.out);
-    staging = out->staging().string();
+  if (rank_ == 0) {
+    out_ = std::make_unique<OutputDir>(opt_.out);
+    staging = out_->staging().string();
   }
   int len = static_cast<int>(staging.size());
-  MPI_Bcast(&len, 1, MPI_INT, 0, comm);
+  MPI_Bcast(&len, 1, MPI_INT, 0, comm_);
   staging.resize(static_cast<std::size_t>(len));
-  MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm);
-  const std::filesystem::path stage_dir(staging);
-  if (rank == 0) deck.material->write_outputs(prototypes, stage_dir);
+  MPI_Bcast(staging.data(), len, MPI_CHAR, 0, comm_);
+  stage_dir_ = staging;
+  if (rank_ == 0) deck_.material->write_outputs(prototypes_, stage_dir_);
+  cols_ = curve_columns();
+  if (rank_ == 0) {
+    curve_ = std::make_unique<CsvWriter>(stage_dir_ / "curve.csv", cols_);
+    newton_ = std::make_unique<CsvWriter>(
+        stage_dir_ / "newton.csv",
+        std::vector<std::string>{"step", "attempt", "time", "dt", "iteration", "residual_norm"});
+  }
+  fields_ = std::make_unique<FieldWriter>(*solid_, stage_dir_ / "fields.h5", stage_dir_ / "fields.xmf",
+                                          deck_.initial_volume_fraction, comm_);
+}
 
+std::vector<std::string> MacroJob::curve_columns() const {
+  const int dim = solid_->dim();
   std::vector<std::string> cols = {"step", "time", "dt", "iterations"};
   // Per boundary: the mean displacement of its nodes (the components it names), the
   // prescribed traction, and the reaction force of displacement boundaries.
-  for (const BoundarySpec& b : deck.boundary) {
+  for (const BoundarySpec& b : deck_.boundary) {
     for (int i = 0; i < dim; ++i)
       if (b.component[i]) cols.push_back(b.name + "_u" + kAxisNames[i]);
     if (b.kind == BoundarySpec::Kind::Traction)
@@ -65,207 +122,207 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
   for (const char* c : {"sxx", "syy", "szz", "syz", "sxz", "sxy", "p", "q", "volume", "eps_vol",
                         "eps_vol_plastic"})
     cols.push_back(c);
-  if (deck.initial_volume_fraction) cols.push_back("volume_fraction");
-  std::unique_ptr<CsvWriter> curve, newton;
-  std::unique_ptr<FieldWriter> fields;
-  if (rank == 0) {
-    curve = std::make_unique<CsvWriter>(stage_dir / "curve.csv", cols);
-    newton = std::make_unique<CsvWriter>(
-        stage_dir / "newton.csv",
-        std::vector<std::string>{"step", "attempt", "time", "dt", "iteration", "residual_norm"});
-  }
-  fields = std::make_unique<FieldWriter>(solid, stage_dir / "fields.h5", stage_dir / "fields.xmf",
-                                         deck.initial_volume_fraction, comm);
+  if (deck_.initial_volume_fraction) cols.push_back("volume_fraction");
+  return cols;
+}
 
-  const StepControl& sc = deck.steps;
-  double peak_compression = 0;
-  long total_iterations = 0, cutbacks = 0, steps = 0, attempts = 0;
-  int max_step_iterations = 0;
-  nlohmann::json last;
-  std::vector<double> curve_rows;  // every row so far (they travel in checkpoints)
-  const auto record = [&](long step, double t, double dt, int its) {
-    const std::vector<Vec3> reac = solid.reactions();
-    const Solid::Averages a = solid.averages();
-    std::vector<double> row = {double(step), t, dt, double(its)};
-    for (std::size_t b = 0; b < deck.boundary.size(); ++b) {
-      const BoundarySpec& s = deck.boundary[b];
-      const Vec3 u = solid.boundary_displacement(b), v = solid.boundary_value(b, t);
+void MacroJob::record(long step, double t, double dt, int its) {
+  const int dim = solid_->dim();
+  const std::vector<Vec3> reac = solid_->reactions();
+  const Solid::Averages a = solid_->averages();
+  std::vector<double> row = {double(step), t, dt, double(its)};
+  for (std::size_t b = 0; b < deck_.boundary.size(); ++b) {
+    const BoundarySpec& s = deck_.boundary[b];
+    const Vec3 u = solid_->boundary_displacement(b), v = solid_->boundary_value(b, t);
+    for (int i = 0; i < dim; ++i)
+      if (s.component[i]) row.push_back(u[i]);
+    if (s.kind == BoundarySpec::Kind::Traction)
       for (int i = 0; i < dim; ++i)
-        if (s.component[i]) row.push_back(u[i]);
-      if (s.kind == BoundarySpec::Kind::Traction)
-        for (int i = 0; i < dim; ++i)
-          if (s.component[i]) row.push_back(v[i]);
-      if (s.kind == BoundarySpec::Kind::Displacement)
-        for (int i = 0; i < dim; ++i) row.push_back(reac[b][i]);
-    }
-    const Mat3& S = a.sigma;
-    const double p = pressure(S), q = mises(S);
-    const double ev = 1 - a.volume / a.volume0;
-    for (double v : {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1), p, q, a.volume, ev,
-                     a.plastic_volumetric_strain})
-      row.push_back(v);
-    if (deck.initial_volume_fraction) row.push_back(*deck.initial_volume_fraction / (1 - ev));
-    if (curve) {
-      curve->row(row);
-      curve->flush();
-    }
-    curve_rows.insert(curve_rows.end(), row.begin(), row.end());
-    peak_compression = std::max(peak_compression, -S(dim - 1, dim - 1));
-    last = {{"time", t},
-            {"sigma_Pa", {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1)}},
-            {"p_Pa", p},
-            {"q_Pa", q},
-            {"eps_vol", ev},
-            {"eps_vol_plastic", a.plastic_volumetric_strain}};
-    nlohmann::json rj = nlohmann::json::object();
-    for (std::size_t b = 0; b < deck.boundary.size(); ++b)
-      if (deck.boundary[b].kind == BoundarySpec::Kind::Displacement)
-        rj[deck.boundary[b].name] = {reac[b][0], reac[b][1], reac[b][2]};
-    last["reactions_N"] = rj;
-  };
-
-  double t = 0, dt = sc.dt;
-  double next_output = 0;
-  const double eps_t = 1e-12 * sc.end_time;
-  // Checkpoints: the solid's committed state, the step controls and the curve so far.
-  const auto checkpoint = [&](const std::string& name) {
-    std::unique_ptr<H5File> f;
-    std::unique_ptr<H5Group> g;
-    if (rank == 0) {
-      f = std::make_unique<H5File>((stage_dir / (name + ".tmp")).string(), H5File::Mode::Create);
-      g = std::make_unique<H5Group>(f->root().create_group("macro"));
-      g->write("controls", std::vector<double>{t, dt, next_output, peak_compression, double(steps),
-                                               double(attempts), double(cutbacks), double(total_iterations),
-                                               double(max_step_iterations)});
-      g->write("curve", curve_rows, cols.size());
-    }
-    solid.save_state(g.get());
-    if (rank == 0) {
-      g.reset();
-      f.reset();
-      std::filesystem::rename(stage_dir / (name + ".tmp"), stage_dir / name);
-    }
-  };
-  if (!opt.restart.empty()) {
-    std::unique_ptr<H5File> f;
-    std::unique_ptr<H5Group> g;
-    std::vector<double> c(9), rows;
-    if (rank == 0) {
-      f = std::make_unique<H5File>(opt.restart.string(), H5File::Mode::Read);
-      g = std::make_unique<H5Group>(f->root().open_group("macro"));
-      c = g->read_doubles("controls");
-      FE2DEM_CHECK(c.size() == 9, opt.restart.string() << ": not a macro checkpoint");
-      rows = g->read_doubles("curve", cols.size());
-    }
-    solid.load_state(g.get());
-    MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm);
-    t = c[0], dt = c[1], next_output = c[2], peak_compression = c[3];
-    steps = long(c[4]), attempts = long(c[5]), cutbacks = long(c[6]), total_iterations = long(c[7]);
-    max_step_iterations = int(c[8]);
-    if (curve)
-      for (std::size_t i = 0; i < rows.size(); i += cols.size())
-        curve->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols.size())));
-    curve_rows = rows;
-    if (log) *log << "[macro] restarted from " << opt.restart.string() << " at step " << steps << ", t = " << t << std::endl;
-  } else {
-    // Step 0: the state at t = 0 (boundary values at t = 0, usually the unloaded body).
-    const Solid::StepResult r = solid.solve(0.0, dt);
-    FE2DEM_CHECK(r.converged, deck.file << ": the initial state (t = 0) does not converge ("
-                                        << r.reason << ")");
-    solid.accept();
-    record(0, 0.0, 0.0, r.iterations);
-    fields->write(solid, 0.0);
-    next_output = sc.output_interval;
+        if (s.component[i]) row.push_back(v[i]);
+    if (s.kind == BoundarySpec::Kind::Displacement)
+      for (int i = 0; i < dim; ++i) row.push_back(reac[b][i]);
   }
-  while (t < sc.end_time - eps_t) {
-    double dt_try = std::min(dt, sc.end_time - t);
-    if (sc.output_interval > 0 && t + dt_try > next_output + eps_t) dt_try = next_output - t;
+  const Mat3& S = a.sigma;
+  const double p = pressure(S), q = mises(S);
+  const double ev = 1 - a.volume / a.volume0;
+  for (double v : {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1), p, q, a.volume, ev,
+                   a.plastic_volumetric_strain})
+    row.push_back(v);
+  if (deck_.initial_volume_fraction) row.push_back(*deck_.initial_volume_fraction / (1 - ev));
+  if (curve_) {
+    curve_->row(row);
+    curve_->flush();
+  }
+  curve_rows_.insert(curve_rows_.end(), row.begin(), row.end());
+  peak_compression_ = std::max(peak_compression_, -S(dim - 1, dim - 1));
+  last_ = {{"time", t},
+           {"sigma_Pa", {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1)}},
+           {"p_Pa", p},
+           {"q_Pa", q},
+           {"eps_vol", ev},
+           {"eps_vol_plastic", a.plastic_volumetric_strain}};
+  nlohmann::json rj = nlohmann::json::object();
+  for (std::size_t b = 0; b < deck_.boundary.size(); ++b)
+    if (deck_.boundary[b].kind == BoundarySpec::Kind::Displacement)
+      rj[deck_.boundary[b].name] = {reac[b][0], reac[b][1], reac[b][2]};
+  last_["reactions_N"] = rj;
+}
+
+// Checkpoints: the solid's committed state, the step controls and the curve so far.
+void MacroJob::checkpoint(const std::string& name) {
+  std::unique_ptr<H5File> f;
+  std::unique_ptr<H5Group> g;
+  if (rank_ == 0) {
+    f = std::make_unique<H5File>((stage_dir_ / (name + ".tmp")).string(), H5File::Mode::Create);
+    g = std::make_unique<H5Group>(f->root().create_group("macro"));
+    g->write("controls", std::vector<double>{t_, dt_, next_output_, peak_compression_, double(steps_),
+                                             double(attempts_), double(cutbacks_), double(total_iterations_),
+                                             double(max_step_iterations_)});
+    g->write("curve", curve_rows_, cols_.size());
+  }
+  solid_->save_state(g.get());
+  if (rank_ == 0) {
+    g.reset();
+    f.reset();
+    std::filesystem::rename(stage_dir_ / (name + ".tmp"), stage_dir_ / name);
+  }
+}
+
+void MacroJob::restart() {
+  std::unique_ptr<H5File> f;
+  std::unique_ptr<H5Group> g;
+  std::vector<double> c(9), rows;
+  if (rank_ == 0) {
+    f = std::make_unique<H5File>(opt_.restart.string(), H5File::Mode::Read);
+    g = std::make_unique<H5Group>(f->root().open_group("macro"));
+    c = g->read_doubles("controls");
+    FE2DEM_CHECK(c.size() == 9, opt_.restart.string() << ": not a macro checkpoint");
+    rows = g->read_doubles("curve", cols_.size());
+  }
+  solid_->load_state(g.get());
+  MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm_);
+  t_ = c[0], dt_ = c[1], next_output_ = c[2], peak_compression_ = c[3];
+  steps_ = long(c[4]), attempts_ = long(c[5]), cutbacks_ = long(c[6]), total_iterations_ = long(c[7]);
+  max_step_iterations_ = int(c[8]);
+  if (curve_)
+    for (std::size_t i = 0; i < rows.size(); i += cols_.size())
+      curve_->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols_.size())));
+  curve_rows_ = rows;
+  if (log_)
+    *log_ << "[macro] restarted from " << opt_.restart.string() << " at step " << steps_ << ", t = " << t_
+          << std::endl;
+}
+
+void MacroJob::start() {
+  if (!opt_.restart.empty()) {
+    restart();
+    return;
+  }
+  // Step 0: the state at t = 0 (boundary values at t = 0, usually the unloaded body).
+  const Solid::StepResult r = solid_->solve(0.0, dt_);
+  FE2DEM_CHECK(r.converged, deck_.file << ": the initial state (t = 0) does not converge (" << r.reason << ")");
+  solid_->accept();
+  record(0, 0.0, 0.0, r.iterations);
+  fields_->write(*solid_, 0.0);
+  next_output_ = deck_.steps.output_interval;
+}
+
+bool MacroJob::release_pulled(double t) {
+  bool released = false;
+  const std::vector<Vec3> reac = solid_->reactions();
+  for (std::size_t b = 0; b < deck_.boundary.size(); ++b)
+    if (solid_->pulls(b, reac[b])) {
+      solid_->release(b);
+      released = true;
+      if (log_)
+        *log_ << "[macro] t = " << t << ": boundary '" << deck_.boundary[b].name
+              << "' released (the body no longer pushes on it)" << std::endl;
+    }
+  return released;
+}
+
+Solid::StepResult MacroJob::step(double& dt_try, int& attempt) {
+  for (;;) {
+    ++attempts_;
+    const Solid::StepResult r = solid_->solve(t_ + dt_try, dt_try);
+    if (newton_)
+      for (std::size_t k = 0; k < r.residual_norms.size(); ++k)
+        newton_->row({double(steps_ + 1), double(attempt), t_ + dt_try, dt_try, double(k), r.residual_norms[k]});
+    if (r.converged) {
+      // A unilateral platen the body now pulls on is released and the step solved again.
+      if (!release_pulled(t_ + dt_try)) return r;
+      solid_->reject();
+      continue;
+    }
+    solid_->reject();
+    ++cutbacks_;
+    ++attempt;
+    if (log_)
+      *log_ << "[macro] step " << steps_ + 1 << " at t = " << t_ + dt_try << ": " << r.reason << " after "
+            << r.iterations << " iterations; cut back to dt = " << dt_try / 2 << std::endl;
+    dt_try /= 2;
+    if (dt_try < deck_.steps.dt_min) {
+      if (curve_) curve_->flush();
+      if (newton_) newton_->flush();
+      FE2DEM_FAIL(deck_.file << ": step " << steps_ + 1 << " at t = " << t_
+                             << " does not converge with dt >= dt_min = " << deck_.steps.dt_min
+                             << " (last: " << r.reason << "); partial outputs in " << stage_dir_.string());
+    }
+  }
+}
+
+void MacroJob::run_steps() {
+  const StepControl& sc = deck_.steps;
+  while (t_ < sc.end_time - eps_t_) {
+    double dt_try = std::min(dt_, sc.end_time - t_);
+    if (sc.output_interval > 0 && t_ + dt_try > next_output_ + eps_t_) dt_try = next_output_ - t_;
     int attempt = 0;
-    Solid::StepResult r;
-    for (;;) {
-      ++attempts;
-      r = solid.solve(t + dt_try, dt_try);
-      if (newton)
-        for (std::size_t k = 0; k < r.residual_norms.size(); ++k)
-          newton->row({double(steps + 1), double(attempt), t + dt_try, dt_try, double(k),
-                       r.residual_norms[k]});
-      if (r.converged) {
-        // A unilateral platen the body now pulls on is released and the step solved again.
-        bool released = false;
-        const std::vector<Vec3> reac = solid.reactions();
-        for (std::size_t b = 0; b < deck.boundary.size(); ++b)
-          if (solid.pulls(b, reac[b])) {
-            solid.release(b);
-            released = true;
-            if (log)
-              *log << "[macro] t = " << t + dt_try << ": boundary '" << deck.boundary[b].name
-                   << "' released (the body no longer pushes on it)" << std::endl;
-          }
-        if (!released) break;
-        solid.reject();
-        continue;
-      }
-      solid.reject();
-      ++cutbacks;
-      ++attempt;
-      if (log)
-        *log << "[macro] step " << steps + 1 << " at t = " << t + dt_try << ": " << r.reason
-             << " after " << r.iterations << " iterations; cut back to dt = " << dt_try / 2
-             << std::endl;
-      dt_try /= 2;
-      if (dt_try < sc.dt_min) {
-        if (curve) curve->flush();
-        if (newton) newton->flush();
-        FE2DEM_FAIL(deck.file << ": step " << steps + 1 << " at t = " << t
-                              << " does not converge with dt >= dt_min = " << sc.dt_min
-                              << " (last: " << r.reason << "); partial outputs in " << staging);
-      }
+    const Solid::StepResult r = step(dt_try, attempt);
+    solid_->accept();
+    t_ += dt_try;
+    ++steps_;
+    total_iterations_ += r.iterations;
+    max_step_iterations_ = std::max(max_step_iterations_, r.iterations);
+    record(steps_, t_, dt_try, r.iterations);
+    if (sc.output_interval <= 0 || t_ >= next_output_ - eps_t_ || t_ >= sc.end_time - eps_t_) {
+      fields_->write(*solid_, t_);
+      while (sc.output_interval > 0 && next_output_ <= t_ + eps_t_) next_output_ += sc.output_interval;
     }
-    solid.accept();
-    t += dt_try;
-    ++steps;
-    total_iterations += r.iterations;
-    max_step_iterations = std::max(max_step_iterations, r.iterations);
-    record(steps, t, dt_try, r.iterations);
-    if (sc.output_interval <= 0 || t >= next_output - eps_t || t >= sc.end_time - eps_t) {
-      fields->write(solid, t);
-      while (sc.output_interval > 0 && next_output <= t + eps_t) next_output += sc.output_interval;
-    }
-    if (attempt == 0 && r.iterations <= sc.easy_iterations) dt = std::min(dt_try * sc.grow, sc.dt_max);
-    else dt = dt_try;
-    if (sc.checkpoint_every > 0 && steps % sc.checkpoint_every == 0) {
+    if (attempt == 0 && r.iterations <= sc.easy_iterations) dt_ = std::min(dt_try * sc.grow, sc.dt_max);
+    else dt_ = dt_try;
+    if (sc.checkpoint_every > 0 && steps_ % sc.checkpoint_every == 0) {
       std::ostringstream name;
-      name << "checkpoint_" << std::setw(6) << std::setfill('0') << steps << ".h5";
+      name << "checkpoint_" << std::setw(6) << std::setfill('0') << steps_ << ".h5";
       checkpoint(name.str());
     }
-    if (log && (steps % 10 == 0 || t >= sc.end_time - eps_t))
-      *log << "[macro] step " << steps << "  t = " << std::setprecision(4) << t << "  dt = " << dt_try
-           << "  iterations " << r.iterations << "  p = " << last["p_Pa"].get<double>()
-           << " Pa  q = " << last["q_Pa"].get<double>() << " Pa" << std::endl;
+    if (log_ && (steps_ % 10 == 0 || t_ >= sc.end_time - eps_t_))
+      *log_ << "[macro] step " << steps_ << "  t = " << std::setprecision(4) << t_ << "  dt = " << dt_try
+            << "  iterations " << r.iterations << "  p = " << last_["p_Pa"].get<double>()
+            << " Pa  q = " << last_["q_Pa"].get<double>() << " Pa" << std::endl;
   }
+}
 
-  checkpoint("final.h5");
-  const double wall = seconds_since(t_start);
+nlohmann::json MacroJob::summary_json(double wall) {
   // Per rank: material-point time (the load balance of the trials) and assembly time.
-  double material = solid.material_seconds(), material_max = material, material_min = material;
-  double assembly = solid.assembly_seconds(), assembly_max = assembly;
-  MPI_Allreduce(MPI_IN_PLACE, &material_max, 1, MPI_DOUBLE, MPI_MAX, comm);
-  MPI_Allreduce(MPI_IN_PLACE, &material_min, 1, MPI_DOUBLE, MPI_MIN, comm);
-  MPI_Allreduce(MPI_IN_PLACE, &assembly_max, 1, MPI_DOUBLE, MPI_MAX, comm);
+  double material = solid_->material_seconds(), material_max = material, material_min = material;
+  double assembly = solid_->assembly_seconds(), assembly_max = assembly;
+  MPI_Allreduce(MPI_IN_PLACE, &material_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &material_min, 1, MPI_DOUBLE, MPI_MIN, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &assembly_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
   nlohmann::json summary = {
       {"command", "macro"},
-      {"deck", deck.echo},
+      {"deck", deck_.echo},
       {"mesh",
-       {{"cells", solid.global_cells()}, {"dofs", solid.global_dofs()}, {"dim", dim}, {"ranks", size}}},
-      {"linear_solver", solid.linear_solver()},
+       {{"cells", solid_->global_cells()}, {"dofs", solid_->global_dofs()}, {"dim", solid_->dim()}, {"ranks", size_}}},
+      {"linear_solver", solid_->linear_solver()},
       {"steps",
-       {{"accepted", steps},
-        {"attempts", attempts},
-        {"cutbacks", cutbacks},
-        {"newton_iterations", total_iterations},
-        {"max_iterations_per_step", max_step_iterations}}},
-      {"final", last},
-      {"peak_compressive_stress_Pa", peak_compression},
+       {{"accepted", steps_},
+        {"attempts", attempts_},
+        {"cutbacks", cutbacks_},
+        {"newton_iterations", total_iterations_},
+        {"max_iterations_per_step", max_step_iterations_}}},
+      {"final", last_},
+      {"peak_compressive_stress_Pa", peak_compression_},
       {"timing_s",
        {{"wall", wall},
         {"material_rank0", material},
@@ -273,23 +330,40 @@ nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_
         {"material_min_rank", material_min},
         {"assembly_rank0", assembly},
         {"assembly_max_rank", assembly_max},
-        {"snes_rank0", solid.solve_seconds()},
-        {"residual_evaluations", solid.residual_evaluations()},
-        {"jacobian_evaluations", solid.jacobian_evaluations()},
-        {"linear_iterations", solid.linear_iterations()}}}};
-  if (const nlohmann::json m = deck.material->summary(prototypes, comm); m.is_object()) summary.update(m);
-  if (rank == 0) {
-    curve.reset();
-    newton.reset();
-    fields.reset();
-    write_json(stage_dir / "summary.json", summary);
-    out->commit();
-    if (log) *log << "[macro] " << steps << " steps, " << total_iterations << " Newton iterations, "
-                  << cutbacks << " cut-backs, " << std::setprecision(3) << wall << " s; outputs in "
-                  << opt.out.string() << std::endl;
-  }
-  fields.reset();
+        {"snes_rank0", solid_->solve_seconds()},
+        {"residual_evaluations", solid_->residual_evaluations()},
+        {"jacobian_evaluations", solid_->jacobian_evaluations()},
+        {"linear_iterations", solid_->linear_iterations()}}}};
+  if (const nlohmann::json m = deck_.material->summary(prototypes_, comm_); m.is_object()) summary.update(m);
   return summary;
+}
+
+nlohmann::json MacroJob::finish() {
+  checkpoint("final.h5");
+  const double wall = seconds_since(t_start_);
+  const nlohmann::json summary = summary_json(wall);
+  if (rank_ == 0) {
+    curve_.reset();
+    newton_.reset();
+    fields_.reset();
+    write_json(stage_dir_ / "summary.json", summary);
+    out_->commit();
+    if (log_)
+      *log_ << "[macro] " << steps_ << " steps, " << total_iterations_ << " Newton iterations, " << cutbacks_
+            << " cut-backs, " << std::setprecision(3) << wall << " s; outputs in " << opt_.out.string()
+            << std::endl;
+  }
+  fields_.reset();
+  return summary;
+}
+
+}  // namespace
+
+nlohmann::json run_macro(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm comm) {
+  MacroJob job(deck, opt, comm);
+  job.start();
+  job.run_steps();
+  return job.finish();
 }
 
 }  // namespace fe2dem

@@ -3,7 +3,10 @@
 // The total-Lagrangian finite-strain solid on a DMPlex mesh: trilinear hexahedra (3D) or
 // bilinear plane-strain quadrilaterals (2D), one MaterialPoint per Gauss point, assembly
 // into PETSc MPIAIJ matrices and vectors, Newton with PETSc SNES on the assembled
-// consistent Jacobian. Displacement boundary values enter as rows c (u_i - u_i(t)) of the
+// consistent Jacobian. Its parts: the mesh (mesh.h), the boundaries (boundaries.h), the
+// element integrator over the material points (integrator.h); this class is the SNES
+// driver and step control (solid.cpp), the state and its checkpoint (solid_state.cpp) and
+// the post-processing (solid_post.cpp). Displacement boundary values enter as rows c (u_i - u_i(t)) of the
 // residual whose Jacobian rows and columns are replaced by c times the identity, c = E h^(dim-2)
 // the stiffness of one element; tractions are nominal (dead) loads per reference area.
 //
@@ -12,33 +15,18 @@
 #include <petscdmplex.h>
 #include <petscsnes.h>
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "macro/material/material_point.h"
 #include "base/hdf5_file.h"
+#include "macro/fe/boundaries.h"
 #include "macro/fe/deck.h"
-#include "macro/fe/element.h"
+#include "macro/fe/integrator.h"
+#include "macro/fe/mesh.h"
+#include "macro/material/material_point.h"
 
 namespace fe2dem {
-
-/// Read access to the local vertex coordinates of a DMPlex, for the lifetime of the object.
-class VertexCoordinates {
- public:
-  explicit VertexCoordinates(DM dm);
-  ~VertexCoordinates();
-  VertexCoordinates(const VertexCoordinates&) = delete;
-  VertexCoordinates& operator=(const VertexCoordinates&) = delete;
-  /// The coordinates (dim values) of a vertex point.
-  const PetscScalar* operator()(PetscInt vertex) const;
-
- private:
-  Vec coords_ = nullptr;
-  PetscSection section_ = nullptr;
-  const PetscScalar* a_ = nullptr;
-};
 
 class Solid {
  public:
@@ -84,22 +72,23 @@ class Solid {
   /// constrained dofs (N; per unit thickness in 2D).
   std::vector<Vec3> reactions();
   /// Prescribed value of a boundary's components at time t.
-  Vec3 boundary_value(std::size_t b, double t) const;
+  Vec3 boundary_value(std::size_t b, double t) const { return bnd_->value(b, t); }
   /// Mean displacement of a boundary's nodes (the components the deck names).
   Vec3 boundary_displacement(std::size_t b) const;
   /// Whether a unilateral boundary is pulled (the body in tension against it).
-  bool pulls(std::size_t b, const Vec3& reaction) const;
+  bool pulls(std::size_t b, const Vec3& reaction) const { return bnd_->pulls(b, reaction); }
   /// Frees a displacement boundary (traction free from now on).
   void release(std::size_t b);
-  bool released(std::size_t b) const { return released_[b]; }
+  bool released(std::size_t b) const { return bnd_->released(b); }
 
   /// Reference position and displacement of every node this rank owns.
   std::vector<std::pair<Vec3, Vec3>> nodal_displacements() const;
 
-  int dim() const { return dim_; }
-  long global_cells() const { return global_cells_; }
-  long global_dofs() const { return global_dofs_; }
-  DM dm() const { return dm_; }
+  const FeMesh& mesh() const { return *mesh_; }
+  int dim() const { return mesh_->dim(); }
+  long global_cells() const { return mesh_->global_cells(); }
+  long global_dofs() const { return mesh_->global_dofs(); }
+  DM dm() const { return mesh_->dm(); }
   Vec solution() const { return X_; }
 
   /// Data for field output: per local cell, Gauss-point averages.
@@ -108,10 +97,10 @@ class Solid {
     std::vector<double> p, q, eps_vol, eps_vol_plastic;
   };
   CellFields cell_fields() const;
-  /// Local cells' vertex points (closure order) and the local section offsets.
-  const std::vector<PetscInt>& cell_vertices() const { return cell_vertices_; }
-  int nodes_per_cell() const { return ref_->nodes; }
-  int local_cells() const { return ncells_; }
+  /// Local cells' vertex points (closure order).
+  const std::vector<PetscInt>& cell_vertices() const { return mesh_->cell_vertices(); }
+  int nodes_per_cell() const { return mesh_->nodes_per_cell(); }
+  int local_cells() const { return mesh_->local_cells(); }
 
   /// Committed state (displacement, material points, released boundaries) into `g`, given
   /// on rank 0 only (collective). A restart needs the same mesh and number of ranks.
@@ -119,7 +108,7 @@ class Solid {
   void load_state(const H5Group* g);
 
   /// Material points of the local cells (cell-major, Gauss point minor).
-  std::vector<std::unique_ptr<MaterialPoint>>& material_points() { return mp_; }
+  std::vector<std::unique_ptr<MaterialPoint>>& material_points() { return integrator_->material_points(); }
 
   /// Time (s, this rank) in the material points (trials) and in assembling residual
   /// vectors and Jacobian matrices from their responses.
@@ -138,56 +127,25 @@ class Solid {
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat A, Mat P, void* ctx);
   static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm,
                                   PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
-  bool evaluate(Vec X);  ///< trial at every Gauss point (cached by the state of X)
-  /// Internal forces into f; returns the sum over local elements of |f_e|^2.
-  double assemble_force(Vec f) const;
-  void assemble_jacobian(Mat A) const;
-  void set_boundary_values(Vec X, double t) const;
-  void build_mesh(const MacroDeck& deck);
-  void build_boundaries(const MacroDeck& deck);
-  void rebuild_constraints();  ///< the active constraints from the map and the released flags
+  bool evaluate(Vec X);  ///< trial at every Gauss point (cached by the state of X; collective)
+  void residual(Vec x, Vec f);
   void configure_solver(const std::string& options);
-  PetscInt global_dof(PetscInt vertex, int comp) const;
 
   MPI_Comm comm_;
-  DM dm_ = nullptr;
+  std::unique_ptr<FeMesh> mesh_;
+  std::unique_ptr<ElementIntegrator> integrator_;
+  std::unique_ptr<Boundaries> bnd_;
   Mat J_ = nullptr;
   Vec X_ = nullptr, Xn_ = nullptr, Xprev_ = nullptr, R_ = nullptr, Xloc_ = nullptr, fext_ = nullptr;
   SNES snes_ = nullptr;
-  const ReferenceElement* ref_ = nullptr;
-  int dim_ = 3, ncells_ = 0, nq_ = 0;
-  long global_cells_ = 0, global_dofs_ = 0;
-  PetscInt vstart_ = 0, rstart_ = 0;
-  PetscSection lsec_ = nullptr, gsec_ = nullptr;
-  std::vector<PetscInt> cell_vertices_;  ///< ncells x nodes vertex points
-  std::vector<PetscInt> cell_ldof_;      ///< ncells x nodes: offset in the local vector
-  std::vector<PetscInt> cell_gdof_;      ///< ncells x nodes: global dof of component 0
-  std::vector<double> dNdX_, wdet_;      ///< per Gauss point: nodes x dim, weight * det J0
 
-  std::vector<std::unique_ptr<MaterialPoint>> mp_;
-  std::vector<MaterialResponse> resp_;
-  std::vector<Mat3> F_;
   PetscObjectState cached_state_ = -1;
   Vec cached_vec_ = nullptr;
   bool cache_ok_ = false;
-  std::string last_error_;  ///< of the last failed material evaluation on this rank
+  double time_ = 0;
   double dt_ = 1;
   double dt_last_ = 0;  ///< the last accepted step (0: none yet), for the predictor
   bool released_this_step_ = false;
-
-  struct Constraint {
-    PetscInt row;    ///< global row (owned)
-    int boundary, comp;
-    Vec3 X;          ///< reference position of the node
-  };
-  std::vector<Constraint> constraints_;     ///< unique rows, the last boundary naming a dof wins
-  std::vector<std::vector<PetscInt>> boundary_rows_;  ///< per boundary: its owned rows
-  std::vector<std::vector<int>> boundary_comps_;
-  std::vector<BoundarySpec> specs_;
-  std::vector<char> released_;
-  std::map<PetscInt, Constraint> constraint_map_;  ///< row -> the last boundary naming it
-  std::vector<std::array<Vec, 3>> traction_unit_;  ///< per traction boundary: unit loads
-  double time_ = 0;
 
   double t_assembly_ = 0, t_material_ = 0;
   long n_residuals_ = 0, n_jacobians_ = 0, n_linear_ = 0;

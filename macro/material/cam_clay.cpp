@@ -11,13 +11,13 @@
 namespace fe2dem {
 
 void CamClayParams::validate(const std::string& where) const {
-  if (!(E > 0)) FE2DEM_FAIL(where << ": E = " << E << ", expected > 0");
+  if (!(youngs_modulus > 0)) FE2DEM_FAIL(where << ": E = " << youngs_modulus << " Pa, expected > 0");
   if (!(nu > -1 && nu < 0.5)) FE2DEM_FAIL(where << ": nu = " << nu << ", expected in (-1, 0.5)");
   if (!plastic) return;
   if (!(M > 0)) FE2DEM_FAIL(where << ": M = " << M << ", expected > 0");
   if (!(beta > 0)) FE2DEM_FAIL(where << ": beta = " << beta << ", expected > 0");
-  if (!(K >= 0.778 && K <= 1))
-    FE2DEM_FAIL(where << ": K = " << K
+  if (!(flow_stress_ratio >= 0.778 && flow_stress_ratio <= 1))
+    FE2DEM_FAIL(where << ": K = " << flow_stress_ratio
                       << ", expected in [0.778, 1] (below 0.778 the yield surface's deviatoric "
                          "section is not convex)");
   if (!(initial_plastic_strain >= 0))
@@ -42,22 +42,22 @@ T yield_function(const CamClayParams& c, const T* x) {
   const T s0 = x[0] + p, s1 = x[1] + p, s2 = x[2] + p;
   const T q2 = 1.5 * (s0 * s0 + s1 * s1 + s2 * s2);
   T t2;
-  if (c.K == 1.0) {
+  if (c.flow_stress_ratio == 1.0) {
     t2 = q2;
   } else {
     const double scale = val(p) * val(p) + val(x[3]) * val(x[3]);
     if (val(q2) <= 1e-24 * scale) {
       // On the hydrostatic axis the Lode angle is undefined; q^2 / g^2 is C1 there with
       // zero gradient whatever g, so any g in [K, 1] gives the same derivatives to O(q^2).
-      const double g = 2 * c.K / (1 + c.K);
+      const double g = 2 * c.flow_stress_ratio / (1 + c.flow_stress_ratio);
       t2 = q2 / (g * g);
     } else {
       using std::sqrt;
       const T q = sqrt(q2);
       // (r/q)^3 = (27/2) det(S) / q^3 = cos(3 theta), in [-1, 1].
       const T xi = 13.5 * s0 * s1 * s2 / (q2 * q);
-      const T h = (1 + c.K) + (1 - c.K) * xi;
-      t2 = q2 * h * h / (4 * c.K * c.K);
+      const T h = (1 + c.flow_stress_ratio) + (1 - c.flow_stress_ratio) * xi;
+      t2 = q2 * h * h / (4 * c.flow_stress_ratio * c.flow_stress_ratio);
     }
   }
   const double b = val(p) > val(x[3]) ? c.beta : 1.0;
@@ -70,7 +70,7 @@ T yield_function(const CamClayParams& c, const T* x) {
 
 YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a,
                                 bool autodiff) {
-  if (c.K == 1.0 && !autodiff) {
+  if (c.flow_stress_ratio == 1.0 && !autodiff) {
     // K = 1 in closed form: with d = p - a and S = d^2/b^2 + q^2/M^2, F = sqrt(S) - a,
     // grad F = g / sqrt(S) - e_a and hess F = (hess S / 2) / sqrt(S) - g g^T / sqrt(S)^3,
     // g = grad S / 2; dq^2/dtau_A = 3 s_A.
@@ -119,7 +119,7 @@ namespace {
 
 /// F and dF/dtau only (one level of forward differentiation).
 void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F, Vec3& n) {
-  if (c.K == 1.0) {
+  if (c.flow_stress_ratio == 1.0) {
     const YieldDerivatives y = cam_clay_yield(c, tau, a);
     F = y.F;
     n = y.n;
@@ -135,16 +135,16 @@ void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F
 
 }  // namespace
 
-PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double kappa_n) {
+PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double eps_vol_pl_n) {
   const double lam = c.lame_lambda(), mu = c.shear_modulus();
   const Mat3 C = lam * Mat3::Ones() + 2 * mu * Mat3::Identity();
   PrincipalReturn r;
   r.e_elastic = e_trial;
   r.tau = C * e_trial;
   r.D = C;
-  r.kappa = kappa_n;
+  r.eps_vol_pl = eps_vol_pl_n;
   if (!c.plastic) return r;
-  const double a_n = c.a(kappa_n);
+  const double a_n = c.a(eps_vol_pl_n);
   const double x0[4] = {r.tau[0], r.tau[1], r.tau[2], a_n};
   if (yield_function(c, x0) <= 1e-12 * a_n) return r;
   // Phi is divided by the P-wave modulus so that every residual is a strain: the line
@@ -154,18 +154,18 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
   Vec3 e = e_trial;
-  double dl = 0, kappa = kappa_n;
+  double dl = 0, eps_vol_pl = eps_vol_pl_n;
   const Vec3 one = Vec3::Ones();
   Mat5 J;
   for (int it = 0; it < 60; ++it) {
-    const double a = c.a(kappa);
-    const double ap = c.hardening.slope(kappa) / (1 + c.beta);
+    const double a = c.a(eps_vol_pl);
+    const double ap = c.hardening.slope(eps_vol_pl) / (1 + c.beta);
     const Vec3 tau = C * e;
     const YieldDerivatives y = cam_clay_yield(c, tau, a);
     Vec5 R;
     R.head<3>() = e - e_trial + dl * y.n;
     R[3] = y.F / s;
-    R[4] = kappa - kappa_n + dl * y.n.sum();
+    R[4] = eps_vol_pl - eps_vol_pl_n + dl * y.n.sum();
     J.setZero();
     J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * y.H * C;
     J.block<3, 1>(0, 3) = y.n;
@@ -185,7 +185,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
       r.plastic = true;
       r.e_elastic = e;
       r.tau = tau;
-      r.kappa = kappa;
+      r.eps_vol_pl = eps_vol_pl;
       r.dlambda = dl;
       // Algorithmic tangent: J dx = [I; 0; 0] de_trial.
       Eigen::Matrix<double, 5, 3> rhs = Eigen::Matrix<double, 5, 3>::Zero();
@@ -204,7 +204,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
       Vec5 R1;
       R1.head<3>() = e1 - e_trial + dl1 * n1;
       R1[3] = F1 / s;
-      R1[4] = k1 - kappa_n + dl1 * n1.sum();
+      R1[4] = k1 - eps_vol_pl_n + dl1 * n1.sum();
       return R1.norm();
     };
     const double r0 = R.norm();
@@ -212,7 +212,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     bool decreased = false;
     for (int ls = 0; ls < 12 && !decreased; ++ls) {
       const double dl1 = std::max(0.0, dl + step * dx[3]);
-      decreased = residual_norm(e + step * dx.head<3>(), dl1, kappa + step * dx[4]) < (1 - 1e-4 * step) * r0;
+      decreased = residual_norm(e + step * dx.head<3>(), dl1, eps_vol_pl + step * dx[4]) < (1 - 1e-4 * step) * r0;
       if (!decreased) step *= 0.5;
     }
     // Near convergence the merit function sits at round-off and cannot decrease: take the
@@ -220,12 +220,12 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     if (!decreased) step = 1;
     e += step * dx.head<3>();
     dl = std::max(0.0, dl + step * dx[3]);  // the consistency parameter is non-negative
-    kappa += step * dx[4];
+    eps_vol_pl += step * dx[4];
   }
   FE2DEM_FAIL("Cam Clay return mapping did not converge in 60 iterations (trial elastic log "
               "strains "
               << std::setprecision(17) << e_trial[0] << " " << e_trial[1] << " " << e_trial[2]
-              << ", plastic volumetric strain " << kappa_n << ")");
+              << ", plastic volumetric strain " << eps_vol_pl_n << ")");
 }
 
 double pressure(const Mat3& s) { return -s.trace() / 3; }
@@ -247,7 +247,7 @@ double log_divided_difference(double x, double y) {
 }  // namespace
 
 HenckyCamClay::HenckyCamClay(std::shared_ptr<const CamClayParams> p)
-    : p_(std::move(p)), kappa_(p_->initial_plastic_strain), kappa_trial_(kappa_) {}
+    : p_(std::move(p)), eps_vol_pl_(p_->initial_plastic_strain), eps_vol_pl_trial_(eps_vol_pl_) {}
 
 MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const double detF = F.determinant();
@@ -260,15 +260,15 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const Mat3 Q = es.eigenvectors();
   Vec3 e_tr;
   for (int i = 0; i < 3; ++i) e_tr[i] = 0.5 * std::log(lb[i]);
-  const PrincipalReturn ret = cam_clay_return(*p_, e_tr, kappa_);
+  const PrincipalReturn ret = cam_clay_return(*p_, e_tr, eps_vol_pl_);
 
   const Mat3 tau = Q * ret.tau.asDiagonal() * Q.transpose();
   const Mat3 FinvT = F.inverse().transpose();
   MaterialResponse out;
   out.P = tau * FinvT;
   out.plastic = ret.plastic;
-  out.plastic_volumetric_strain = ret.kappa;
-  out.yield_size = p_->plastic ? p_->hardening.p_c(ret.kappa) : NAN;
+  out.plastic_volumetric_strain = ret.eps_vol_pl;
+  out.yield_size = p_->plastic ? p_->hardening.p_c(ret.eps_vol_pl) : NAN;
 
   // Tangent. d(ln b) in the eigenbasis of b is Gamma o (Q^T db Q) (Daleckii-Krein); the
   // isotropic function tau(e) acts with D on the diagonal and with the divided differences
@@ -305,7 +305,7 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const Mat3 Finv = F.inverse();
   Cp_inv_trial_ = Finv * (Q * be.asDiagonal() * Q.transpose()) * Finv.transpose();
   Cp_inv_trial_ = 0.5 * (Cp_inv_trial_ + Cp_inv_trial_.transpose()).eval();
-  kappa_trial_ = ret.kappa;
+  eps_vol_pl_trial_ = ret.eps_vol_pl;
   has_trial_ = true;
   return out;
 }
@@ -313,18 +313,18 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
 void HenckyCamClay::commit() {
   FE2DEM_CHECK(has_trial_, "commit() without a trial");
   Cp_inv_ = Cp_inv_trial_;
-  kappa_ = kappa_trial_;
+  eps_vol_pl_ = eps_vol_pl_trial_;
 }
 
 void HenckyCamClay::pack(std::vector<double>& out) const {
   out.insert(out.end(), Cp_inv_.data(), Cp_inv_.data() + 9);
-  out.push_back(kappa_);
+  out.push_back(eps_vol_pl_);
 }
 
 const double* HenckyCamClay::unpack(const double* in, const double* end) {
   FE2DEM_CHECK(end - in >= 10, "packed Cam Clay state is truncated");
   Cp_inv_ = Eigen::Map<const Mat3>(in);
-  kappa_ = in[9];
+  eps_vol_pl_ = in[9];
   has_trial_ = false;
   return in + 10;
 }

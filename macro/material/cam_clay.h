@@ -21,10 +21,16 @@
 
 namespace fe2dem {
 
+/// Deck keys are Abaqus's (E, nu, M, beta, K); the members say what they are.
 struct CamClayParams {
-  double E = 0, nu = 0;
-  bool plastic = true;  ///< false: Hencky elasticity only
-  double M = 1, beta = 1, K = 1;
+  double youngs_modulus = 0;  ///< E (Pa)
+  double nu = 0;              ///< Poisson's ratio
+  bool plastic = true;        ///< false: Hencky elasticity only
+  double M = 1;               ///< slope of the critical state line in the p-t plane
+  double beta = 1;            ///< wet-side shape of the yield surface (b for p > a)
+  /// Abaqus's K: the ratio of the flow stress in triaxial tension to that in triaxial
+  /// compression (the deviatoric section's shape, eq. 36), not a bulk modulus.
+  double flow_stress_ratio = 1;
   double initial_plastic_strain = 0;  ///< Abaqus's eps_in^pl: where on the table a sample starts
   HardeningTable hardening;
 
@@ -32,10 +38,10 @@ struct CamClayParams {
   /// E > 0, -1 < nu < 0.5, M > 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
   /// section).
   void validate(const std::string& where) const;
-  double lame_lambda() const { return E * nu / ((1 + nu) * (1 - 2 * nu)); }
-  double shear_modulus() const { return E / (2 * (1 + nu)); }
-  /// Size a of the yield surface at plastic volumetric strain kappa.
-  double a(double kappa) const { return hardening.p_c(kappa) / (1 + beta); }
+  double lame_lambda() const { return youngs_modulus * nu / ((1 + nu) * (1 - 2 * nu)); }
+  double shear_modulus() const { return youngs_modulus / (2 * (1 + nu)); }
+  /// Size a of the yield surface at plastic volumetric strain eps_vol_pl.
+  double a(double eps_vol_pl) const { return hardening.p_c(eps_vol_pl) / (1 + beta); }
 };
 
 /// Yield function in the degree-one form F = sqrt(((p - a)/b)^2 + (t/M)^2) - a (the same
@@ -57,13 +63,13 @@ struct PrincipalReturn {
   Vec3 tau = Vec3::Zero();        ///< principal Kirchhoff stresses
   Vec3 e_elastic = Vec3::Zero();  ///< principal elastic log strains
   Mat3 D = Mat3::Zero();          ///< dtau_A / de_trial_B (algorithmic)
-  double kappa = 0;               ///< plastic volumetric strain after the step
+  double eps_vol_pl = 0;               ///< plastic volumetric strain after the step
   double dlambda = 0;
   bool plastic = false;
   int iterations = 0;
 };
 /// Throws fe2dem::Error when the local Newton does not converge.
-PrincipalReturn cam_clay_return(const CamClayParams& p, const Vec3& e_trial, double kappa_n);
+PrincipalReturn cam_clay_return(const CamClayParams& p, const Vec3& e_trial, double eps_vol_pl_n);
 
 /// Mean stress and equivalent stresses of a (Kirchhoff or Cauchy) stress tensor,
 /// tension-positive: p = -tr/3, q = Mises, t = q/g.
@@ -81,15 +87,15 @@ class HenckyCamClay final : public MaterialPoint {
   }
   void pack(std::vector<double>& out) const override;
   const double* unpack(const double* in, const double* end) override;
-  double stiffness_scale() const override { return p_->E; }
-  double plastic_volumetric_strain() const { return kappa_; }
+  double stiffness_scale() const override { return p_->youngs_modulus; }
+  double plastic_volumetric_strain() const { return eps_vol_pl_; }
 
  private:
   std::shared_ptr<const CamClayParams> p_;
   Mat3 Cp_inv_ = Mat3::Identity();  ///< committed inverse plastic right Cauchy-Green tensor
-  double kappa_ = 0;                ///< committed plastic volumetric strain
+  double eps_vol_pl_ = 0;                ///< committed plastic volumetric strain
   Mat3 Cp_inv_trial_ = Mat3::Identity();
-  double kappa_trial_ = 0;
+  double eps_vol_pl_trial_ = 0;
   bool has_trial_ = false;
 };
 

@@ -15,13 +15,13 @@ Prototypes CamClayMaterial::make_prototypes(MPI_Comm, std::ostream*) const {
 std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std::filesystem::path& deck_dir,
                                                           bool plastic) {
   auto p = std::make_shared<CamClayParams>();
-  p->E = m.number("E", dims::stress, Range::positive());
+  p->youngs_modulus = m.number("E", dims::stress, Range::positive());
   p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
   p->plastic = plastic;
   if (p->plastic) {
     p->M = m.number("M", dims::none, Range::positive());
     p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
-    p->K = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
+    p->flow_stress_ratio = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
     p->initial_plastic_strain =
         m.number("initial_plastic_strain", dims::none, Range::non_negative(), 0.0);
     InputMap h = m.map("hardening");

@@ -2,6 +2,8 @@
 # One-element uniaxial compaction of inputs/thesis/camclay_one_element.yaml (section 6.4).
 #
 # run: fe2dem sweep inputs/thesis/sweeps/camclay_beta.yaml --out out/camclay_beta
+# expect: cases[0].values.peak_stress_Pa = 12558602.56 +- 0.0001%
+# expect: cases[3].values.peak_stress_Pa = 10777821.93 +- 0.0001%
 command: macro
 deck: ../camclay_one_element.yaml
 grid:

@@ -2,6 +2,8 @@
 # One-element uniaxial compaction of inputs/thesis/camclay_one_element.yaml (section 6.4).
 #
 # run: fe2dem sweep inputs/thesis/sweeps/camclay_e.yaml --out out/camclay_e
+# expect: cases[0].values.peak_stress_Pa = 9541732.883 +- 0.0001%
+# expect: cases[3].values.peak_stress_Pa = 12167592.05 +- 0.0001%
 command: macro
 deck: ../camclay_one_element.yaml
 grid:

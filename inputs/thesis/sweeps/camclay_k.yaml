@@ -2,6 +2,8 @@
 # One-element uniaxial compaction of inputs/thesis/camclay_one_element.yaml (section 6.4).
 #
 # run: fe2dem sweep inputs/thesis/sweeps/camclay_k.yaml --out out/camclay_k
+# expect: cases[0].values.peak_stress_Pa = 11264012.52 +- 0.0001%
+# expect: cases[2].values.peak_stress_Pa = 11264012.52 +- 0.0001%
 command: macro
 deck: ../camclay_one_element.yaml
 grid:

@@ -2,6 +2,8 @@
 # One-element uniaxial compaction of inputs/thesis/camclay_one_element.yaml (section 6.4).
 #
 # run: fe2dem sweep inputs/thesis/sweeps/camclay_m.yaml --out out/camclay_m
+# expect: cases[0].values.peak_stress_Pa = 10577095.73 +- 0.0001%
+# expect: cases[4].values.peak_stress_Pa = 12168344.34 +- 0.0001%
 command: macro
 deck: ../camclay_one_element.yaml
 grid:

@@ -4,6 +4,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/compaction_k1_mu.yaml --out out/compaction_k1_mu
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=2 --set stages[1].walls.top.sinusoid.amplitude=0.011 --set stages[1].walls.top.sinusoid.period=2
+# expect: cases[0].values.com_z_excess_at_max_m = 0.0001166250384 +- 0.0001%
+# expect: cases[15].values.com_z_excess_at_max_m = 0.0002952028479 +- 0.0001%
 deck: ../compaction_swelling2.yaml
 set: {run.contact_scatter: false, run.snapshot_every: 0}
 grid:

@@ -6,6 +6,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/k2.yaml --out out/k2
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=2 --set stages[1].walls.top.sinusoid.amplitude=0.011 --set stages[1].walls.top.sinusoid.period=2
+# expect: cases[0].values.elastic_recovery = 0.0123472044 +- 0.0001%
+# expect: cases[1].values.elastic_recovery = 0.005269557535 +- 0.0001%
 deck: ../compaction_swelling2.yaml
 set: {run.contact_scatter: false, run.snapshot_every: 0, run.dt: 7.0e-5}
 grid:

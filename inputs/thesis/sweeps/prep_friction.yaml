@@ -4,6 +4,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/prep_friction.yaml --out out/prep_friction
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].duration=0.5
+# expect: cases[0].values.nu0 = 0.399995839 +- 0.0001%
+# expect: cases[7].values.nu0 = 0.3832103843 +- 0.0001%
 deck: ../prep_swelling2.yaml
 grid:
   species.particle.normal.k1: [10, 20]

@@ -5,6 +5,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/strain_rate.yaml --out out/strain_rate
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[0].duration=5 --set stages[1].walls.top.sinusoid.amplitude=0.011 --set stages[1].duration=1 --set stages[1].walls.top.sinusoid.period=1
+# expect: cases[0].values.elastic_recovery = 0.01909830056 +- 0.0001%
+# expect: cases[3].values.elastic_recovery = 0.01909830056 +- 0.0001%
 deck: ../compaction_swelling2.yaml
 set: {species.particle.normal.k1: 30, run.contact_scatter: false, run.snapshot_every: 0, run.record_every: 1000}
 grid:

@@ -4,6 +4,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/table5.yaml --out out/table5
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5
+# expect: cases[0].values.coordination_nonrattler = 4.333333333 +- 0.0001%
+# expect: cases[11].values.coordination_nonrattler = 3.755725191 +- 0.0001%
 grid:
   deck: [../prep_swelling1.yaml, ../prep_swelling2.yaml, ../prep_pressure_control.yaml]
   species.particle.normal.k1: [10, 20, 30, 40]

@@ -6,6 +6,8 @@
 #
 # run: fe2dem sweep inputs/thesis/sweeps/triaxial_pressures.yaml --out out/triaxial_pressures
 # test: --set sample.generate.count=216 --set boundary.walls.box=[0.055,0.055,0.055] --set stages[1].duration=0.5 --set stages[2].duration=2 --set stages[3].duration=0.5 --set stages[4].duration=4 --set stages[4].walls.top.velocity=0.001
+# expect: cases[0].values.M_critical_state = 1.984655795 +- 0.0001%
+# expect: cases[5].values.M_critical_state = 0.3132841391 +- 0.0001%
 deck: ../triaxial.yaml
 grid:
   stages[2].walls.all.servo.stress,stages[3].walls.all.servo.stress,stages[4].walls.sides.servo.stress: [0.06, 0.6, 6]

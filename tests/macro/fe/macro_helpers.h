@@ -12,6 +12,7 @@
 #include <string>
 
 #include "macro/fe/deck.h"
+#include "macro/fe/petsc_check.h"
 #include "macro/material/cam_clay_material.h"
 
 namespace fe2dem::test {
@@ -28,6 +29,7 @@ class PetscEnvironment : public ::testing::Environment {
     PetscBool init;
     PetscInitialized(&init);
     if (!init) ASSERT_EQ(PetscInitializeNoArguments(), 0);
+    capture_petsc_errors();
   }
   void TearDown() override { PetscFinalize(); }
 };

@@ -21,11 +21,11 @@ const std::vector<double> kTable7Pc = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161
 
 std::shared_ptr<CamClayParams> params(double E, double nu, double M, double beta, double K) {
   auto p = std::make_shared<CamClayParams>();
-  p->E = E;
+  p->youngs_modulus = E;
   p->nu = nu;
   p->M = M;
   p->beta = beta;
-  p->K = K;
+  p->flow_stress_ratio = K;
   p->hardening = HardeningTable(kTable7Eps, kTable7Pc, "table 7");
   p->validate("test");
   return p;
@@ -218,12 +218,12 @@ TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
 /// Kb and shear modulus G, associated flow in (p, q), consistency condition for the
 /// plastic multiplier; classical RK4 in the axial log strain.
 struct PQState {
-  double p = 0, q = 0, kappa = 0;
+  double p = 0, q = 0, eps_vol_pl = 0;
 };
 PQState oedometric_ode(const CamClayParams& c, double eps_end, int n) {
-  const double Kb = c.E / (3 * (1 - 2 * c.nu)), G = c.E / (2 * (1 + c.nu));
+  const double Kb = c.youngs_modulus / (3 * (1 - 2 * c.nu)), G = c.youngs_modulus / (2 * (1 + c.nu));
   const auto rate = [&](const PQState& s) {
-    const double a = c.a(s.kappa), ap = c.hardening.slope(s.kappa) / (1 + c.beta);
+    const double a = c.a(s.eps_vol_pl), ap = c.hardening.slope(s.eps_vol_pl) / (1 + c.beta);
     const double b = s.p > a ? c.beta : 1.0;
     const double F = (s.p - a) * (s.p - a) / (b * b) + s.q * s.q / (c.M * c.M) - a * a;
     const double Fp = 2 * (s.p - a) / (b * b), Fq = 2 * s.q / (c.M * c.M);
@@ -239,14 +239,14 @@ PQState oedometric_ode(const CamClayParams& c, double eps_end, int n) {
   PQState s{0, 0, c.initial_plastic_strain};
   const double h = eps_end / n;
   const auto axpy = [](const PQState& x, double t, const PQState& d) {
-    return PQState{x.p + t * d.p, x.q + t * d.q, x.kappa + t * d.kappa};
+    return PQState{x.p + t * d.p, x.q + t * d.q, x.eps_vol_pl + t * d.eps_vol_pl};
   };
   for (int i = 0; i < n; ++i) {
     const PQState k1 = rate(s), k2 = rate(axpy(s, h / 2, k1)), k3 = rate(axpy(s, h / 2, k2)),
                   k4 = rate(axpy(s, h, k3));
     s.p += h / 6 * (k1.p + 2 * k2.p + 2 * k3.p + k4.p);
     s.q += h / 6 * (k1.q + 2 * k2.q + 2 * k3.q + k4.q);
-    s.kappa += h / 6 * (k1.kappa + 2 * k2.kappa + 2 * k3.kappa + k4.kappa);
+    s.eps_vol_pl += h / 6 * (k1.eps_vol_pl + 2 * k2.eps_vol_pl + 2 * k3.eps_vol_pl + k4.eps_vol_pl);
   }
   return s;
 }
@@ -269,7 +269,7 @@ TEST(CamClay, OedometricCompactionMatchesStressPathOde) {
       SCOPED_TRACE(testing::Message() << "beta " << beta << " eps " << e);
       EXPECT_NEAR(pressure(t), ode.p, 2e-3 * ode.p);
       EXPECT_NEAR(mises(t), ode.q, 2e-3 * ode.p);
-      EXPECT_NEAR(r.plastic_volumetric_strain, ode.kappa, 2e-3 * ode.kappa);
+      EXPECT_NEAR(r.plastic_volumetric_strain, ode.eps_vol_pl, 2e-3 * ode.eps_vol_pl);
     }
   }
 }
@@ -286,7 +286,7 @@ TEST(CamClay, InvalidParametersAreRefused) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
-  refuses([](CamClayParams& q) { q.K = 0.7; }, "K = 0.7");
+  refuses([](CamClayParams& q) { q.flow_stress_ratio = 0.7; }, "K = 0.7");
   refuses([](CamClayParams& q) { q.M = 0; }, "M = 0");
   refuses([](CamClayParams& q) { q.beta = -1; }, "beta = -1");
   refuses([](CamClayParams& q) { q.nu = 0.5; }, "nu = 0.5");

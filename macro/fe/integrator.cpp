@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "macro/fe/integrator.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "base/error.h"
+#include "base/hash.h"
+#include "macro/fe/petsc_check.h"
+
+namespace fe2dem {
+
+ElementIntegrator::ElementIntegrator(const FeMesh& mesh,
+                                     const std::vector<std::unique_ptr<MaterialPoint>>& prototypes)
+    : mesh_(mesh) {
+  FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
+  const int dim = mesh.dim(), nn = mesh.nodes_per_cell(), nq = mesh.gauss_points_per_cell();
+  const double L = mesh.size();
+  const double* lo = mesh.lower();
+  mp_.reserve(static_cast<std::size_t>(mesh.local_cells() * nq));
+  const VertexCoordinates coords(mesh.dm());
+  const std::vector<PetscInt>& cv = mesh.cell_vertices();
+  for (int c = 0; c < mesh.local_cells(); ++c) {
+    std::uint64_t key = 0x9e3779b97f4a7c15ULL;
+    for (int i = 0; i < dim; ++i) {
+      double x = 0;
+      for (int a = 0; a < nn; ++a) x += coords(cv[c * nn + a])[i];
+      key = splitmix64(key ^ std::uint64_t(std::llround((x / nn - lo[i]) / (1e-9 * L))));
+    }
+    for (int g = 0; g < nq; ++g)
+      mp_.push_back(prototypes[splitmix64(key ^ std::uint64_t(g)) % prototypes.size()]->clone());
+  }
+  resp_.resize(mp_.size());
+  F_.assign(mp_.size(), Mat3::Identity());
+}
+
+bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
+  const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
+  const std::vector<PetscInt>& ldof = mesh_.cell_local_dofs();
+  for (int c = 0; c < mesh_.local_cells(); ++c)
+    for (int g = 0; g < nq; ++g) {
+      const double* G = mesh_.dNdX(c, g);  // column-major nodes x dim
+      Mat3 F = Mat3::Identity();
+      for (int a = 0; a < nn; ++a) {
+        const PetscScalar* ua = u + ldof[c * nn + a];
+        for (int i = 0; i < dim; ++i)
+          for (int J = 0; J < dim; ++J) F(i, J) += ua[i] * G[J * nn + a];
+      }
+      const std::size_t k = static_cast<std::size_t>(c * nq + g);
+      F_[k] = F;
+      try {
+        resp_[k] = mp_[k]->trial(F, dt);
+      } catch (const Error& e) {
+        last_error_ = e.what();
+        return false;
+      }
+    }
+  return true;
+}
+
+void ElementIntegrator::commit() {
+  for (auto& m : mp_) m->commit();
+}
+
+double ElementIntegrator::assemble_force(Vec f) const {
+  const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
+  const std::vector<PetscInt>& gdof = mesh_.cell_global_dofs();
+  double flux = 0;
+  FE2DEM_PETSC(VecSet(f, 0));
+  std::vector<PetscInt> idx(static_cast<std::size_t>(nn * dim));
+  std::vector<PetscScalar> fe(idx.size());
+  for (int c = 0; c < mesh_.local_cells(); ++c) {
+    std::fill(fe.begin(), fe.end(), 0.0);
+    for (int g = 0; g < nq; ++g) {
+      const std::size_t k = static_cast<std::size_t>(c * nq + g);
+      const double* G = mesh_.dNdX(c, g);
+      const Mat3& P = resp_[k].P;
+      const double w = mesh_.weight(k);
+      for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < dim; ++i) {
+          double s = 0;
+          for (int J = 0; J < dim; ++J) s += P(i, J) * G[J * nn + a];
+          fe[a * dim + i] += s * w;
+        }
+    }
+    for (int a = 0; a < nn; ++a)
+      for (int i = 0; i < dim; ++i) idx[a * dim + i] = gdof[c * nn + a] + i;
+    for (double v : fe) flux += v * v;
+    FE2DEM_PETSC(VecSetValues(f, nn * dim, idx.data(), fe.data(), ADD_VALUES));
+  }
+  FE2DEM_PETSC(VecAssemblyBegin(f));
+  FE2DEM_PETSC(VecAssemblyEnd(f));
+  return flux;
+}
+
+void ElementIntegrator::assemble_jacobian(Mat A) const {
+  const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
+  const int nd = nn * dim;
+  const std::vector<PetscInt>& gdof = mesh_.cell_global_dofs();
+  FE2DEM_PETSC(MatZeroEntries(A));
+  std::vector<PetscInt> idx(static_cast<std::size_t>(nd));
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Ke(nd, nd);
+  for (int c = 0; c < mesh_.local_cells(); ++c) {
+    Ke.setZero();
+    for (int g = 0; g < nq; ++g) {
+      const std::size_t k = static_cast<std::size_t>(c * nq + g);
+      const double* G = mesh_.dNdX(c, g);
+      const Mat9& D = resp_[k].dPdF;
+      const double w = mesh_.weight(k);
+      // B_a(i, J) = dN_a/dX_J; K_(a i),(b k) = sum_JL B_a,J D(iJ, kL) B_b,L w
+      for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < dim; ++i) {
+          double t[3][3] = {};  // t[k][L] = sum_J G_aJ D(iJ,kL)
+          for (int J = 0; J < dim; ++J) {
+            const double gaJ = G[J * nn + a];
+            for (int kk = 0; kk < dim; ++kk)
+              for (int L = 0; L < dim; ++L) t[kk][L] += gaJ * D(voigt9(i, J), voigt9(kk, L));
+          }
+          for (int b = 0; b < nn; ++b)
+            for (int kk = 0; kk < dim; ++kk) {
+              double s = 0;
+              for (int L = 0; L < dim; ++L) s += t[kk][L] * G[L * nn + b];
+              Ke(a * dim + i, b * dim + kk) += s * w;
+            }
+        }
+    }
+    for (int a = 0; a < nn; ++a)
+      for (int i = 0; i < dim; ++i) idx[a * dim + i] = gdof[c * nn + a] + i;
+    FE2DEM_PETSC(MatSetValues(A, nd, idx.data(), nd, idx.data(), Ke.data(), ADD_VALUES));
+  }
+  FE2DEM_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  FE2DEM_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+}
+
+std::vector<ElementIntegrator::CellIntegral> ElementIntegrator::cell_integrals() const {
+  const int nq = mesh_.gauss_points_per_cell();
+  std::vector<CellIntegral> out(static_cast<std::size_t>(mesh_.local_cells()));
+  for (int c = 0; c < mesh_.local_cells(); ++c) {
+    CellIntegral& ci = out[static_cast<std::size_t>(c)];
+    for (int g = 0; g < nq; ++g) {
+      const std::size_t k = static_cast<std::size_t>(c * nq + g);
+      const double w = mesh_.weight(k);
+      ci.tau += resp_[k].P * F_[k].transpose() * w;
+      ci.volume += F_[k].determinant() * w;
+      ci.volume0 += w;
+      ci.plastic_volumetric_strain += resp_[k].plastic_volumetric_strain * w;
+    }
+  }
+  return out;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The element integrator over the material-point interface (as MFEM keeps the
+// hyperelastic model apart from its nonlinear form integrator): one MaterialPoint per Gauss
+// point of the local cells, deformation gradients from the nodal displacements, the trials,
+// and the element forces and consistent stiffness assembled from their responses.
+#include <petscmat.h>
+#include <petscvec.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "base/types.h"
+#include "macro/fe/mesh.h"
+#include "macro/material/material_point.h"
+
+namespace fe2dem {
+
+class ElementIntegrator {
+ public:
+  /// One material point per local Gauss point, a clone of one of `prototypes`: each Gauss
+  /// point draws one by a hash of its cell's centroid (rounded to 1e-9 of the mesh's size)
+  /// and its index in the cell, so that the draw depends neither on the cell numbering nor
+  /// on the number of ranks.
+  ElementIntegrator(const FeMesh& mesh, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes);
+
+  /// Trials at every local Gauss point for the local displacement vector `u` (step dt);
+  /// false when a material point throws (its message in last_error()). No communication.
+  bool evaluate(const PetscScalar* u, double dt);
+  const std::string& last_error() const { return last_error_; }
+  void clear_error() { last_error_.clear(); }
+  /// Adopts the last trial at every point.
+  void commit();
+
+  /// Internal forces of the last trials into f (zeroed first, assembled); returns the sum
+  /// over the local elements of |f_e|^2.
+  double assemble_force(Vec f) const;
+  /// The consistent stiffness of the last trials into A (zeroed first, assembled).
+  void assemble_jacobian(Mat A) const;
+
+  /// Integrals over one cell's deformed volume of the last trials: tau = integral of the
+  /// Cauchy stress (sum of P F^T w), the deformed and reference volumes, and the reference
+  /// integral of the plastic volumetric strain.
+  struct CellIntegral {
+    Mat3 tau = Mat3::Zero();
+    double volume = 0, volume0 = 0, plastic_volumetric_strain = 0;
+  };
+  std::vector<CellIntegral> cell_integrals() const;
+
+  std::vector<std::unique_ptr<MaterialPoint>>& material_points() { return mp_; }
+  const std::vector<std::unique_ptr<MaterialPoint>>& material_points() const { return mp_; }
+
+ private:
+  const FeMesh& mesh_;
+  std::vector<std::unique_ptr<MaterialPoint>> mp_;
+  std::vector<MaterialResponse> resp_;
+  std::vector<Mat3> F_;
+  std::string last_error_;  ///< of the last failed trial on this rank
+};
+
+}  // namespace fe2dem
