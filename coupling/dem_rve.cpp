@@ -10,6 +10,7 @@
 #include <map>
 
 #include "base/error.h"
+#include "micro/contact_key.h"
 #include "micro/io/checkpoint.h"
 
 namespace fe2dem {
@@ -118,10 +119,9 @@ MaterialResponse DemRve::trial(const Mat3& F_new, double) {
 std::vector<char> DemRve::loaded_in_trial() const {
   // Contacts are matched by (i, j, K): K = shift + image_i - image_j survives wrapping.
   const auto key = [](const System& s, const ParticlePair& p) {
-    const Int3 K = p.shift + s.particles.image[p.i] - s.particles.image[p.j];
-    return std::array<std::int64_t, 5>{p.i, p.j, K[0], K[1], K[2]};
+    return ContactKey::of(p.i, p.j, p.shift, s.particles.image);
   };
-  std::map<std::array<std::int64_t, 5>, double> before;
+  std::map<ContactKey, double> before;
   for (const ParticlePair& p : committed_.pairs())
     if (p.touching) before.emplace(key(committed_, p), p.history.normal.delta_max);
   std::vector<char> loading(trial_.pairs().size(), 0);

@@ -1,17 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "coupling/dem_rve_material.h"
 
-#include <unistd.h>
-
 #include "micro/io/checkpoint.h"
 
 namespace fe2dem {
 
 Prototypes DemRveMaterial::make_prototypes(MPI_Comm comm, std::ostream* log) const {
-  const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
-                                        ("fe2dem_rve_prepare_" + std::to_string(::getpid()));
-  std::vector<System> samples = prepare_rve_samples(spec_, scratch, comm, log);
-  std::filesystem::remove_all(scratch);
+  std::vector<System> samples = prepare_rve_samples(spec_, comm, log);
   Prototypes p;
   for (System& s : samples) p.push_back(std::make_unique<DemRve>(std::move(s), spec_.settings));
   return p;

@@ -21,18 +21,6 @@ Mat3 skew(const Vec3& n) {
   return s;
 }
 
-/// Slope of the normal force along the branch the contact is on.
-double normal_slope(const LudingNormalParams& law, const NormalHistory& h, double delta, double a_i,
-                    double a_j, int loading) {
-  if (law.is_linear()) return law.k1;
-  const double ds = law.delta_star(a_i, a_j);
-  const double k2 = law.k2(h.delta_max, ds);
-  if (loading < 0) loading = delta >= h.delta_max * (1 - 1e-12);
-  if (loading) return h.delta_max < ds ? law.k1 : law.k2_max;
-  const double delta0 = std::min(h.delta_max, ds) * (1.0 - law.k1 / k2);
-  return k2 * (delta - delta0) >= -law.kc * delta ? k2 : -law.kc;  // unloading / adhesive
-}
-
 }  // namespace
 
 NetworkTangent network_tangent(const System& s, bool affine, double regularisation,
@@ -72,10 +60,11 @@ NetworkTangent network_tangent(const System& s, bool affine, double regularisati
     const Vec3 nrm = r / d;
     const Mat3 nn = nrm * nrm.transpose(), Pt = I - nn, nx = skew(nrm);
     const double a_i = P.radius[p.i], a_j = P.radius[p.j];
-    const double ai = a_i - 0.5 * p.delta, aj = a_j - 0.5 * p.delta;
+    const ContactLevers lever = contact_levers<false>(a_i, a_j, p.delta);
+    const double ai = lever.i, aj = lever.j;
     const Vec3& f = p.force;
 
-    const double kn = normal_slope(law.normal, p.history.normal, p.delta, a_i, a_j,
+    const double kn = luding_normal_slope(law.normal, p.history.normal, p.delta, a_i, a_j,
                                    loading ? int((*loading)[c]) : -1);
     k_sum += std::abs(kn);
     const Mat3 N = -kn * nn + (p.fn / d) * Pt;

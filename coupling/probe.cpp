@@ -7,6 +7,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "micro/io/checkpoint.h"
 #include "base/hdf5_file.h"
 #include "base/output.h"
 
@@ -110,7 +111,9 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   OutputDir out(out_dir);
   RveSpec spec = deck.rve;
   const bool prepared_here = !spec.sample;
-  System sample = prepare_rve_sample(spec, out.path("rve_sample"), log);
+  System sample = prepare_rve_sample(spec, log);
+  // A sample prepared here is kept, usable as `sample:` of later runs (as FE2 keeps it).
+  if (prepared_here) save_checkpoint(out.path("rve_sample.h5").string(), sample, RunPosition{});
   DemRve rve(std::move(sample), spec.settings);
   const ProbePath& path = deck.path;
   if (log)

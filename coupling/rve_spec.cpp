@@ -54,33 +54,30 @@ std::vector<std::string> variant_overrides(const RveSpec& spec, int k) {
   return o;
 }
 
-System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work_dir,
-                          std::ostream* log) {
-  std::string sample;
-  if (spec.sample) {
-    sample = *spec.sample;
-  } else {
-    Deck prep = load_deck(spec.deck, spec.deck_overrides);
-    FE2DEM_CHECK(prep.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
-    if (log) *log << "[rve] preparing the sample: " << spec.deck << " -> " << work_dir.string() << std::endl;
-    RunOptions opt;
-    opt.out = work_dir;
-    run_dem(prep, opt);
-    sample = (work_dir / "final.h5").string();
-  }
+System prepare_rve_sample(const RveSpec& spec, std::ostream* log) {
   Deck d = load_deck(spec.deck, spec.deck_overrides);
   FE2DEM_CHECK(d.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
-  load_sample(sample, true, d.system);
+  std::string source = spec.sample ? *spec.sample : spec.deck;
+  if (spec.sample) {
+    load_sample(*spec.sample, true, d.system);
+  } else {
+    // The deck's run, kept in memory: its final state is the sample.
+    Deck prep = load_deck(spec.deck, spec.deck_overrides);
+    if (log) *log << "[rve] preparing the sample: " << spec.deck << std::endl;
+    RunOptions opt;
+    opt.write_outputs = false;
+    run_dem(prep, opt);
+    adopt_sample(prep.system, d.system);
+    source = "prepared from " + spec.deck;
+  }
   d.system.initialize();
   if (log)
-    *log << "[rve] sample " << sample << ": " << d.system.particles.size()
-         << " particles, volume fraction " << d.system.volume_fraction() << ", p = "
-         << d.system.boundary_pressure() << " Pa" << std::endl;
+    *log << "[rve] sample " << source << ": " << d.system.particles.size() << " particles, volume fraction "
+         << d.system.volume_fraction() << ", p = " << d.system.boundary_pressure() << " Pa" << std::endl;
   return std::move(d.system);
 }
 
-std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesystem::path& work_root,
-                                        MPI_Comm comm, std::ostream* log) {
+std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log) {
   int rank, size;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -93,15 +90,12 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesyst
     std::optional<System> mine;
     std::string error;
     if (rank == owner) {
-      const std::filesystem::path dir = work_root / ("variant_" + std::to_string(k));
       try {
-        std::filesystem::remove_all(dir);
-        mine = prepare_rve_sample(vk, dir, rank == 0 ? log : nullptr);
+        mine = prepare_rve_sample(vk, rank == 0 ? log : nullptr);
         pack_system(*mine, packed);
       } catch (const std::exception& e) {
         error = e.what();
       }
-      std::filesystem::remove_all(dir);
     }
     // A failure on the owner reaches every rank (n = -1) instead of leaving them waiting.
     long n = error.empty() ? long(packed.size()) : -1;

@@ -32,17 +32,15 @@ struct RveSpec {
 RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir);
 
 /// The prepared sample as an initialised system: read from spec.sample, or made by
-/// running spec.deck into `work_dir` (its final.h5 is the sample). Progress to `log`.
-System prepare_rve_sample(const RveSpec& spec, const std::filesystem::path& work_dir,
-                          std::ostream* log);
+/// running spec.deck in memory (its final state is the sample). Progress to `log`.
+System prepare_rve_sample(const RveSpec& spec, std::ostream* log);
 
 /// The deck overrides of variant k (spec.deck_overrides, and for k > 0 the new seed).
 std::vector<std::string> variant_overrides(const RveSpec& spec, int k);
 
 /// The prepared samples of every variant, on every rank of `comm`: variant k is prepared
-/// (or read, for a given sample) by rank k mod size in work_root / "variant_k", removed
-/// afterwards, and broadcast packed, so that the ranks need no shared file system.
-std::vector<System> prepare_rve_samples(const RveSpec& spec, const std::filesystem::path& work_root,
-                                        MPI_Comm comm, std::ostream* log);
+/// (or read, for a given sample) by rank k mod size and broadcast packed, so that the
+/// ranks need no shared file system.
+std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log);
 
 }  // namespace fe2dem

@@ -6,6 +6,7 @@ add_library(fe2dem_diagnose
   fit.cpp
   structure.cpp
   diagnose.cpp
+  outputs.cpp
   synthesize.cpp
 )
 fe2dem_include_root(fe2dem_diagnose diagnose)

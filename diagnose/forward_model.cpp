@@ -60,7 +60,7 @@ void run_branch(System& s, const CrushingParams& crush, std::int64_t steps, std:
 
 }  // namespace
 
-ForwardModel::ForwardModel(const Dataset& d, const fs::path& work, std::ostream* log) : d_(d) {
+ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   const DiagnosisSettings& st = d.settings;
   threads_ = st.threads > 0 ? st.threads : std::max(1u, std::thread::hardware_concurrency());
   prepared_.resize(d.tests.size());
@@ -91,7 +91,7 @@ ForwardModel::ForwardModel(const Dataset& d, const fs::path& work, std::ostream*
       *log << "[diagnose] preparing the model sample of test '" << t.name << "': " << count
            << " particles in " << st.box << " x " << st.box << " x " << height << " m" << std::endl;
     RunOptions opt;
-    opt.out = work / ("prep_" + t.name);
+    opt.write_outputs = false;  // the prepared sample stays in memory
     run_dem(deck, opt);
     prepared_[i] = std::move(deck.system);
   }

@@ -38,9 +38,8 @@ struct ModelCurve {
 
 class ForwardModel {
  public:
-  /// Prepares one sample per test with a curve (outputs of the preparations under
-  /// `work`); progress to `log`.
-  ForwardModel(const Dataset& d, const std::filesystem::path& work, std::ostream* log);
+  /// Prepares one sample per test with a curve (in memory); progress to `log`.
+  ForwardModel(const Dataset& d, std::ostream* log);
 
   const Dataset& dataset() const { return d_; }
   /// The model deck's laws during a test: its particle and wall laws as written.

@@ -94,7 +94,7 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
 
   OutputDir out(out_dir);
   fs::create_directories(out.path("model"));
-  ForwardModel fm(d, out.path("model"), log);
+  ForwardModel fm(d, log);
   const Mechanism* mech = nullptr;
   std::string mech_name = "none";
   std::optional<InputMap> mm = truth.optional_map("mechanism");

@@ -4,8 +4,10 @@ add_library(fe2dem_micro
   particles.cpp
   contact/luding_normal.cpp
   contact/contact_law.cpp
+  contact/sublaws.cpp
   cell/walls.cpp
   cell/periodic_cell.cpp
+  neighbour_list.cpp
   system.cpp
   measurements.cpp
   crushing.cpp

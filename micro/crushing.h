@@ -8,9 +8,13 @@
 // U uniform in (0, 1), drawn from a hash of the seed, the particle's index and its
 // radius, so a fragment draws anew and no state is kept (restarts continue exactly). A
 // broken stone splits into two halves of its volume (mass conserved) that separate
-// perpendicular to the force that broke it (System::split_particle); fragments below
-// min_radius no longer break.
+// perpendicular to the force that broke it (split_particles); fragments below min_radius
+// no longer break.
 #include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "base/types.h"
 
 namespace fe2dem {
 
@@ -32,5 +36,12 @@ double particle_strength(const CrushingParams& p, std::size_t i, double a);
 /// Splits every particle whose characteristic stress exceeds its strength; returns how
 /// many split.
 int crush_particles(System& s, const CrushingParams& p);
+
+/// Splits each particle i of `splits` (distinct) into two spheres of half its volume
+/// (mass and momentum conserved), centred inside its envelope at +-(a - a/2^(1/3)) e (e a
+/// unit vector); the first keeps index i, the second is appended. Both continue the
+/// parent's contact histories; their mutual overlap is absorbed by the pair's overlap
+/// offset. One rebuild of the lists for all of them.
+void split_particles(System& s, const std::vector<std::pair<std::size_t, Vec3>>& splits);
 
 }  // namespace fe2dem

@@ -88,4 +88,72 @@ Measurement measure(const System& s) {
   return m;
 }
 
+// ---- System's measurements of its own state ----
+
+double System::boundary_pressure() const {
+  if (cell) return -stress().trace() / 3.0;
+  double sum = 0;
+  for (int w = 0; w < WallBox::n_walls; ++w) sum += walls->normal_stress(w);
+  return sum / WallBox::n_walls;
+}
+
+Mat3 System::contact_stress() const {
+  // sigma = (1/V) sum over contacts of f (x) (x_contact - x_centre), summed over both
+  // particles of a pair: -f_ij (x) r_ij; against a wall the contact point is on the plane.
+  Mat3 sum = Mat3::Zero();
+  for (const ParticlePair& p : lists_.pairs())
+    if (p.touching) sum -= p.force * branch(p).transpose();
+  if (walls)
+    for (const WallPair& p : lists_.wall_pairs())
+      if (p.touching) sum += p.force * wall_lever(p).transpose();
+  return sum / volume();
+}
+
+Mat3 System::stress() const {
+  Mat3 kinetic = Mat3::Zero();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    kinetic += particles.mass[i] * particles.v[i] * particles.v[i].transpose();
+  return contact_stress() - kinetic / volume();
+}
+
+double System::contact_power() const {
+  const Particles& P = particles;
+  const Mat3 L = cell ? cell->L() : Mat3::Zero();
+  double power = 0;
+  for (const ParticlePair& p : lists_.pairs()) {
+    if (!p.touching) continue;
+    const Vec3 r = branch(p);
+    const Vec3 n = r.normalized();
+    const ContactLevers a = contact_levers<false>(P.radius[p.i], P.radius[p.j], p.delta);
+    const Vec3 v_c = contact_point_velocity(P.v[p.i] - P.v[p.j] + L * r, P.omega[p.i], P.omega[p.j], a, n);
+    power -= p.force.dot(v_c);
+  }
+  return power;
+}
+
+double System::elastic_energy() const {
+  double e = 0;
+  const auto& a = particles.radius;
+  for (const ParticlePair& p : lists_.pairs())
+    if (p.touching) e += contact_energy(particle_law, p.history, p.delta, a[p.i], a[p.j]);
+  for (const WallPair& p : lists_.wall_pairs())
+    if (p.touching)
+      e += contact_energy(wall_law, p.history, p.delta, a[p.i], std::numeric_limits<double>::infinity());
+  return e;
+}
+
+double System::shortest_contact_duration() const {
+  double m_min = std::numeric_limits<double>::infinity();
+  for (double m : particles.mass) m_min = std::min(m_min, m);
+  const auto k_of = [](const ContactLaw& law) {
+    // The steepest slope of the normal law (k2*, or kc on the adhesive branch), and the
+    // tangential spring: a solid sphere's tangential oscillation is sqrt(7/2) times faster
+    // than a normal one of the same stiffness.
+    return std::max({law.normal.k1, law.normal.k2_max, law.normal.kc, 3.5 * law.sliding.k});
+  };
+  double tc = std::numbers::pi * std::sqrt(0.5 * m_min / k_of(particle_law));
+  if (walls) tc = std::min(tc, std::numbers::pi * std::sqrt(m_min / k_of(wall_law)));
+  return tc;
+}
+
 }  // namespace fe2dem

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <ostream>
+#include <sstream>
 
 #include "base/clock.h"
 #include "base/error.h"
@@ -129,218 +132,299 @@ std::string analysis_file(const Deck& deck, int k, const std::string& what) {
   return what + (same > 1 ? "_" + stage : "") + ".csv";
 }
 
-}  // namespace
+// One `fe2dem dem` run: the deck's system, its stages, records and outputs.
+class DemJob {
+ public:
+  DemJob(Deck& deck, const RunOptions& opt);
+  /// From the checkpoint of opt.restart, or from the deck's initial state.
+  void start();
+  /// Every stage from the current one to the last.
+  void run_stages();
+  /// Final snapshot and checkpoint, summary.json, outputs moved into DIR.
+  nlohmann::json finish();
 
-nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  for (const StageSpec& st : deck.stages)
+ private:
+  void begin(int k);
+  void set_growth_target(double nu);
+  void search_growth_target(int k);
+  void restart();
+  RunPosition position(int k, std::int64_t first) const;
+  Measurement record(int stage, bool to_csv = true);
+  void open_stage(int k, bool to_csv);
+  void run_stage(int k);
+  void progress(int k);
+  nlohmann::json stage_json(int k);
+
+  Deck& deck_;
+  const RunOptions& opt_;
+  System& s_;
+  std::optional<OutputDir> out_;  ///< none for a run in memory
+  int n_stages_ = 0;
+  std::vector<std::int64_t> stage_steps_;
+  std::int64_t total_steps_ = 0, first_step_ = 0, stage_first_ = 0;
+  StageRecord rec_;
+  StageReference ref_;
+  RunPosition pos_;
+  // Swelling 2 stages: the volume fraction found by the search becomes the growth target.
+  double growth_target_ = std::numeric_limits<double>::quiet_NaN();
+  nlohmann::json search_trials_;
+  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<SnapshotWriter> snaps_;
+  double v0_ = 0, bottom_max_ = 0, top_max_ = 0;
+  std::chrono::steady_clock::time_point t_start_, t_last_print_;
+  nlohmann::json stages_ = nlohmann::json::array();
+};
+
+// The analyses the stages name must be given, before anything is written.
+const RunOptions& with_analyses_checked(const Deck& deck, const RunOptions& opt) {
+  for (const StageSpec& st : deck.stages) {
     FE2DEM_CHECK(st.analysis.empty() || opt.analyses.count(st.analysis),
                  deck.file << ": stage '" << st.name << "' names the analysis '" << st.analysis
                            << "', which this run does not provide");
-  OutputDir out(opt.out);
-  System& s = deck.system;
-  const RunSpec& run = deck.run;
-  const int n_stages = static_cast<int>(deck.stages.size());
-  std::vector<std::int64_t> stage_steps;
-  std::int64_t total_steps = 0;
-  for (const StageSpec& st : deck.stages) {
-    stage_steps.push_back(std::max<std::int64_t>(1, std::llround(st.duration / s.dt)));
-    total_steps += stage_steps.back();
+    FE2DEM_CHECK(st.analysis.empty() || opt.write_outputs,
+                 deck.file << ": stage '" << st.name << "' names the analysis '" << st.analysis
+                           << "', which writes files; this run keeps its results in memory");
   }
-  StageRecord rec(columns(s));
-  StageReference ref;
-  const auto begin = [&](int k) {
-    const StageSpec& st = deck.stages[k];
-    s.particle_law = st.particle_law;
-    s.wall_law = st.wall_law;
-    s.gamma_b = st.gamma_b;
-    s.gamma_br = st.gamma_br;
-    s.begin_stage(st.growth, s.walls ? &st.walls : nullptr, s.cell ? &st.cell : nullptr);
-  };
-  // Swelling 2 stages: the volume fraction found by the search becomes the growth target.
-  double growth_target = std::numeric_limits<double>::quiet_NaN();
-  nlohmann::json search_trials;
-  const auto set_growth_target = [&](double nu) {
-    growth_target = nu;
-    s.growth.until_volume_fraction = nu;
-  };
-  const auto search_growth_target = [&](int k) {
-    const StageSpec& st = deck.stages[k];
-    growth_target = std::numeric_limits<double>::quiet_NaN();
-    search_trials = nullptr;
-    if (!st.relaxed_pressure) return;
-    PressureSearch ps = search_relaxed_pressure(s, st, stage_steps[k], opt.log);
-    set_growth_target(ps.volume_fraction);
-    s.growing = s.volume_fraction() < ps.volume_fraction;
-    search_trials = std::move(ps.trials);
-  };
+  return opt;
+}
 
-  RunPosition pos;
-  if (opt.restart) {
-    // Stage controls first (they reset stage-start data), then the exact saved state.
-    pos = read_run_position(*opt.restart);
-    FE2DEM_CHECK(pos.stage >= 0 && pos.stage < n_stages,
-                 "checkpoint '" << *opt.restart << "' is in stage " << pos.stage
-                                << ", the deck has " << n_stages);
-    begin(static_cast<int>(pos.stage));
-    const std::size_t n_deck = s.particles.size();
-    load_checkpoint(*opt.restart, s);
-    FE2DEM_CHECK(s.particles.size() == n_deck,
-                 "checkpoint '" << *opt.restart << "' holds " << s.particles.size()
-                                << " particles, the deck " << n_deck
-                                << "; restart with the deck that wrote it");
-    FE2DEM_CHECK(pos.stage_columns == 0 || pos.stage_columns == rec.columns().size(),
-                 "checkpoint '" << *opt.restart << "' records " << pos.stage_columns
-                                << " columns per row, this version " << rec.columns().size());
-    ref = {pos.stage_volume, pos.stage_height};
-    if (deck.stages[pos.stage].relaxed_pressure) set_growth_target(pos.stage_growth_target);
-    for (std::size_t i = 0; i + rec.columns().size() <= pos.stage_rows.size(); i += rec.columns().size())
-      rec.add({pos.stage_rows.begin() + i, pos.stage_rows.begin() + i + rec.columns().size()});
+DemJob::DemJob(Deck& deck, const RunOptions& opt)
+    : deck_(deck), opt_(with_analyses_checked(deck, opt)), s_(deck.system), rec_(columns(deck.system)) {
+  if (opt.write_outputs) out_.emplace(opt.out);
+  n_stages_ = static_cast<int>(deck.stages.size());
+  for (const StageSpec& st : deck.stages) {
+    stage_steps_.push_back(std::max<std::int64_t>(1, std::llround(st.duration / s_.dt)));
+    total_steps_ += stage_steps_.back();
+  }
+}
+
+void DemJob::begin(int k) {
+  const StageSpec& st = deck_.stages[k];
+  s_.particle_law = st.particle_law;
+  s_.wall_law = st.wall_law;
+  s_.gamma_b = st.gamma_b;
+  s_.gamma_br = st.gamma_br;
+  s_.begin_stage(st.growth, s_.walls ? &st.walls : nullptr, s_.cell ? &st.cell : nullptr);
+}
+
+void DemJob::set_growth_target(double nu) {
+  growth_target_ = nu;
+  s_.growth.until_volume_fraction = nu;
+}
+
+void DemJob::search_growth_target(int k) {
+  const StageSpec& st = deck_.stages[k];
+  growth_target_ = std::numeric_limits<double>::quiet_NaN();
+  search_trials_ = nullptr;
+  if (!st.relaxed_pressure) return;
+  PressureSearch ps = search_relaxed_pressure(s_, st, stage_steps_[k], opt_.log);
+  set_growth_target(ps.volume_fraction);
+  s_.growing = s_.volume_fraction() < ps.volume_fraction;
+  search_trials_ = std::move(ps.trials);
+}
+
+void DemJob::restart() {
+  // Stage controls first (they reset stage-start data), then the exact saved state.
+  const std::string& file = *opt_.restart;
+  pos_ = read_run_position(file);
+  FE2DEM_CHECK(pos_.stage >= 0 && pos_.stage < n_stages_,
+               "checkpoint '" << file << "' is in stage " << pos_.stage << ", the deck has " << n_stages_);
+  begin(static_cast<int>(pos_.stage));
+  const std::size_t n_deck = s_.particles.size();
+  load_checkpoint(file, s_);
+  FE2DEM_CHECK(s_.particles.size() == n_deck, "checkpoint '" << file << "' holds " << s_.particles.size()
+                                                              << " particles, the deck " << n_deck
+                                                              << "; restart with the deck that wrote it");
+  FE2DEM_CHECK(pos_.stage_columns == 0 || pos_.stage_columns == rec_.columns().size(),
+               "checkpoint '" << file << "' records " << pos_.stage_columns << " columns per row, this version "
+                              << rec_.columns().size());
+  ref_ = {pos_.stage_volume, pos_.stage_height};
+  if (deck_.stages[pos_.stage].relaxed_pressure) set_growth_target(pos_.stage_growth_target);
+  const std::size_t nc = rec_.columns().size();
+  for (std::size_t i = 0; i + nc <= pos_.stage_rows.size(); i += nc)
+    rec_.add({pos_.stage_rows.begin() + i, pos_.stage_rows.begin() + i + nc});
+}
+
+void DemJob::start() {
+  if (opt_.restart) {
+    restart();
   } else {
-    s.initialize();
+    s_.initialize();
     begin(0);
     search_growth_target(0);
   }
-
-  CsvWriter csv(out.path("timeseries.csv"), rec.columns());
-  SnapshotWriter snaps(out.path("particles.h5"), out.path("particles.xmf"));
-  const double v0 = opt.restart ? pos.reference_volume : s.volume();
-  const std::int64_t first_step = s.step;
-  const auto t_start = clock::now();
-  auto t_last_print = t_start;
-  nlohmann::json stages = nlohmann::json::array();
-  double bottom_max = pos.stress_bottom_max, top_max = pos.stress_top_max;
-  const auto position = [&](int k, std::int64_t first) {
-    RunPosition p;
-    p.stage = k;
-    p.stage_first_step = first;
-    p.reference_volume = v0;
-    p.stress_bottom_max = bottom_max;
-    p.stress_top_max = top_max;
-    p.stage_volume = ref.volume;
-    p.stage_height = ref.height;
-    p.stage_growth_target = growth_target;
-    p.stage_columns = rec.columns().size();
-    for (const auto& r : rec.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
-    return p;
-  };
-
-  // A row of the time series; `to_csv` false for a stage's opening row, which repeats
-  // the last row of the stage before (same state) with stage-relative strains reset.
-  const auto record = [&](int stage, bool to_csv = true) {
-    const Measurement m = measure(s);
-    FE2DEM_CHECK(std::isfinite(m.kinetic_energy) && std::isfinite(m.pressure),
-                 "the simulation became unstable (non-finite energy or stress) at t = "
-                     << s.time << " s, step " << s.step << "; reduce run.dt");
-    std::vector<double> r = row(s, m, stage, v0, ref);
-    if (to_csv) csv.row(r);
-    rec.add(std::move(r));
-    if (s.walls) {
-      bottom_max = std::max(bottom_max, m.wall_stress[4]);
-      top_max = std::max(top_max, m.wall_stress[5]);
-    }
-    return m;
-  };
-  const auto open_stage = [&](int k, bool to_csv) {
-    ref = {s.volume(), s.height()};
-    rec.clear();
-    record(k, to_csv);
-  };
-
-  if (!opt.restart) {
-    open_stage(0, true);
-    snaps.write(s);
+  if (out_) {
+    csv_ = std::make_unique<CsvWriter>(out_->path("timeseries.csv"), rec_.columns());
+    snaps_ = std::make_unique<SnapshotWriter>(out_->path("particles.h5"), out_->path("particles.xmf"));
   }
-  std::int64_t stage_first = opt.restart ? pos.stage_first_step : s.step;
-  for (int k = static_cast<int>(pos.stage); k < n_stages; ++k) {
-    if (k != pos.stage || !opt.restart) {
-      if (k != 0 || opt.restart) {
+  v0_ = opt_.restart ? pos_.reference_volume : s_.volume();
+  first_step_ = s_.step;
+  t_start_ = t_last_print_ = std::chrono::steady_clock::now();
+  bottom_max_ = pos_.stress_bottom_max;
+  top_max_ = pos_.stress_top_max;
+  if (!opt_.restart) {
+    open_stage(0, true);
+    if (snaps_) snaps_->write(s_);
+  }
+  stage_first_ = opt_.restart ? pos_.stage_first_step : s_.step;
+}
+
+RunPosition DemJob::position(int k, std::int64_t first) const {
+  RunPosition p;
+  p.stage = k;
+  p.stage_first_step = first;
+  p.reference_volume = v0_;
+  p.stress_bottom_max = bottom_max_;
+  p.stress_top_max = top_max_;
+  p.stage_volume = ref_.volume;
+  p.stage_height = ref_.height;
+  p.stage_growth_target = growth_target_;
+  p.stage_columns = rec_.columns().size();
+  for (const auto& r : rec_.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
+  return p;
+}
+
+// A row of the time series; `to_csv` false for a stage's opening row, which repeats the
+// last row of the stage before (same state) with stage-relative strains reset.
+Measurement DemJob::record(int stage, bool to_csv) {
+  const Measurement m = measure(s_);
+  FE2DEM_CHECK(std::isfinite(m.kinetic_energy) && std::isfinite(m.pressure),
+               "the simulation became unstable (non-finite energy or stress) at t = "
+                   << s_.time << " s, step " << s_.step << "; reduce run.dt");
+  std::vector<double> r = row(s_, m, stage, v0_, ref_);
+  if (to_csv && csv_) csv_->row(r);
+  rec_.add(std::move(r));
+  if (s_.walls) {
+    bottom_max_ = std::max(bottom_max_, m.wall_stress[4]);
+    top_max_ = std::max(top_max_, m.wall_stress[5]);
+  }
+  return m;
+}
+
+void DemJob::open_stage(int k, bool to_csv) {
+  ref_ = {s_.volume(), s_.height()};
+  rec_.clear();
+  record(k, to_csv);
+}
+
+void DemJob::progress(int k) {
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - t_last_print_).count() < deck_.run.progress_interval_s) return;
+  t_last_print_ = now;
+  const double el = std::chrono::duration<double>(now - t_start_).count();
+  const double done = double(s_.step - first_step_);
+  const double rate = done / el;
+  const std::int64_t left = total_steps_ - s_.step;
+  *opt_.log << "[dem] stage " << k + 1 << "/" << n_stages_ << " '" << deck_.stages[k].name << "'  step "
+            << s_.step << "/" << total_steps_ << " (" << std::fixed << std::setprecision(1)
+            << 100.0 * s_.step / total_steps_ << "%)  t = " << std::scientific << std::setprecision(3)
+            << s_.time << " s  " << std::setprecision(2) << rate * s_.particles.size()
+            << " particle-steps/s  ETA " << std::fixed << std::setprecision(0) << left / rate << " s"
+            << std::defaultfloat << std::endl;
+}
+
+void DemJob::run_stage(int k) {
+  const RunSpec& run = deck_.run;
+  const std::int64_t stage_end = stage_first_ + stage_steps_[k];
+  const CrushingParams& crush = deck_.stages[k].crushing;
+  while (s_.step < stage_end) {
+    s_.advance();
+    if (crush.active() && s_.step % crush.check_every == 0) crush_particles(s_, crush);
+    if (s_.step % run.record_every == 0 || s_.step == stage_end) record(k);
+    if (snaps_ && run.snapshot_every > 0 && s_.step % run.snapshot_every == 0) snaps_->write(s_);
+    if (out_ && run.checkpoint_every > 0 && s_.step % run.checkpoint_every == 0) {
+      std::ostringstream name;
+      name << "checkpoint_" << std::setw(10) << std::setfill('0') << s_.step << ".h5";
+      save_checkpoint(out_->path(name.str()).string(), s_, position(k, stage_first_));
+    }
+    if (opt_.log && (s_.step & 255) == 0) progress(k);
+  }
+}
+
+nlohmann::json DemJob::stage_json(int k) {
+  const StageSpec& st = deck_.stages[k];
+  const Measurement m = measure(s_);
+  nlohmann::json sj = state_json(s_, m);
+  sj["name"] = st.name;
+  sj["solid"] = solid_json(m, deck_.run);
+  if (st.relaxed_pressure) {
+    sj["relaxed_pressure_target_Pa"] = *st.relaxed_pressure;
+    sj["grown_to_volume_fraction"] = growth_target_;
+    if (!search_trials_.is_null()) sj["relaxed_pressure_search"] = search_trials_;
+  }
+  if (!st.analysis.empty())
+    sj[st.analysis] = opt_.analyses.at(st.analysis)(
+        st, rec_, [&](const std::string& what) { return out_->path(analysis_file(deck_, k, what)); });
+  return sj;
+}
+
+void DemJob::run_stages() {
+  for (int k = static_cast<int>(pos_.stage); k < n_stages_; ++k) {
+    if (k != pos_.stage || !opt_.restart) {
+      if (k != 0 || opt_.restart) {
         begin(k);
         search_growth_target(k);
         open_stage(k, false);
       }
-      stage_first = s.step;
+      stage_first_ = s_.step;
     }
-    const std::int64_t stage_end = stage_first + stage_steps[k];
-    while (s.step < stage_end) {
-      s.advance();
-      const CrushingParams& crush = deck.stages[k].crushing;
-      if (crush.active() && s.step % crush.check_every == 0) crush_particles(s, crush);
-      if (s.step % run.record_every == 0 || s.step == stage_end) record(k);
-      if (run.snapshot_every > 0 && s.step % run.snapshot_every == 0) snaps.write(s);
-      if (run.checkpoint_every > 0 && s.step % run.checkpoint_every == 0) {
-        std::ostringstream name;
-        name << "checkpoint_" << std::setw(10) << std::setfill('0') << s.step << ".h5";
-        save_checkpoint(out.path(name.str()).string(), s, position(k, stage_first));
-      }
-      if (opt.log && (s.step & 255) == 0) {
-        const auto now = clock::now();
-        if (std::chrono::duration<double>(now - t_last_print).count() >= run.progress_interval_s) {
-          t_last_print = now;
-          const double el = std::chrono::duration<double>(now - t_start).count();
-          const double done = double(s.step - first_step);
-          const double rate = done / el;
-          const std::int64_t left = total_steps - s.step;
-          *opt.log << "[dem] stage " << k + 1 << "/" << n_stages << " '" << deck.stages[k].name
-                   << "'  step " << s.step << "/" << total_steps << " ("
-                   << std::fixed << std::setprecision(1) << 100.0 * s.step / total_steps
-                   << "%)  t = " << std::scientific << std::setprecision(3) << s.time
-                   << " s  " << std::setprecision(2) << rate * s.particles.size()
-                   << " particle-steps/s  ETA " << std::fixed << std::setprecision(0)
-                   << left / rate << " s" << std::defaultfloat << std::endl;
-        }
-      }
-    }
-    const Measurement m = measure(s);
-    nlohmann::json sj = state_json(s, m);
-    sj["name"] = deck.stages[k].name;
-    sj["solid"] = solid_json(m, run);
-    if (deck.stages[k].relaxed_pressure) {
-      sj["relaxed_pressure_target_Pa"] = *deck.stages[k].relaxed_pressure;
-      sj["grown_to_volume_fraction"] = growth_target;
-      if (!search_trials.is_null()) sj["relaxed_pressure_search"] = search_trials;
-    }
-    if (const std::string& a = deck.stages[k].analysis; !a.empty())
-      sj[a] = opt.analyses.at(a)(deck.stages[k], rec, [&](const std::string& what) {
-        return out.path(analysis_file(deck, k, what));
-      });
-    stages.push_back(sj);
-    csv.flush();
+    run_stage(k);
+    stages_.push_back(stage_json(k));
+    if (csv_) csv_->flush();
   }
-  if (run.snapshot_every == 0 || s.step % run.snapshot_every != 0) snaps.write(s);
-  save_checkpoint(out.path("final.h5").string(), s, position(n_stages - 1, stage_first));
-  if (run.contact_scatter) write_scatter(out.path("contact_scatter.csv"), s);
+}
 
-  const double elapsed = seconds_since(t_start);
-  const Measurement m = measure(s);
+nlohmann::json DemJob::finish() {
+  const RunSpec& run = deck_.run;
+  if (out_) {
+    if (run.snapshot_every == 0 || s_.step % run.snapshot_every != 0) snaps_->write(s_);
+    save_checkpoint(out_->path("final.h5").string(), s_, position(n_stages_ - 1, stage_first_));
+    if (run.contact_scatter) write_scatter(out_->path("contact_scatter.csv"), s_);
+  }
+  const double elapsed = seconds_since(t_start_);
+  const Measurement m = measure(s_);
+  const std::int64_t steps = s_.step - first_step_;
   nlohmann::json summary;
   summary["fe2dem_version"] = FE2DEM_VERSION;
-  summary["input_file"] = deck.file;
-  summary["input"] = deck.as_read;
-  summary["seed"] = deck.seed;
-  summary["n_particles"] = s.particles.size();
-  summary["steps"] = s.step - first_step;
-  summary["dt_s"] = s.dt;
-  summary["contact_duration_min_s"] = s.shortest_contact_duration();
-  summary["simulated_time_s"] = s.time;
+  summary["input_file"] = deck_.file;
+  summary["input"] = deck_.as_read;
+  summary["seed"] = deck_.seed;
+  summary["n_particles"] = s_.particles.size();
+  summary["steps"] = steps;
+  summary["dt_s"] = s_.dt;
+  summary["contact_duration_min_s"] = s_.shortest_contact_duration();
+  summary["simulated_time_s"] = s_.time;
   summary["elapsed_s"] = elapsed;
-  summary["particle_steps_per_s"] = elapsed > 0 ? double(s.step - first_step) * s.particles.size() / elapsed : 0.0;
-  summary["neighbour_rebuilds"] = s.n_rebuilds();
-  summary["restarted_from"] = opt.restart ? nlohmann::json(*opt.restart) : nlohmann::json();
-  summary["stages"] = stages;
-  summary["final"] = state_json(s, m);
+  summary["particle_steps_per_s"] = elapsed > 0 ? double(steps) * s_.particles.size() / elapsed : 0.0;
+  summary["neighbour_rebuilds"] = s_.n_rebuilds();
+  summary["restarted_from"] = opt_.restart ? nlohmann::json(*opt_.restart) : nlohmann::json();
+  summary["stages"] = stages_;
+  summary["final"] = state_json(s_, m);
   summary["volume_fraction_final"] = m.volume_fraction;
-  summary["volumetric_strain_final"] = 1.0 - m.volume / v0;
-  if (s.walls) {
-    summary["stress_bottom_max_Pa"] = bottom_max;
-    summary["stress_top_max_Pa"] = top_max;
+  summary["volumetric_strain_final"] = 1.0 - m.volume / v0_;
+  if (s_.walls) {
+    summary["stress_bottom_max_Pa"] = bottom_max_;
+    summary["stress_top_max_Pa"] = top_max_;
   }
   summary["coordination_convention"] =
       "coordination_number Z = (2 M_pp + M_pw)/N; contacts_per_particle C = M/N (thesis eq. 21)";
   summary["stress_convention"] = "Cauchy, tension positive; pressure = -tr/3; wall stresses compression positive";
-  write_json(out.path("summary.json"), summary);
-  out.commit();
+  csv_.reset();
+  snaps_.reset();
+  if (out_) {
+    write_json(out_->path("summary.json"), summary);
+    out_->commit();
+  }
   return summary;
+}
+
+}  // namespace
+
+nlohmann::json run_dem(Deck& deck, const RunOptions& opt) {
+  DemJob job(deck, opt);
+  job.start();
+  job.run_stages();
+  return job.finish();
 }
 
 }  // namespace fe2dem

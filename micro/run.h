@@ -25,6 +25,9 @@ using StageAnalyses = std::map<std::string, StageAnalysis>;
 
 struct RunOptions {
   std::filesystem::path out;              ///< output folder
+  /// false: the run stays in memory (a sample prepared for another job): nothing is
+  /// written, `out` is not used, and the deck's stages may name no analysis.
+  bool write_outputs = true;
   std::optional<std::string> restart;     ///< checkpoint to continue from
   std::ostream* log = nullptr;            ///< progress output (null: silent)
   /// The analyses the deck's stages may name; a deck naming one that is not here is
@@ -32,7 +35,8 @@ struct RunOptions {
   StageAnalyses analyses;
 };
 
-/// Runs the deck; on success every output is in opt.out and the summary is returned.
+/// Runs the deck; on success every output is in opt.out and the summary is returned. The
+/// deck's system holds the final state.
 nlohmann::json run_dem(Deck& deck, const RunOptions& opt);
 
 }  // namespace fe2dem

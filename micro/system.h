@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The DEM system: particles, one boundary (six walls or a periodic cell), the contact
-// laws, the Verlet neighbour lists with their contact histories, and the velocity-Verlet
-// integrator.
+// laws, the Verlet neighbour lists with their contact histories (neighbour_list.h), the
+// force loop and the velocity-Verlet integrator (system.cpp). The measurements of the
+// state (stress, energies, contact power) are defined in measurements.cpp; particle
+// splitting is crushing's (crushing.h).
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -13,47 +15,10 @@
 #include "micro/cell/periodic_cell.h"
 #include "micro/cell/walls.h"
 #include "micro/contact/contact_law.h"
+#include "micro/neighbour_list.h"
 #include "micro/particles.h"
 
 namespace fe2dem {
-
-/// What a Verlet-list entry carries about its contact: whether it touches, the history,
-/// and the last evaluation (for measurements and outputs).
-struct ContactRecord {
-  bool touching = false;
-  ContactHistory history;
-  double delta = 0;            ///< last overlap, m
-  double fn = 0;               ///< last normal force, N
-  Vec3 force = Vec3::Zero();   ///< last force on i (on the particle, for a wall), N
-
-  /// The contact opened: its history ends.
-  void release() {
-    if (!touching) return;
-    touching = false;
-    history = ContactHistory{};
-    delta = fn = 0;
-    force.setZero();
-  }
-  void store(double overlap, const ContactForce& c) {
-    touching = true;
-    delta = overlap;
-    fn = c.fn;
-    force = c.force;
-  }
-};
-
-/// A particle-particle entry of the Verlet list: j's image sits at x_j + H shift.
-struct ParticlePair : ContactRecord {
-  std::uint32_t i = 0, j = 0;
-  Int3 shift = Int3::Zero();
-  bool image = false;  ///< shift != 0 (the partner is a periodic image)
-};
-
-/// A particle-wall entry of the Verlet list.
-struct WallPair : ContactRecord {
-  std::uint32_t i = 0;
-  int wall = 0;
-};
 
 /// What a stage asks of the system besides the boundary motion.
 struct Growth {
@@ -111,18 +76,15 @@ class System {
   double elastic_energy() const;
   /// Contact duration of the stiffest, lightest pair (undamped), s.
   double shortest_contact_duration() const;
-  /// Splits particle i into two spheres of half its volume each (mass and momentum
-  /// conserved), centred inside its envelope at +-(a - a/2^(1/3)) e (e a unit vector);
-  /// the first keeps index i, the second is appended. Both continue the parent's contact
-  /// histories; their mutual overlap is absorbed by the pair's overlap offset.
-  void split_particle(std::size_t i, const Vec3& e) { split_particles({{i, e}}); }
-  /// Several splits at once (distinct particles), with one rebuild of the lists.
-  void split_particles(const std::vector<std::pair<std::size_t, Vec3>>& splits);
   /// Number of list rebuilds so far.
-  std::int64_t n_rebuilds() const { return n_rebuilds_; }
+  std::int64_t n_rebuilds() const { return lists_.rebuilds(); }
 
-  const std::vector<ParticlePair>& pairs() const { return pairs_; }
-  const std::vector<WallPair>& wall_pairs() const { return wall_pairs_; }
+  const std::vector<ParticlePair>& pairs() const { return lists_.pairs(); }
+  const std::vector<WallPair>& wall_pairs() const { return lists_.wall_pairs(); }
+  /// The lists themselves, for what changes the particles (crushing) and then rebuilds.
+  NeighbourList& lists() { return lists_; }
+  /// Rebuilds the lists now (wrapping positions into the cell), histories carried over.
+  void rebuild_lists();
   /// Branch vector r_ij = x_i - (x_j + H shift), m.
   Vec3 branch(const ParticlePair& p) const;
   /// Contact point minus the particle centre for a wall contact (on the wall plane), m.
@@ -131,27 +93,18 @@ class System {
   }
 
   // ---- exact state access for checkpoint/restart ----
-  struct ListState {
-    std::vector<Vec3> x_ref;
-    std::vector<double> a_ref;
-    Mat3 H_ref = Mat3::Identity();
-    std::array<double, WallBox::n_walls> wall_ref{};
-  };
-  const ListState& list_state() const { return ref_; }
+  using ListState = NeighbourList::Reference;
+  const ListState& list_state() const { return lists_.reference(); }
   /// Restores lists and references exactly as saved (no force evaluation).
-  void restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs,
-               ListState ref, std::int64_t n_rebuilds);
+  void restore(std::vector<ParticlePair> pairs, std::vector<WallPair> wall_pairs, ListState ref,
+               std::int64_t n_rebuilds) {
+    lists_.restore(std::move(pairs), std::move(wall_pairs), std::move(ref), n_rebuilds);
+  }
 
  private:
-  bool needs_rebuild() const;
-  void rebuild_lists();
   void compute_forces();
-  void wrap_positions();
 
-  std::vector<ParticlePair> pairs_;
-  std::vector<WallPair> wall_pairs_;
-  ListState ref_;
-  std::int64_t n_rebuilds_ = 0;
+  NeighbourList lists_;
 };
 
 }  // namespace fe2dem

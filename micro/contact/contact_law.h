@@ -33,9 +33,35 @@ struct ContactHistory {
   TangentialHistory sliding, rolling, torsion;
   MasticHistory mastic;
   /// Overlap the law does not see, m: the two fragments of a split particle start
-  /// overlapping (System::split_particle). It follows the overlap down as they separate,
+  /// overlapping (split_particles, crushing.h). It follows the overlap down as they separate,
   /// so they never push each other apart, and resist only renewed approach.
   double offset = 0;
+
+  /// As doubles, each sub-law's history in turn (normal, sliding, rolling, torsion, mastic)
+  /// and the offset: checkpoints and packed states go through this, so a new sub-law's
+  /// history is one more term here.
+  static constexpr std::size_t packed_size = NormalHistory::packed_size + 3 * TangentialHistory::packed_size +
+                                             MasticHistory::packed_size + 1;
+  void pack(double* out) const {
+    normal.pack(out);
+    out += NormalHistory::packed_size;
+    for (const TangentialHistory* t : {&sliding, &rolling, &torsion}) {
+      t->pack(out);
+      out += TangentialHistory::packed_size;
+    }
+    mastic.pack(out);
+    out[MasticHistory::packed_size] = offset;
+  }
+  void unpack(const double* in) {
+    normal.unpack(in);
+    in += NormalHistory::packed_size;
+    for (TangentialHistory* t : {&sliding, &rolling, &torsion}) {
+      t->unpack(in);
+      in += TangentialHistory::packed_size;
+    }
+    mastic.unpack(in);
+    offset = in[MasticHistory::packed_size];
+  }
 };
 
 /// Kinematics of one contact.
@@ -48,6 +74,22 @@ struct ContactKinematics {
   Vec3 omega_i;         ///< angular velocity of i, rad/s
   Vec3 omega_j;         ///< angular velocity of j (zero for a wall), rad/s
 };
+
+/// Lever arms a'_i, a'_j from the centres to the contact point: a' = a - delta/2 (the
+/// contact point splits the overlap), or against a wall a'_i = a_i - delta and a'_j = 0 (the
+/// point on the wall plane, so that the Love-Weber sum over contact points is the traction).
+struct ContactLevers {
+  double i = 0, j = 0;
+};
+template <bool wall>
+inline ContactLevers contact_levers(double a_i, double a_j, double delta) {
+  return {a_i - (wall ? delta : 0.5 * delta), wall ? 0.0 : a_j - 0.5 * delta};
+}
+/// Velocity of i's contact point relative to j's: v_i - v_j - (a'_i omega_i + a'_j omega_j) x n.
+inline Vec3 contact_point_velocity(const Vec3& v_ij, const Vec3& omega_i, const Vec3& omega_j,
+                                   const ContactLevers& a, const Vec3& n) {
+  return v_ij - (a.i * omega_i + a.j * omega_j).cross(n);
+}
 
 struct ContactForce {
   Vec3 force;            ///< on i, N
@@ -77,14 +119,10 @@ template <bool wall>
     k.delta -= h.offset;
     if (k.delta <= 0) return ContactForce{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0};
   }
-  // The contact point splits the overlap between two spheres; against a wall it lies on
-  // the wall plane, so that the Love-Weber sum over contact points is the wall traction.
-  const double ai = k.a_i - (wall ? k.delta : 0.5 * k.delta);
-  const double aj = wall ? 0.0 : k.a_j - 0.5 * k.delta;
+  const ContactLevers lever = contact_levers<wall>(k.a_i, k.a_j, k.delta);
+  const double ai = lever.i, aj = lever.j;
   const Vec3& n = k.n;
-
-  // Relative velocity of the contact point (i minus j).
-  const Vec3 v_c = k.v_ij - (ai * k.omega_i + aj * k.omega_j).cross(n);
+  const Vec3 v_c = contact_point_velocity(k.v_ij, k.omega_i, k.omega_j, lever, n);
   const double delta_dot = -v_c.dot(n);
 
   ContactForce out;

@@ -19,14 +19,17 @@ double LudingNormalParams::k2(double delta_max, double delta_star) const {
   return k1 + (k2_max - k1) * delta_max / delta_star;
 }
 
+UnloadingLine luding_unloading_line(const LudingNormalParams& p, double delta_max, double delta_star) {
+  const double k2 = p.k2(delta_max, delta_star);
+  return {k2, std::min(delta_max, delta_star) * (1.0 - p.k1 / k2)};
+}
+
 double luding_hysteretic_force(const LudingNormalParams& p, double delta, double delta_star,
                                NormalHistory& h) {
   // Loading: the overlap exceeds the largest one so far; the point moves along k1 (or,
   // past delta*_max, along the k2* line that continues it).
   if (delta > h.delta_max) h.delta_max = delta;
-  const double k2 = p.k2(h.delta_max, delta_star);
-  const double delta0 = std::min(h.delta_max, delta_star) * (1.0 - p.k1 / k2);
-  const double f = k2 * (delta - delta0);
+  const double f = luding_unloading_line(p, h.delta_max, delta_star).force(delta);
   if (f >= -p.kc * delta) return f;
   // Adhesive branch. Lower delta_max so that the k2(delta_max) line through the current
   // point is the reloading line: k2(s) (delta - s (1 - k1/k2(s))) = -kc delta.
@@ -43,12 +46,22 @@ double luding_hysteretic_force(const LudingNormalParams& p, double delta, double
   return -p.kc * delta;
 }
 
+double luding_normal_slope(const LudingNormalParams& p, const NormalHistory& h, double delta, double a_i,
+                           double a_j, int loading) {
+  if (p.is_linear()) return p.k1;
+  const double ds = p.delta_star(a_i, a_j);
+  if (loading < 0) loading = delta >= h.delta_max * (1 - 1e-12);
+  if (loading) return h.delta_max < ds ? p.k1 : p.k2_max;
+  const UnloadingLine line = luding_unloading_line(p, h.delta_max, ds);
+  return line.force(delta) >= -p.kc * delta ? line.k2 : -p.kc;  // unloading / adhesive
+}
+
 double luding_normal_energy(const LudingNormalParams& p, double delta, double delta_star,
                             const NormalHistory& h) {
   if (p.is_linear()) return 0.5 * p.k1 * delta * delta;
-  const double k2 = p.k2(h.delta_max, delta_star);
-  const double d = delta - std::min(h.delta_max, delta_star) * (1.0 - p.k1 / k2);
-  return 0.5 * k2 * d * d;
+  const UnloadingLine line = luding_unloading_line(p, h.delta_max, delta_star);
+  const double d = delta - line.delta0;
+  return 0.5 * line.k2 * d * d;
 }
 
 }  // namespace fe2dem

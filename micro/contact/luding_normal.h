@@ -11,6 +11,8 @@
 // f = k delta + gamma_n d(delta)/dt (kc and phi are then meaningless and ignored).
 // With constant_k2 the unloading stiffness is k2* whatever delta_max (Walton & Braun 1986).
 
+#include <cstddef>
+
 namespace fe2dem {
 
 /// Parameters of the normal law. Stiffnesses in N/m, viscosity in kg/s.
@@ -34,7 +36,19 @@ struct LudingNormalParams {
 /// adhesive branch so that reloading is continuous).
 struct NormalHistory {
   double delta_max = 0;  ///< m
+  /// As doubles, for checkpoints and packed states.
+  static constexpr std::size_t packed_size = 1;
+  void pack(double* out) const { out[0] = delta_max; }
+  void unpack(const double* in) { delta_max = in[0]; }
 };
+
+/// The un-/reloading line through the largest overlap reached, f = k2 (delta - delta_0):
+/// k2 = k2(delta_max) and delta_0 = min(delta_max, delta*_max) (1 - k1/k2) (eqs. 18-19).
+struct UnloadingLine {
+  double k2 = 0, delta0 = 0;
+  double force(double delta) const { return k2 * (delta - delta0); }
+};
+UnloadingLine luding_unloading_line(const LudingNormalParams& p, double delta_max, double delta_star);
 
 /// The hysteretic part of the elasto-plastic law (k1 != k2*); updates the history.
 double luding_hysteretic_force(const LudingNormalParams& p, double delta, double delta_star,
@@ -57,6 +71,14 @@ struct NormalForce {
                        : luding_hysteretic_force(p, delta, p.delta_star(a_i, a_j), h);
   return {f, f + p.gamma * delta_dot};
 }
+
+/// The slope df/d(delta) of the law at overlap delta with history h (as the last force call
+/// left it), between spheres a_i, a_j: k1 on first loading below delta*_max, k2* beyond,
+/// k2(delta_max) on the un-/reloading line, -kc on the adhesive branch; the stiffness of the
+/// contact in the network tangent. `loading` 1 / 0 says whether the contact is on its
+/// first-loading curve; -1 decides it from the history (delta >= delta_max).
+double luding_normal_slope(const LudingNormalParams& p, const NormalHistory& h, double delta, double a_i,
+                           double a_j, int loading = -1);
 
 /// Elastic energy recoverable along the current unloading branch, 1/2 k2 (delta - delta0)^2
 /// (1/2 k delta^2 for the linear law), J, for the history left by the last force call.

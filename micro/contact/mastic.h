@@ -12,6 +12,7 @@
 // The binder's relaxation time follows the time-temperature superposition of bitumen,
 // tau(T) = tau_ref a_T(T), here with the Arrhenius shift ln a_T = E_a / R (1/T - 1/T_ref).
 #include <cmath>
+#include <cstddef>
 
 namespace fe2dem {
 
@@ -23,6 +24,10 @@ struct MasticParams {
 
 struct MasticHistory {
   double force = 0;  ///< Maxwell force, N, positive = repulsive
+  /// As doubles, for checkpoints and packed states.
+  static constexpr std::size_t packed_size = 1;
+  void pack(double* out) const { out[0] = force; }
+  void unpack(const double* in) { force = in[0]; }
 };
 
 /// Advances the Maxwell force over dt at overlap rate `delta_dot` (m/s); returns it.

@@ -11,6 +11,7 @@
 // axis (torsion) as the contact rotates, with its length preserved.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "base/types.h"
 
@@ -30,6 +31,16 @@ struct TangentialParams {
 struct TangentialHistory {
   Vec3 spring = Vec3::Zero();  ///< xi, m
   bool sliding = false;        ///< in dynamic (slip) state
+  /// As doubles, for checkpoints and packed states: the spring, then the slip flag.
+  static constexpr std::size_t packed_size = 4;
+  void pack(double* out) const {
+    for (int d = 0; d < 3; ++d) out[d] = spring[d];
+    out[3] = sliding ? 1.0 : 0.0;
+  }
+  void unpack(const double* in) {
+    spring = Vec3(in[0], in[1], in[2]);
+    sliding = in[3] != 0.0;
+  }
 };
 
 /// Which subspace the spring lives in: the plane normal to n, or the axis n.

@@ -10,7 +10,8 @@ namespace fe2dem {
 
 namespace {
 
-constexpr const char* kFormat = "fe2dem-dem-checkpoint-2";
+// 3: contact records packed by sub-law (ContactRecord::pack).
+constexpr const char* kFormat = "fe2dem-dem-checkpoint-3";
 
 std::vector<double> flat(const std::vector<Vec3>& v) {
   std::vector<double> out(3 * v.size());
@@ -37,37 +38,8 @@ Mat3 unflat_mat(const std::vector<double>& f) {
   return m;
 }
 
-// Contact histories: delta_max, 3 springs (9), 3 sliding flags, delta, fn, force (3),
-// Maxwell mastic force, overlap offset (split fragments).
-constexpr std::size_t kHistCols = 1 + 9 + 3 + 2 + 3 + 1 + 1;
-
-void pack_history(const ContactHistory& h, double delta, double fn, const Vec3& f, double* row) {
-  row[0] = h.normal.delta_max;
-  const TangentialHistory* t[3] = {&h.sliding, &h.rolling, &h.torsion};
-  for (int k = 0; k < 3; ++k) {
-    for (int d = 0; d < 3; ++d) row[1 + 3 * k + d] = t[k]->spring[d];
-    row[10 + k] = t[k]->sliding ? 1.0 : 0.0;
-  }
-  row[13] = delta;
-  row[14] = fn;
-  for (int d = 0; d < 3; ++d) row[15 + d] = f[d];
-  row[18] = h.mastic.force;
-  row[19] = h.offset;
-}
-
-void unpack_history(const double* row, ContactHistory& h, double& delta, double& fn, Vec3& f) {
-  h.normal.delta_max = row[0];
-  TangentialHistory* t[3] = {&h.sliding, &h.rolling, &h.torsion};
-  for (int k = 0; k < 3; ++k) {
-    for (int d = 0; d < 3; ++d) t[k]->spring[d] = row[1 + 3 * k + d];
-    t[k]->sliding = row[10 + k] != 0.0;
-  }
-  delta = row[13];
-  fn = row[14];
-  f = Vec3(row[15], row[16], row[17]);
-  h.mastic.force = row[18];
-  h.offset = row[19];
-}
+// Contact records as rows of ContactRecord::packed_size doubles (ContactRecord::pack).
+constexpr std::size_t kHistCols = ContactRecord::packed_size;
 
 void write_state(H5Group& g, const System& s) {
   const Particles& P = s.particles;
@@ -126,7 +98,7 @@ void write_state(H5Group& g, const System& s) {
                            std::int64_t(pr.shift[1]), std::int64_t(pr.shift[2]),
                            std::int64_t(pr.touching)})
       idx.push_back(v);
-    pack_history(pr.history, pr.delta, pr.fn, pr.force, &hist[k * kHistCols]);
+    pr.pack(&hist[k * kHistCols]);
   }
   l.write("pairs", idx, 6);
   l.write("pair_history", hist, kHistCols);
@@ -137,7 +109,7 @@ void write_state(H5Group& g, const System& s) {
     const WallPair& pr = wpairs[k];
     for (std::int64_t v : {std::int64_t(pr.i), std::int64_t(pr.wall), std::int64_t(pr.touching)})
       widx.push_back(v);
-    pack_history(pr.history, pr.delta, pr.fn, pr.force, &whist[k * kHistCols]);
+    pr.pack(&whist[k * kHistCols]);
   }
   l.write("wall_pairs", widx, 3);
   l.write("wall_pair_history", whist, kHistCols);
@@ -150,8 +122,9 @@ void write_state(H5Group& g, const System& s) {
 
 void read_state(const H5Group& g, System& s, bool keep_time) {
   const std::string format = g.read_string("format");
-  FE2DEM_CHECK(format == kFormat, "unsupported checkpoint format '" << format << "' (expected "
-                                                                      << kFormat << ")");
+  FE2DEM_CHECK(format == kFormat, "unsupported checkpoint format '"
+                                      << format << "' (expected " << kFormat
+                                      << "; a file of an earlier version: run the deck that wrote it again)");
   Particles& P = s.particles;
   auto p = g.open_group("particles");
   P = Particles{};
@@ -209,7 +182,7 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
     pr.j = static_cast<std::uint32_t>(idx[6 * k + 1]);
     pr.shift = Int3(int(idx[6 * k + 2]), int(idx[6 * k + 3]), int(idx[6 * k + 4]));
     pr.touching = idx[6 * k + 5] != 0;
-    unpack_history(&hist[k * kHistCols], pr.history, pr.delta, pr.fn, pr.force);
+    pr.unpack(&hist[k * kHistCols]);
   }
   const auto widx = l.read_ints("wall_pairs", 3);
   const auto whist = l.read_doubles("wall_pair_history", kHistCols);
@@ -219,7 +192,7 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
     pr.i = static_cast<std::uint32_t>(widx[3 * k]);
     pr.wall = int(widx[3 * k + 1]);
     pr.touching = widx[3 * k + 2] != 0;
-    unpack_history(&whist[k * kHistCols], pr.history, pr.delta, pr.fn, pr.force);
+    pr.unpack(&whist[k * kHistCols]);
   }
   System::ListState ref;
   ref.x_ref = unflat(l.read_doubles("x_ref", 3));
@@ -331,6 +304,31 @@ void load_sample(const std::string& path, bool periodic, System& s) {
   read_state(g, s, false);
 }
 
+void adopt_sample(const System& prepared, System& s) {
+  FE2DEM_CHECK(prepared.walls.has_value() == s.walls.has_value() && prepared.cell.has_value() == s.cell.has_value(),
+               "the prepared sample's boundary (" << (prepared.cell ? "periodic cell" : "wall box")
+                                                  << ") does not match the deck's");
+  s.particles = prepared.particles;
+  if (prepared.walls) {
+    for (int k = 0; k < WallBox::n_walls; ++k) {
+      const Wall& from = prepared.walls->wall(k);
+      Wall& wl = s.walls->wall(k);
+      wl.position = from.position;
+      wl.stage_start_position = from.position;
+      wl.velocity = 0.0;
+      wl.force = from.force;
+    }
+    s.walls->set_stage_t0(0.0);
+  }
+  if (prepared.cell) s.cell->set_H(prepared.cell->H());
+  s.restore(prepared.pairs(), prepared.wall_pairs(), prepared.list_state(), prepared.n_rebuilds());
+  // A new experiment on a prepared sample: its own clock and the deck's density.
+  s.time = 0;
+  s.step = 0;
+  s.growing = false;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) s.particles.set_radius(i, s.particles.radius[i], s.density);
+}
+
 void pack_system(const System& s, std::vector<double>& o) {
   FE2DEM_CHECK(s.cell && !s.walls, "only periodic DEM systems are packed");
   const Particles& P = s.particles;
@@ -357,7 +355,7 @@ void pack_system(const System& s, std::vector<double>& o) {
     for (double v : {double(pr.i), double(pr.j), double(pr.shift[0]), double(pr.shift[1]),
                      double(pr.shift[2]), pr.touching ? 1.0 : 0.0})
       o.push_back(v);
-    pack_history(pr.history, pr.delta, pr.fn, pr.force, row);
+    pr.pack(row);
     o.insert(o.end(), row, row + kHistCols);
   }
   const System::ListState& ref = s.list_state();
@@ -397,7 +395,7 @@ const double* unpack_system(const double* in, const double* end, System& s) {
     pr.shift = shift.cast<int>();
     pr.touching = r.next() != 0.0;
     FE2DEM_CHECK(r.end - r.p >= std::ptrdiff_t(kHistCols), "packed DEM state is truncated");
-    unpack_history(r.p, pr.history, pr.delta, pr.fn, pr.force);
+    pr.unpack(r.p);
     r.p += kHistCols;
   }
   System::ListState ref;

@@ -36,6 +36,9 @@ RunPosition read_run_position(const std::string& path);
 /// Reads a prepared sample (a checkpoint of another run) as the starting state of a new
 /// run: particles, boundary geometry and contact histories; time and step restart at 0.
 void load_sample(const std::string& path, bool periodic, System& s);
+/// The same from a system in memory (the final state of a preparation run): what
+/// load_sample gives for that state's checkpoint, without the file.
+void adopt_sample(const System& prepared, System& s);
 
 /// The state of a periodic system (as a checkpoint holds it) appended to `out` as doubles,
 /// for material points that travel through MPI and macro checkpoints.

@@ -12,10 +12,11 @@
 #include <random>
 #include <sstream>
 
-#include "base/error.h"
-#include "micro/io/checkpoint.h"
 #include "base/csv_table.h"
+#include "base/error.h"
 #include "base/input.h"
+#include "micro/contact/sublaws.h"
+#include "micro/io/checkpoint.h"
 #include "base/output.h"
 
 namespace fe2dem {
@@ -41,64 +42,17 @@ Units read_units(InputMap& root) {
   return u;
 }
 
-void read_normal(InputMap& m, LudingNormalParams& p) {
-  const std::string law = m.choice("law", {"luding", "linear"}, "luding");
-  if (law == "linear") {
-    p.k1 = p.k2_max = m.number("k", dims::stiffness, Range::positive());
-    p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(), 0.0);
-    m.finish();
-    return;
-  }
-  p.k1 = m.number("k1", dims::stiffness, Range::positive());
-  p.k2_max = m.number("k2_max", dims::stiffness, Range::positive());
-  if (p.k1 > p.k2_max) {
-    std::ostringstream os;
-    os << "k1 <= k2_max (the plastic loading stiffness cannot exceed the elastic one; k2_max = "
-       << p.k2_max / m.units().to_si(dims::stiffness) << ")";
-    m.fail("k1", os.str());
-  }
-  p.kc = m.number("kc", dims::stiffness, Range::non_negative(), 0.0);
-  p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(), 0.0);
-  p.constant_k2 = m.choice("k2", {"luding", "constant"}, "luding") == "constant";
-  if (!p.is_linear() && !p.constant_k2) {
-    p.phi = m.number("phi", dims::none, Range::open(0.0, 1.0));
-  } else {
-    p.phi = m.number("phi", dims::none, Range::open(0.0, 1.0), 0.1);
-  }
-  m.finish();
-}
-
-void read_tangential(InputMap& m, TangentialParams& p) {
-  p.k = m.number("k", dims::stiffness, Range::non_negative(), p.k / m.units().to_si(dims::stiffness));
-  if (m.has("mu")) {
-    p.mu_static = p.mu_dynamic = m.number("mu", dims::none, Range::non_negative());
-  } else {
-    p.mu_static = m.number("mu_static", dims::none, Range::non_negative(), p.mu_static);
-    p.mu_dynamic = m.number("mu_dynamic", dims::none, Range::non_negative(), p.mu_static);
-  }
-  if (p.mu_dynamic > p.mu_static)
-    m.fail("mu_dynamic", "mu_dynamic <= mu_static (" + std::to_string(p.mu_static) + ")");
-  p.gamma = m.number("gamma", dims::viscosity, Range::non_negative(),
-                     p.gamma / m.units().to_si(dims::viscosity));
-  m.finish();
-}
-
+// The sub-laws by slot, each read by the sub-law its `law:` names (micro/contact/sublaws.h).
 void read_law(InputMap& m, ContactLaw& law, bool normal_required) {
   if (normal_required || m.has("normal")) {
     auto n = m.map("normal");
-    read_normal(n, law.normal);
+    read_sublaw(ContactSlot::Normal, n, law);
   }
   const std::string limit = m.choice("coulomb_limit", {"with_adhesion", "repulsive"},
                                      law.adhesion_in_friction ? "with_adhesion" : "repulsive");
   law.adhesion_in_friction = limit == "with_adhesion";
-  for (auto [key, target] : {std::pair{"sliding", &law.sliding}, std::pair{"rolling", &law.rolling},
-                             std::pair{"torsion", &law.torsion}})
-    if (auto t = m.optional_map(key)) read_tangential(*t, *target);
-  if (auto t = m.optional_map("mastic")) {
-    law.mastic.k = t->number("k", dims::stiffness, Range::non_negative());
-    law.mastic.tau = t->number("tau", dims::time, Range::positive());
-    t->finish();
-  }
+  for (const ContactSlot slot : {ContactSlot::Sliding, ContactSlot::Rolling, ContactSlot::Torsion, ContactSlot::Mastic})
+    if (auto t = m.optional_map(slot_key(slot))) read_sublaw(slot, *t, law);
 }
 
 WallMotion read_motion(InputMap& w) {

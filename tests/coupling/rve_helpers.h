@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "coupling/rve_spec.h"
+#include "micro/io/deck.h"
+#include "micro/run.h"
 
 namespace fe2dem::test {
 
@@ -32,8 +34,15 @@ inline std::filesystem::path small_sample_dir() {
 /// checkpoint is small_sample_dir() / "final.h5".
 inline const System& small_sample() {
   static const std::unique_ptr<System> s = [] {
+    // The sample deck's run with its outputs (the tests' decks read its final.h5).
     std::filesystem::remove_all(small_sample_dir());
-    return std::make_unique<System>(prepare_rve_sample(small_rve_spec(), small_sample_dir(), nullptr));
+    RveSpec spec = small_rve_spec();
+    Deck prep = load_deck(spec.deck, spec.deck_overrides);
+    RunOptions opt;
+    opt.out = small_sample_dir();
+    run_dem(prep, opt);
+    spec.sample = (small_sample_dir() / "final.h5").string();
+    return std::make_unique<System>(prepare_rve_sample(spec, nullptr));
   }();
   return *s;
 }

@@ -33,7 +33,7 @@ TEST(Crushing, SplitConservesMassAndMomentumAndTheFragmentsDoNotRepel) {
   const double m = s.particles.mass[0];
   const Vec3 p0 = m * s.particles.v[0];
   const double vol = std::pow(0.004, 3);
-  s.split_particle(0, Vec3(0, 0, 1));
+  split_particles(s, {{0, Vec3(0, 0, 1)}});
   ASSERT_EQ(s.particles.size(), 3u);
   const std::size_t j = 2;
   EXPECT_DOUBLE_EQ(s.particles.mass[0] + s.particles.mass[j], m);
