@@ -33,18 +33,10 @@ std::string Range::describe() const {
 }
 
 namespace {
-// Sets root[path] = value for a dotted path with optional [index] parts.
-void apply_override(YAML::Node root, const std::string& file, const std::string& spec) {
-  const auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0)
-    FE2DEM_FAIL("override '" << spec << "' for " << file << ": expected KEY.PATH=VALUE");
-  const std::string path = spec.substr(0, eq);
-  YAML::Node value;
-  try {
-    value = YAML::Load(spec.substr(eq + 1));
-  } catch (const YAML::Exception& e) {
-    FE2DEM_FAIL("override '" << spec << "': the value is not valid YAML: " << e.msg);
-  }
+// Sets root[path] = value for a dotted path with optional [index] parts; `spec` names the
+// override in errors.
+void set_value(YAML::Node root, const std::string& file, const std::string& path, const YAML::Node& value,
+               const std::string& spec) {
   std::vector<std::pair<std::string, int>> parts;  // key, index (-1: none)
   std::size_t start = 0;
   while (start <= path.size()) {
@@ -86,9 +78,24 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     cur.reset(next);
   }
 }
+
+// Applies an override "KEY.PATH=VALUE" (VALUE is YAML).
+void apply_override(YAML::Node root, const std::string& file, const std::string& spec) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    FE2DEM_FAIL("override '" << spec << "' for " << file << ": expected KEY.PATH=VALUE");
+  YAML::Node value;
+  try {
+    value = YAML::Load(spec.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    FE2DEM_FAIL("override '" << spec << "': the value is not valid YAML: " << e.msg);
+  }
+  set_value(root, file, spec.substr(0, eq), value, spec);
+}
 }  // namespace
 
-InputMap InputMap::load(const std::string& file, const std::vector<std::string>& overrides) {
+InputMap InputMap::load(const std::string& file, const std::vector<std::string>& overrides,
+                        const std::vector<InputOverride>& typed) {
   FE2DEM_CHECK(std::filesystem::exists(file), "input file '" << file << "' does not exist");
   YAML::Node root;
   try {
@@ -99,6 +106,7 @@ InputMap InputMap::load(const std::string& file, const std::vector<std::string>&
   }
   if (!root.IsMap()) FE2DEM_FAIL(file << ": expected a YAML map of keys at the top level");
   for (const std::string& o : overrides) apply_override(root, file, o);
+  for (const InputOverride& o : typed) set_value(root, file, o.path, o.value, o.path + " (set by the program)");
   auto echo = std::make_shared<nlohmann::json>(nlohmann::json::object());
   InputMap m(root, file, "", echo.get());
   m.root_echo_ = echo;

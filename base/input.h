@@ -30,11 +30,21 @@ struct Range {
   std::string describe() const;
 };
 
+/// A value a program sets in an input, by key path ("a.b[2].c", as for --set): the value as
+/// a YAML node built from typed values, so that nothing is formatted and parsed again by
+/// the caller; it is then read and validated as if the file said it.
+struct InputOverride {
+  std::string path;
+  YAML::Node value;
+};
+
 class InputMap {
  public:
-  /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML); throws
-  /// fe2dem::Error on unreadable or malformed YAML or an override that does not fit.
-  static InputMap load(const std::string& file, const std::vector<std::string>& overrides = {});
+  /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML) and then the
+  /// typed ones; throws fe2dem::Error on unreadable or malformed YAML or an override that
+  /// does not fit.
+  static InputMap load(const std::string& file, const std::vector<std::string>& overrides = {},
+                       const std::vector<InputOverride>& typed = {});
   InputMap(YAML::Node node, std::string file, std::string path, nlohmann::json* echo);
 
   const std::string& file() const { return file_; }

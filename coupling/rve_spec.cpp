@@ -44,25 +44,25 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
   return s;
 }
 
-std::vector<std::string> variant_overrides(const RveSpec& spec, int k) {
-  std::vector<std::string> o = spec.deck_overrides;
-  if (k == 0) return o;
-  const Deck d = load_deck(spec.deck, o);
+RveSpec variant_spec(const RveSpec& spec, int k) {
+  RveSpec v = spec;
+  if (k == 0) return v;
+  const Deck d = load_deck(spec.deck, spec.deck_overrides, spec.deck_settings);
   FE2DEM_CHECK(!d.sample_from && d.as_read["sample"].contains("generate"),
                spec.deck << ": RVE variants re-seed sample.generate; this deck does not generate its sample");
-  o.push_back("sample.generate.seed=" + std::to_string(d.seed + std::uint64_t(k)));
-  return o;
+  v.deck_settings.sample_seed = d.seed + std::uint64_t(k);
+  return v;
 }
 
 System prepare_rve_sample(const RveSpec& spec, std::ostream* log) {
-  Deck d = load_deck(spec.deck, spec.deck_overrides);
+  Deck d = load_deck(spec.deck, spec.deck_overrides, spec.deck_settings);
   FE2DEM_CHECK(d.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
   std::string source = spec.sample ? *spec.sample : spec.deck;
   if (spec.sample) {
     load_sample(*spec.sample, true, d.system);
   } else {
     // The deck's run, kept in memory: its final state is the sample.
-    Deck prep = load_deck(spec.deck, spec.deck_overrides);
+    Deck prep = load_deck(spec.deck, spec.deck_overrides, spec.deck_settings);
     if (log) *log << "[rve] preparing the sample: " << spec.deck << std::endl;
     RunOptions opt;
     opt.write_outputs = false;
@@ -83,8 +83,7 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std:
   MPI_Comm_size(comm, &size);
   std::vector<System> samples;
   for (int k = 0; k < spec.variants; ++k) {
-    RveSpec vk = spec;
-    vk.deck_overrides = variant_overrides(spec, k);
+    const RveSpec vk = variant_spec(spec, k);
     const int owner = k % size;
     std::vector<double> packed;
     std::optional<System> mine;
@@ -106,7 +105,7 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std:
     packed.resize(std::size_t(n));
     MPI_Bcast(packed.data(), int(n), MPI_DOUBLE, owner, comm);
     if (!mine) {
-      Deck d = load_deck(vk.deck, vk.deck_overrides);
+      Deck d = load_deck(vk.deck, vk.deck_overrides, vk.deck_settings);
       const double* end = unpack_system(packed.data(), packed.data() + packed.size(), d.system);
       FE2DEM_CHECK(end == packed.data() + packed.size(), "RVE sample " << k << ": packed state mismatch");
       mine = std::move(d.system);

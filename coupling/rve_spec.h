@@ -15,12 +15,14 @@
 
 #include "coupling/dem_rve.h"
 #include "base/input.h"
+#include "micro/io/deck.h"
 
 namespace fe2dem {
 
 struct RveSpec {
   std::string deck;                       ///< DEM deck of the sample (path as resolved)
-  std::vector<std::string> deck_overrides;  ///< "KEY=VALUE" applied to it
+  std::vector<std::string> deck_overrides;  ///< "KEY=VALUE" applied to it (the map's `set`)
+  DeckSettings deck_settings;               ///< and then these (a variant's seed)
   std::optional<std::string> sample;      ///< prepared checkpoint (path as resolved)
   std::shared_ptr<DemRveSettings> settings = std::make_shared<DemRveSettings>();
   /// Number of samples: variant k > 0 is the deck re-seeded, sample.generate.seed + k
@@ -35,8 +37,8 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir);
 /// running spec.deck in memory (its final state is the sample). Progress to `log`.
 System prepare_rve_sample(const RveSpec& spec, std::ostream* log);
 
-/// The deck overrides of variant k (spec.deck_overrides, and for k > 0 the new seed).
-std::vector<std::string> variant_overrides(const RveSpec& spec, int k);
+/// The spec of variant k: spec itself for k = 0, the deck re-seeded (its seed + k) else.
+RveSpec variant_spec(const RveSpec& spec, int k);
 
 /// The prepared samples of every variant, on every rank of `comm`: variant k is prepared
 /// (or read, for a given sample) by rank k mod size and broadcast packed, so that the

@@ -72,11 +72,10 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
     const double side_eq = t.mold_diameter * std::sqrt(M_PI) / 2;
     const double height = st.box * t.l0 / side_eq;
     const long long count = std::max<long long>(8, std::llround(st.particles_per_box * height / st.box));
-    std::ostringstream box, n;
-    box.precision(17);
-    box << "boundary.walls.box=[" << st.box << "," << st.box << "," << height << "]";
-    n << "sample.generate.count=" << count;
-    Deck deck = load_deck(st.model, {box.str(), n.str()});
+    DeckSettings size;
+    size.wall_box = Vec3(st.box, st.box, height);
+    size.sample_count = count;
+    Deck deck = load_deck(st.model, {}, size);
     FE2DEM_CHECK(deck.system.walls.has_value(),
                  st.model << ": the diagnosis model deck needs a wall box (boundary.walls)");
     FE2DEM_CHECK(!deck.stages.empty(), st.model << ": the model deck needs its preparation stage");

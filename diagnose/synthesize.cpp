@@ -93,7 +93,6 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   noise.finish();
 
   OutputDir out(out_dir);
-  fs::create_directories(out.path("model"));
   ForwardModel fm(d, log);
   const Mechanism* mech = nullptr;
   std::string mech_name = "none";

@@ -237,8 +237,16 @@ void read_particles_csv(InputMap& sample, System& s) {
 
 }  // namespace
 
-Deck load_deck(const std::string& file, const std::vector<std::string>& overrides) {
-  InputMap root = InputMap::load(file, overrides);
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides, const DeckSettings& settings) {
+  std::vector<InputOverride> typed;
+  if (settings.wall_box) {
+    YAML::Node box(YAML::NodeType::Sequence);
+    for (int d = 0; d < 3; ++d) box.push_back((*settings.wall_box)[d]);
+    typed.push_back({"boundary.walls.box", box});
+  }
+  if (settings.sample_count) typed.push_back({"sample.generate.count", YAML::Node(*settings.sample_count)});
+  if (settings.sample_seed) typed.push_back({"sample.generate.seed", YAML::Node(*settings.sample_seed)});
+  InputMap root = InputMap::load(file, overrides, typed);
   Deck d;
   d.file = file;
   d.units = read_units(root);

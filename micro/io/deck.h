@@ -61,9 +61,18 @@ struct Deck {
   nlohmann::json as_read;          ///< the deck as understood, defaults filled in
 };
 
+/// Values a program sets on a deck (the diagnosis's model boxes, RVE variants' seeds),
+/// typed; read and validated where the deck reads them, as if it said them.
+struct DeckSettings {
+  std::optional<Vec3> wall_box;                ///< boundary.walls.box, m
+  std::optional<long long> sample_count;       ///< sample.generate.count
+  std::optional<std::uint64_t> sample_seed;    ///< sample.generate.seed
+};
+
 /// Reads and validates a deck, after overrides "KEY.PATH=VALUE" (e.g.
-/// "sample.generate.count=125", "stages[2].duration=0.5"); throws fe2dem::Error naming
-/// file, line, key and value.
-Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {});
+/// "sample.generate.count=125", "stages[2].duration=0.5") and then `settings`; throws
+/// fe2dem::Error naming file, line, key and value.
+Deck load_deck(const std::string& file, const std::vector<std::string>& overrides = {},
+               const DeckSettings& settings = {});
 
 }  // namespace fe2dem

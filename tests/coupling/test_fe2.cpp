@@ -210,10 +210,12 @@ TEST(Fe2, VariantsAreDrawnByPositionAndReseeded) {
 
   RveSpec spec = test::small_rve_spec();
   spec.variants = 3;
-  EXPECT_EQ(variant_overrides(spec, 0), spec.deck_overrides);
-  const std::vector<std::string> o2 = variant_overrides(spec, 2);
-  ASSERT_EQ(o2.size(), spec.deck_overrides.size() + 1);
-  EXPECT_EQ(o2.back(), "sample.generate.seed=13");  // the deck's seed 11, + 2
+  EXPECT_FALSE(variant_spec(spec, 0).deck_settings.sample_seed);
+  const RveSpec v2 = variant_spec(spec, 2);
+  EXPECT_EQ(v2.deck_overrides, spec.deck_overrides);
+  ASSERT_TRUE(v2.deck_settings.sample_seed);
+  EXPECT_EQ(*v2.deck_settings.sample_seed, 13u);  // the deck's seed 11, + 2
+  EXPECT_EQ(load_deck(v2.deck, v2.deck_overrides, v2.deck_settings).seed, 13u);
 }
 
 // Checkpoint at step 2, restart, and the run continues as the uninterrupted one, bit for
