@@ -184,8 +184,7 @@ void Boundaries::release(std::size_t b) {
 }
 
 void Boundaries::set_released(const std::vector<char>& flags) {
-  FE2DEM_CHECK(flags.size() == released_.size(),
-               "checkpoint has " << flags.size() << " boundaries, the deck " << released_.size());
+  FE2DEM_ASSERT(flags.size() == released_.size(), flags.size() << " released flags for " << released_.size() << " boundaries");
   released_ = flags;
   rebuild_constraints();
 }

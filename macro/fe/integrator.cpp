@@ -62,9 +62,15 @@ void ElementIntegrator::commit() {
   for (auto& m : mp_) m->commit();
 }
 
+void ElementIntegrator::element_dofs(int c, std::vector<PetscInt>& idx) const {
+  const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell();
+  const std::vector<PetscInt>& gdof = mesh_.cell_global_dofs();
+  for (int a = 0; a < nn; ++a)
+    for (int i = 0; i < dim; ++i) idx[a * dim + i] = gdof[c * nn + a] + i;
+}
+
 double ElementIntegrator::assemble_force(Vec f) const {
   const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
-  const std::vector<PetscInt>& gdof = mesh_.cell_global_dofs();
   double flux = 0;
   FE2DEM_PETSC(VecSet(f, 0));
   std::vector<PetscInt> idx(static_cast<std::size_t>(nn * dim));
@@ -83,8 +89,7 @@ double ElementIntegrator::assemble_force(Vec f) const {
           fe[a * dim + i] += s * w;
         }
     }
-    for (int a = 0; a < nn; ++a)
-      for (int i = 0; i < dim; ++i) idx[a * dim + i] = gdof[c * nn + a] + i;
+    element_dofs(c, idx);
     for (double v : fe) flux += v * v;
     FE2DEM_PETSC(VecSetValues(f, nn * dim, idx.data(), fe.data(), ADD_VALUES));
   }
@@ -96,7 +101,6 @@ double ElementIntegrator::assemble_force(Vec f) const {
 void ElementIntegrator::assemble_jacobian(Mat A) const {
   const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
   const int nd = nn * dim;
-  const std::vector<PetscInt>& gdof = mesh_.cell_global_dofs();
   FE2DEM_PETSC(MatZeroEntries(A));
   std::vector<PetscInt> idx(static_cast<std::size_t>(nd));
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Ke(nd, nd);
@@ -124,8 +128,7 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
             }
         }
     }
-    for (int a = 0; a < nn; ++a)
-      for (int i = 0; i < dim; ++i) idx[a * dim + i] = gdof[c * nn + a] + i;
+    element_dofs(c, idx);
     FE2DEM_PETSC(MatSetValues(A, nd, idx.data(), nd, idx.data(), Ke.data(), ADD_VALUES));
   }
   FE2DEM_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));

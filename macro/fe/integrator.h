@@ -52,6 +52,9 @@ class ElementIntegrator {
   const std::vector<std::unique_ptr<MaterialPoint>>& material_points() const { return mp_; }
 
  private:
+  /// The global rows of cell c's nodal components, node-major (nodes x dim values).
+  void element_dofs(int c, std::vector<PetscInt>& idx) const;
+
   const FeMesh& mesh_;
   std::vector<std::unique_ptr<MaterialPoint>> mp_;
   std::vector<MaterialResponse> resp_;

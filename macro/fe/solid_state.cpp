@@ -84,11 +84,13 @@ void Solid::load_state(const H5Group* g) {
   FE2DEM_PETSC(VecScatterDestroy(&sc));
   FE2DEM_PETSC(VecDestroy(&X0));
   FE2DEM_PETSC(VecCopy(Xn_, X_));
-  std::int64_t nb = g ? std::int64_t(g->read_ints("released").size()) : 0;
+  // Rank 0 reads; the count travels first, so that a mismatch stops every rank.
+  std::vector<std::int64_t> rel;
+  if (g) rel = g->read_ints("released");
+  std::int64_t nb = std::int64_t(rel.size());
   MPI_Bcast(&nb, 1, MPI_INT64_T, 0, comm_);
   FE2DEM_CHECK(nb == std::int64_t(bnd_->size()), "checkpoint has " << nb << " boundaries, the deck " << bnd_->size());
-  std::vector<std::int64_t> rel(bnd_->size(), 0);
-  if (g) rel = g->read_ints("released");
+  rel.resize(bnd_->size());
   MPI_Bcast(rel.data(), static_cast<int>(rel.size()), MPI_INT64_T, 0, comm_);
   std::vector<char> flags(rel.size());
   for (std::size_t b = 0; b < rel.size(); ++b) flags[b] = rel[b] != 0;

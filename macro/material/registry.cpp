@@ -28,10 +28,6 @@ void MaterialRegistry::add(const std::string& name, MaterialFactory factory) {
   entries_.emplace_back(name, std::move(factory));
 }
 
-bool MaterialRegistry::has(const std::string& name) const {
-  return std::any_of(entries_.begin(), entries_.end(), [&](const auto& e) { return e.first == name; });
-}
-
 std::vector<std::string> MaterialRegistry::names() const {
   std::vector<std::string> n;
   for (const auto& e : entries_) n.push_back(e.first);
@@ -39,9 +35,8 @@ std::vector<std::string> MaterialRegistry::names() const {
   return n;
 }
 
-std::shared_ptr<const MaterialModel> MaterialRegistry::read(InputMap& m, const std::filesystem::path& deck_dir,
-                                                            const std::string& default_model) const {
-  const std::string model = m.choice("model", names(), default_model);
+std::shared_ptr<const MaterialModel> MaterialRegistry::read(InputMap& m, const std::filesystem::path& deck_dir) const {
+  const std::string model = m.choice("model", names(), "cam_clay");
   for (const auto& [n, f] : entries_)
     if (n == model) {
       std::shared_ptr<const MaterialModel> mm = f(m, deck_dir);

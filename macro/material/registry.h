@@ -49,13 +49,11 @@ class MaterialRegistry {
   static MaterialRegistry& instance();
   /// Adds (or replaces) `name`.
   void add(const std::string& name, MaterialFactory factory);
-  bool has(const std::string& name) const;
   /// Names in alphabetical order.
   std::vector<std::string> names() const;
-  /// The model a `material:` map names (key `model`, default `default_model`); an unknown
-  /// name is an error that lists the registered ones. The map is finished.
-  std::shared_ptr<const MaterialModel> read(InputMap& m, const std::filesystem::path& deck_dir,
-                                            const std::string& default_model = "cam_clay") const;
+  /// The model a `material:` map names (key `model`, default cam_clay); an unknown name is
+  /// an error that lists the registered ones. The map is finished.
+  std::shared_ptr<const MaterialModel> read(InputMap& m, const std::filesystem::path& deck_dir) const;
 
  private:
   MaterialRegistry();

@@ -60,13 +60,14 @@ void read_maxwell(InputMap& m, ContactLaw& law) {
 }
 
 std::vector<SubLaw> make_registry() {
-  std::vector<SubLaw> r = {
-      {ContactSlot::Normal, "luding", "Luding's adhesive elasto-plastic law (k1, k2_max, kc, phi, gamma)", read_luding},
-      {ContactSlot::Normal, "linear", "linear spring-dashpot (k, gamma)", read_linear},
-      {ContactSlot::Mastic, "maxwell", "Maxwell mastic in parallel with the normal law (k, tau)", read_maxwell}};
+  // Luding's adhesive elasto-plastic law (k1, k2_max, kc, phi, gamma), the linear
+  // spring-dashpot (k, gamma), the Maxwell mastic (k, tau) and, for the three tangential
+  // slots, the Coulomb-limited spring-dashpot (k, mu or mu_static/mu_dynamic, gamma).
+  std::vector<SubLaw> r = {{ContactSlot::Normal, "luding", read_luding},
+                           {ContactSlot::Normal, "linear", read_linear},
+                           {ContactSlot::Mastic, "maxwell", read_maxwell}};
   for (const ContactSlot s : {ContactSlot::Sliding, ContactSlot::Rolling, ContactSlot::Torsion})
-    r.push_back({s, "coulomb", "Coulomb-limited spring-dashpot (k, mu or mu_static/mu_dynamic, gamma)",
-                 [s](InputMap& m, ContactLaw& law) { read_coulomb(s, m, law); }});
+    r.push_back({s, "coulomb", [s](InputMap& m, ContactLaw& law) { read_coulomb(s, m, law); }});
   return r;
 }
 

@@ -24,8 +24,7 @@ const char* slot_key(ContactSlot slot);
 
 struct SubLaw {
   ContactSlot slot;
-  std::string name;         ///< the deck's `law:` value
-  std::string description;  ///< one line for messages and docs
+  std::string name;  ///< the deck's `law:` value
   /// Reads the sub-law's parameters (the rest of the slot's map) into the law.
   std::function<void(InputMap&, ContactLaw&)> read;
 };

@@ -120,7 +120,8 @@ void write_state(H5Group& g, const System& s) {
   l.write("wall_ref", std::vector<double>(ref.wall_ref.begin(), ref.wall_ref.end()));
 }
 
-void read_state(const H5Group& g, System& s, bool keep_time) {
+// The exact saved state: particles, boundary with its stage data, lists, clock.
+void read_state(const H5Group& g, System& s) {
   const std::string format = g.read_string("format");
   FE2DEM_CHECK(format == kFormat, "unsupported checkpoint format '"
                                       << format << "' (expected " << kFormat
@@ -156,20 +157,19 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
     for (int k = 0; k < WallBox::n_walls; ++k) {
       Wall& wl = s.walls->wall(k);
       wl.position = pos[k];
-      wl.stage_start_position = keep_time ? start[k] : pos[k];
-      wl.velocity = keep_time ? vel[k] : 0.0;
+      wl.stage_start_position = start[k];
+      wl.velocity = vel[k];
       wl.force = Vec3(force[3 * k], force[3 * k + 1], force[3 * k + 2]);
     }
-    s.walls->set_stage_t0(keep_time ? w.read_double("stage_t0") : 0.0);
+    s.walls->set_stage_t0(w.read_double("stage_t0"));
   }
   if (g.has("cell")) {
     auto c = g.open_group("cell");
     const Mat3 H = unflat_mat(c.read_doubles("H", 3));
     if (!s.cell) s.cell = PeriodicCell(H);
     s.cell->set_H(H);
-    if (keep_time)
-      s.cell->restore_stage(unflat_mat(c.read_doubles("H_stage", 3)), c.read_double("stage_t0"),
-                            unflat_mat(c.read_doubles("L", 3)));
+    s.cell->restore_stage(unflat_mat(c.read_doubles("H_stage", 3)), c.read_double("stage_t0"),
+                          unflat_mat(c.read_doubles("L", 3)));
   }
 
   auto l = g.open_group("lists");
@@ -201,17 +201,9 @@ void read_state(const H5Group& g, System& s, bool keep_time) {
   const auto wr = l.read_doubles("wall_ref");
   for (int k = 0; k < WallBox::n_walls && k < int(wr.size()); ++k) ref.wall_ref[k] = wr[k];
   s.restore(std::move(pairs), std::move(wpairs), std::move(ref), g.read_int("n_rebuilds"));
-  if (keep_time) {
-    s.time = g.read_double("time");
-    s.step = g.read_int("step");
-    s.growing = g.read_int("growing") != 0;
-  } else {
-    // A new experiment on a prepared sample: its own clock and the deck's density.
-    s.time = 0;
-    s.step = 0;
-    s.growing = false;
-    for (std::size_t i = 0; i < P.size(); ++i) P.set_radius(i, P.radius[i], s.density);
-  }
+  s.time = g.read_double("time");
+  s.step = g.read_int("step");
+  s.growing = g.read_int("growing") != 0;
 }
 
 // Flat packing (periodic systems): the same state as write_state, as one array of doubles
@@ -284,7 +276,7 @@ RunPosition load_checkpoint(const std::string& path, System& s) {
   H5File f(path, H5File::Mode::Read);
   H5Group root = f.root();
   auto g = root.open_group("state");
-  read_state(g, s, true);
+  read_state(g, s);
   return read_run(g);
 }
 
@@ -301,15 +293,19 @@ void load_sample(const std::string& path, bool periodic, System& s) {
   FE2DEM_CHECK(g.has(periodic ? "cell" : "walls"),
                "sample file '" << path << "' has no " << (periodic ? "periodic cell" : "wall box")
                                << "; the deck's boundary must match the sample's");
-  read_state(g, s, false);
+  System saved;
+  read_state(g, saved);
+  adopt_sample(saved, s);
 }
 
 void adopt_sample(const System& prepared, System& s) {
-  FE2DEM_CHECK(prepared.walls.has_value() == s.walls.has_value() && prepared.cell.has_value() == s.cell.has_value(),
+  FE2DEM_CHECK(!(prepared.cell && s.walls) && !(prepared.walls && s.cell),
                "the prepared sample's boundary (" << (prepared.cell ? "periodic cell" : "wall box")
                                                   << ") does not match the deck's");
   s.particles = prepared.particles;
+  // The sample's boundary geometry, at rest and at the start of a stage.
   if (prepared.walls) {
+    if (!s.walls) s.walls = WallBox(Vec3::Zero(), Vec3::Ones());
     for (int k = 0; k < WallBox::n_walls; ++k) {
       const Wall& from = prepared.walls->wall(k);
       Wall& wl = s.walls->wall(k);
@@ -320,7 +316,10 @@ void adopt_sample(const System& prepared, System& s) {
     }
     s.walls->set_stage_t0(0.0);
   }
-  if (prepared.cell) s.cell->set_H(prepared.cell->H());
+  if (prepared.cell) {
+    if (!s.cell) s.cell = PeriodicCell(prepared.cell->H());
+    s.cell->set_H(prepared.cell->H());
+  }
   s.restore(prepared.pairs(), prepared.wall_pairs(), prepared.list_state(), prepared.n_rebuilds());
   // A new experiment on a prepared sample: its own clock and the deck's density.
   s.time = 0;
