@@ -48,6 +48,7 @@ add_subdirectory(coupling)
 add_subdirectory(lab)
 add_subdirectory(diagnose)
 add_subdirectory(apps)
+add_subdirectory(bench)
 
 if(FE2DEM_TESTS)
   enable_testing()

@@ -31,7 +31,7 @@ JobArgs parse_job_args(const std::vector<std::string>& args, const std::string& 
 int mix(const std::vector<std::string>& args);
 /// `fe2dem sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`
 int sweep(const std::vector<std::string>& args);
-/// `fe2dem macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY=VALUE]... [--petsc OPTIONS] [--quiet]`
+/// `fe2dem macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY=VALUE]... [--petsc OPTIONS] [--threads N] [--quiet]`
 int macro(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem probe INPUT.yaml --out DIR [--set KEY=VALUE]... [--quiet]`
 int probe(const std::vector<std::string>& args, const std::string& usage);

@@ -1,14 +1,15 @@
 # What every part uses and nothing of the physics: errors, formatting, hashing, types,
-# clocks, the YAML input layer and units, HDF5, CSV, output staging.
+# clocks, the YAML input layer and units, HDF5, CSV, output staging, threads over work items.
 add_library(fe2dem_base
   input.cpp
   units.cpp
   output.cpp
   hdf5_file.cpp
   csv_table.cpp
+  parallel.cpp
 )
 fe2dem_include_root(fe2dem_base base)
 target_include_directories(fe2dem_base PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_base PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
-  ${HDF5_C_LIBRARIES} MPI::MPI_C)
+  ${HDF5_C_LIBRARIES} MPI::MPI_C Threads::Threads)
 target_compile_definitions(fe2dem_base PUBLIC FE2DEM_VERSION="${PROJECT_VERSION}")

@@ -25,6 +25,7 @@ struct Range {
   static Range positive() { return {0, 1e308, true, false}; }
   static Range non_negative() { return {0, 1e308, false, false}; }
   static Range open(double a, double b) { return {a, b, true, true}; }
+  static Range at_least(double a) { return {a, 1e308, false, false}; }
   static Range any() { return {}; }
   bool contains(double x) const;
   std::string describe() const;

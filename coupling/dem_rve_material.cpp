@@ -21,13 +21,22 @@ void DemRveMaterial::write_outputs(const Prototypes& p, const std::filesystem::p
 }
 
 nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const {
-  long unsettled = DemRve::unsettled_trials();
-  MPI_Allreduce(MPI_IN_PLACE, &unsettled, 1, MPI_LONG, MPI_SUM, comm);
+  long counts[3] = {DemRve::unsettled_trials(), DemRve::dem_trials(), DemRve::linearised_trials()};
+  long long steps = DemRve::dem_steps();
+  MPI_Allreduce(MPI_IN_PLACE, counts, 3, MPI_LONG, MPI_SUM, comm);
+  MPI_Allreduce(MPI_IN_PLACE, &steps, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  const QuasiStaticRule& h = spec_.settings->hold;
   return {{"rve",
            {{"particles", dynamic_cast<const DemRve&>(*p[0]).committed_system().particles.size()},
             {"variants", p.size()},
             {"tangent", tangent_name(spec_.settings->tangent)},
-            {"unsettled_trials", unsettled}}}};
+            {"hold", {{"criterion", criterion_name(h.criterion)}, {"tolerance", h.tolerance},
+                      {"relaxation", relaxation_name(h.relaxation)}}},
+            {"adaptive_strain", spec_.settings->adaptive_strain},
+            {"unsettled_trials", counts[0]},
+            {"dem_trials", counts[1]},
+            {"dem_steps_per_trial", counts[1] > 0 ? double(steps) / double(counts[1]) : 0.0},
+            {"linearised_trials", counts[2]}}}};
 }
 
 void register_dem_rve_material(MaterialRegistry& registry) {

@@ -2,7 +2,7 @@
 #include "coupling/network_tangent.h"
 
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
 #include <cmath>
 #include <vector>
 
@@ -143,11 +143,13 @@ NetworkTangent network_tangent(const System& s, bool affine, double regularisati
   Eigen::SparseMatrix<double> A(n, n);
   A.setFromTriplets(A_ff.begin(), A_ff.end());
   A.makeCompressed();
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  // UMFPACK (SuiteSparse, as PETSc ships it): on the 1000-particle RVE it factorises and
+  // solves in 0.47 s where Eigen's SparseLU with COLAMD takes 0.94 s (docs/fe2.md).
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   lu.compute(A);
-  FE2DEM_CHECK(lu.info() == Eigen::Success,
-               "the contact network's stiffness could not be factorised (" << out.contacts
-                   << " contacts, " << out.active_particles << " particles): " << lu.lastErrorMessage());
+  FE2DEM_CHECK(lu.info() == Eigen::Success, "the contact network's stiffness could not be factorised ("
+                                                << out.contacts << " contacts, " << out.active_particles
+                                                << " particles)");
   const Eigen::MatrixXd X = lu.solve(A_fG);
   out.dsigmaV_dG = S_G - S_q * X;
   return out;

@@ -37,6 +37,8 @@ ProbeDeck load_probe_deck(const std::string& file, const std::vector<std::string
   d.rve = read_rve_spec(r, dir);
   if (d.rve.variants != 1)
     r.fail("variants", "1 (a probe drives one RVE; probe another seed with set: [\"sample.generate.seed=...\"])");
+  if (d.rve.settings->adaptive_strain > 0)
+    r.fail("adaptive", "no adaptive evaluation in a probe (it runs the DEM at every step)");
   r.finish();
   InputMap p = root.map("path");
   ProbePath& path = d.path;
@@ -147,6 +149,7 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   const auto timed_trial = [&](const Mat3& Fk) {
     const auto t0 = std::chrono::steady_clock::now();
     MaterialResponse res = rve.trial(Fk, 1);
+    if (res.tangent_deferred) res.dPdF = rve.deferred_tangent();
     trial_s += seconds_since(t0);
     ++trials;
     substeps += double(rve.last_record().substeps);

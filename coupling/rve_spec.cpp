@@ -24,13 +24,33 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
   DemRveSettings& st = *s.settings;
   st.inertial_number = m.number("inertial_number", dims::none, Range::open(0, 1), st.inertial_number);
   st.min_substeps = int(m.integer("min_substeps", 1, 1 << 30, st.min_substeps));
+  st.pressure_floor = m.number("pressure_floor", dims::stress, Range::positive(), st.pressure_floor);
+  QuasiStaticRule& rule = st.hold;
+  rule.stress_floor = st.pressure_floor;
   if (auto h = m.optional_map("hold")) {
-    st.hold_tolerance = h->number("tolerance", dims::none, Range::positive(), st.hold_tolerance);
-    st.hold_window = int(h->integer("window", 1, 1 << 30, st.hold_window));
-    st.max_hold_steps = h->integer("max_steps", 1, 1LL << 40, st.max_hold_steps);
+    const std::string c = h->choice("criterion", {"stress_window", "unbalanced_force", "energy_ratio"},
+                                    criterion_name(rule.criterion));
+    rule.criterion = c == "stress_window"      ? QuasiStaticRule::Criterion::StressWindow
+                     : c == "unbalanced_force" ? QuasiStaticRule::Criterion::UnbalancedForce
+                                               : QuasiStaticRule::Criterion::EnergyRatio;
+    rule.tolerance = h->number("tolerance", dims::none, Range::positive(), rule.tolerance);
+    rule.window = int(h->integer("window", 1, 1 << 30, rule.window));
+    rule.max_steps = h->integer("max_steps", 1, 1LL << 40, rule.max_steps);
+    const std::string r = h->choice("relaxation", {"none", "fire"}, relaxation_name(rule.relaxation));
+    rule.relaxation = r == "fire" ? QuasiStaticRule::Relaxation::Fire : QuasiStaticRule::Relaxation::None;
+    if (auto f = h->optional_map("fire")) {
+      FireSettings& fs = rule.fire;
+      fs.dt_max_factor = f->number("dt_max", dims::none, Range::at_least(1), fs.dt_max_factor);
+      fs.n_min = int(f->integer("n_min", 0, 1 << 20, fs.n_min));
+      fs.f_inc = f->number("f_inc", dims::none, Range::at_least(1), fs.f_inc);
+      fs.f_dec = f->number("f_dec", dims::none, Range::open(0, 1), fs.f_dec);
+      fs.alpha_start = f->number("alpha", dims::none, Range::open(0, 1), fs.alpha_start);
+      fs.f_alpha = f->number("f_alpha", dims::none, Range::open(0, 1), fs.f_alpha);
+      f->finish();
+    }
+    st.stress_resolution = h->number("stress_resolution", dims::none, Range::open(0, 1), 0.0);
     h->finish();
   }
-  st.pressure_floor = m.number("pressure_floor", dims::stress, Range::positive(), st.pressure_floor);
   const std::string t = m.choice("tangent", {"condensed", "finite_difference", "affine"}, "condensed");
   st.tangent = t == "condensed"           ? DemRveSettings::Tangent::Condensed
                : t == "finite_difference" ? DemRveSettings::Tangent::FiniteDifference
@@ -38,6 +58,11 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
   st.fd_step = m.number("fd_step", dims::none, Range::open(0, 0.1), st.fd_step);
   st.regularisation = m.number("regularisation", dims::none, Range::open(0, 1), st.regularisation);
   st.track_work = m.boolean("track_work", st.track_work);
+  if (auto a = m.optional_map("adaptive")) {
+    st.adaptive_strain = a->number("strain", dims::none, Range::non_negative(), st.adaptive_strain);
+    st.adaptive_max_skips = int(a->integer("max_skips", 0, 1 << 30, st.adaptive_max_skips));
+    a->finish();
+  }
   s.variants = int(m.integer("variants", 1, 1000, 1));
   if (s.variants > 1 && s.sample)
     m.fail("variants", "1 with a given `sample` (variants re-seed the deck's generated sample)");

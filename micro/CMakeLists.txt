@@ -10,6 +10,7 @@ add_library(fe2dem_micro
   neighbour_list.cpp
   system.cpp
   measurements.cpp
+  quasi_static.cpp
   crushing.cpp
   run.cpp
   io/deck.cpp

@@ -5,6 +5,7 @@ add_executable(fe2dem_tests
   micro/test_collisions.cpp
   micro/test_conservation.cpp
   micro/test_crushing.cpp
+  micro/test_quasi_static.cpp
   micro/cell/test_periodic_cell.cpp
   micro/cell/test_walls.cpp
   micro/io/test_deck.cpp

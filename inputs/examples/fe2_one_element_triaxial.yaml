@@ -9,16 +9,16 @@
 # run: fe2dem macro inputs/examples/fe2_one_element_triaxial.yaml --out out/fe2_triaxial
 # test: --set 'material.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set boundary[3].traction.x=-7e5 --set boundary[4].traction.y=-7e5 --set steps.end_time=0.025
 # expect: steps.accepted = 1 +- 0
-# expect: peak_compressive_stress_Pa = 1071171.337 +- 0.0001%
-# expect: final.p_Pa = 824669.0609 +- 0.0001%
+# expect: peak_compressive_stress_Pa = 1038683.344 +- 0.0001%
+# expect: final.p_Pa = 814025.7527 +- 0.0001%
 title: FE2 one-element triaxial compression
 mesh:
   box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}
 material:
   model: dem_rve
   deck: ../rve/sample.yaml
-  inertial_number: 1.0e-3
-  hold: {tolerance: 1.0e-4, window: 200, max_steps: 20000}
+  inertial_number: 1.0e-2
+  hold: {criterion: stress_window, tolerance: 3.0e-4, window: 200, max_steps: 20000, relaxation: fire, fire: {dt_max: 4}}
   tangent: condensed
 boundary:
   - {name: bottom, where: {z: min}, displacement: {z: 0}}

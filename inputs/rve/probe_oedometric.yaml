@@ -8,8 +8,8 @@
 # expect: particles = 100 +- 0
 rve:
   deck: sample.yaml
-  inertial_number: 1.0e-3
-  hold: {tolerance: 1.0e-4, window: 200, max_steps: 20000}
+  inertial_number: 1.0e-2
+  hold: {criterion: stress_window, tolerance: 3.0e-4, window: 200, max_steps: 20000, relaxation: fire, fire: {dt_max: 4}}
   tangent: condensed
 path: {kind: oedometric, strain: 0.1, steps: 20}
 tangent_check_every: 5

@@ -4,10 +4,10 @@
 #
 # run: fe2dem probe inputs/rve/probe_triaxial.yaml --out out/probe_triaxial
 # test: --set 'rve.set=["sample.generate.count=100","boundary.periodic.box=[0.032,0.032,0.032]"]' --set path.steps=2 --set path.strain=0.01
-# expect: trials.count = 25 +- 0
+# expect: trials.count = 31 +- 0
 # expect: particles = 100 +- 0
 rve:
   deck: sample.yaml
-  inertial_number: 1.0e-3
+  inertial_number: 1.0e-2
   tangent: condensed
 path: {kind: triaxial, strain: 0.1, steps: 20, lateral_stress: 1.0e5}

@@ -6,6 +6,7 @@
 
 #include "base/error.h"
 #include "base/hash.h"
+#include "base/parallel.h"
 #include "macro/fe/petsc_check.h"
 
 namespace fe2dem {
@@ -46,15 +47,28 @@ bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
         for (int i = 0; i < dim; ++i)
           for (int J = 0; J < dim; ++J) F(i, J) += ua[i] * G[J * nn + a];
       }
-      const std::size_t k = static_cast<std::size_t>(c * nq + g);
-      F_[k] = F;
-      try {
-        resp_[k] = mp_[k]->trial(F, dt);
-      } catch (const Error& e) {
-        last_error_ = e.what();
-        return false;
-      }
+      F_[static_cast<std::size_t>(c * nq + g)] = F;
     }
+  try {
+    parallel_for(mp_.size(), threads_, [&](std::size_t k) { resp_[k] = mp_[k]->trial(F_[k], dt); });
+  } catch (const Error& e) {
+    last_error_ = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool ElementIntegrator::complete_tangents() {
+  try {
+    parallel_for(mp_.size(), threads_, [&](std::size_t k) {
+      if (!resp_[k].tangent_deferred) return;
+      resp_[k].dPdF = mp_[k]->deferred_tangent();
+      resp_[k].tangent_deferred = false;
+    });
+  } catch (const Error& e) {
+    last_error_ = e.what();
+    return false;
+  }
   return true;
 }
 
@@ -109,6 +123,7 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
     for (int g = 0; g < nq; ++g) {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       const double* G = mesh_.dNdX(c, g);
+      FE2DEM_CHECK(!resp_[k].tangent_deferred, "assemble_jacobian: the tangents are not complete");
       const Mat9& D = resp_[k].dPdF;
       const double w = mesh_.weight(k);
       // B_a(i, J) = dN_a/dX_J; K_(a i),(b k) = sum_JL B_a,J D(iJ, kL) B_b,L w
@@ -147,6 +162,8 @@ std::vector<ElementIntegrator::CellIntegral> ElementIntegrator::cell_integrals()
       ci.volume += F_[k].determinant() * w;
       ci.volume0 += w;
       ci.plastic_volumetric_strain += resp_[k].plastic_volumetric_strain * w;
+      ++ci.points;
+      ci.linearised += resp_[k].linearised;
     }
   }
   return out;

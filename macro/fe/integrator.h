@@ -25,18 +25,26 @@ class ElementIntegrator {
   /// on the number of ranks.
   ElementIntegrator(const FeMesh& mesh, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes);
 
-  /// Trials at every local Gauss point for the local displacement vector `u` (step dt);
-  /// false when a material point throws (its message in last_error()). No communication.
+  /// Trials at every local Gauss point for the local displacement vector `u` (step dt), on
+  /// threads() threads (each point's trial is independent, so the results do not depend
+  /// on their number); false when a material point throws (the message of the first such
+  /// point in last_error()). No communication.
   bool evaluate(const PetscScalar* u, double dt);
+  void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
+  int threads() const { return threads_; }
   const std::string& last_error() const { return last_error_; }
   void clear_error() { last_error_.clear(); }
+  /// Fills in the deferred tangents of the last trials (threads as evaluate()); false when
+  /// a point throws (its message in last_error()).
+  bool complete_tangents();
   /// Adopts the last trial at every point.
   void commit();
 
   /// Internal forces of the last trials into f (zeroed first, assembled); returns the sum
   /// over the local elements of |f_e|^2.
   double assemble_force(Vec f) const;
-  /// The consistent stiffness of the last trials into A (zeroed first, assembled).
+  /// The consistent stiffness of the last trials into A (zeroed first, assembled); their
+  /// tangents must be complete (complete_tangents()).
   void assemble_jacobian(Mat A) const;
 
   /// Integrals over one cell's deformed volume of the last trials: tau = integral of the
@@ -45,6 +53,7 @@ class ElementIntegrator {
   struct CellIntegral {
     Mat3 tau = Mat3::Zero();
     double volume = 0, volume0 = 0, plastic_volumetric_strain = 0;
+    int points = 0, linearised = 0;  ///< Gauss points, and those answered by linearisation
   };
   std::vector<CellIntegral> cell_integrals() const;
 
@@ -60,6 +69,7 @@ class ElementIntegrator {
   std::vector<MaterialResponse> resp_;
   std::vector<Mat3> F_;
   std::string last_error_;  ///< of the last failed trial on this rank
+  int threads_ = 1;
 };
 
 }  // namespace fe2dem

@@ -70,10 +70,12 @@ MacroJob::MacroJob(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm c
   log_ = rank_ == 0 ? opt.log : nullptr;
   prototypes_ = deck.material->make_prototypes(comm, log_);
   solid_ = std::make_unique<Solid>(deck, prototypes_, comm, opt.petsc_options);
+  solid_->set_threads(opt.threads);
   if (log_)
     *log_ << "[macro] " << deck.file << ": " << solid_->global_cells() << " "
           << (solid_->dim() == 3 ? "hexahedra" : "plane-strain quadrilaterals") << ", "
-          << solid_->global_dofs() << " dofs, " << size_ << " rank" << (size_ > 1 ? "s" : "")
+          << solid_->global_dofs() << " dofs, " << size_ << " rank" << (size_ > 1 ? "s" : "") << " x "
+          << solid_->threads() << " thread" << (solid_->threads() > 1 ? "s" : "")
           << ", material " << deck.material->name() << ", linear solver " << solid_->linear_solver()
           << std::endl;
   dt_ = deck.steps.dt;
@@ -123,6 +125,7 @@ std::vector<std::string> MacroJob::curve_columns() const {
                         "eps_vol_plastic"})
     cols.push_back(c);
   if (deck_.initial_volume_fraction) cols.push_back("volume_fraction");
+  cols.push_back("linearised_fraction");
   return cols;
 }
 
@@ -149,6 +152,7 @@ void MacroJob::record(long step, double t, double dt, int its) {
                    a.plastic_volumetric_strain})
     row.push_back(v);
   if (deck_.initial_volume_fraction) row.push_back(*deck_.initial_volume_fraction / (1 - ev));
+  row.push_back(a.linearised_fraction);
   if (curve_) {
     curve_->row(row);
     curve_->flush();
@@ -245,9 +249,11 @@ Solid::StepResult MacroJob::step(double& dt_try, int& attempt) {
   for (;;) {
     ++attempts_;
     const Solid::StepResult r = solid_->solve(t_ + dt_try, dt_try);
-    if (newton_)
+    if (newton_) {
       for (std::size_t k = 0; k < r.residual_norms.size(); ++k)
         newton_->row({double(steps_ + 1), double(attempt), t_ + dt_try, dt_try, double(k), r.residual_norms[k]});
+      newton_->flush();  // a long run's Newton history can be watched as it goes
+    }
     if (r.converged) {
       // A unilateral platen the body now pulls on is released and the step solved again.
       if (!release_pulled(t_ + dt_try)) return r;
@@ -313,7 +319,8 @@ nlohmann::json MacroJob::summary_json(double wall) {
       {"command", "macro"},
       {"deck", deck_.echo},
       {"mesh",
-       {{"cells", solid_->global_cells()}, {"dofs", solid_->global_dofs()}, {"dim", solid_->dim()}, {"ranks", size_}}},
+       {{"cells", solid_->global_cells()}, {"dofs", solid_->global_dofs()}, {"dim", solid_->dim()}, {"ranks", size_},
+        {"threads_per_rank", solid_->threads()}}},
       {"linear_solver", solid_->linear_solver()},
       {"steps",
        {{"accepted", steps_},

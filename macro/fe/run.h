@@ -27,6 +27,7 @@ struct MacroRunOptions {
   std::string petsc_options;  ///< appended after the deck's
   std::filesystem::path restart;  ///< a checkpoint of this deck to continue from (empty: none)
   std::ostream* log = nullptr;
+  int threads = 1;  ///< per rank, over its Gauss points
 };
 
 /// Runs the deck; returns the summary (also written to DIR/summary.json). Throws

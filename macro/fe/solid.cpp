@@ -146,15 +146,23 @@ std::string Solid::linear_solver() const {
 }
 
 bool Solid::evaluate(Vec X) {
-  PetscObjectState st;
-  FE2DEM_PETSC(PetscObjectStateGet(reinterpret_cast<PetscObject>(X), &st));
-  if (cache_ok_ && X == cached_vec_ && st == cached_state_) return true;
   const auto t0 = std::chrono::steady_clock::now();
   FE2DEM_PETSC(DMGlobalToLocalBegin(mesh_->dm(), X, INSERT_VALUES, Xloc_));
   FE2DEM_PETSC(DMGlobalToLocalEnd(mesh_->dm(), X, INSERT_VALUES, Xloc_));
+  PetscInt n;
+  FE2DEM_PETSC(VecGetLocalSize(Xloc_, &n));
   const PetscScalar* u;
   FE2DEM_PETSC(VecGetArrayRead(Xloc_, &u));
+  // Every rank must take the same branch (the trials end in a collective).
+  int lsame = cache_ok_ && cached_u_.size() == std::size_t(n) && std::equal(u, u + n, cached_u_.begin());
+  int gsame = 0;
+  MPI_Allreduce(&lsame, &gsame, 1, MPI_INT, MPI_MIN, comm_);
+  if (gsame) {
+    FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
+    return true;
+  }
   const bool ok = integrator_->evaluate(u, dt_);
+  cached_u_.assign(u, u + n);
   FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
   // This rank's own trials, before it waits for the others (the load balance).
   t_material_ += seconds_since(t0);
@@ -162,8 +170,6 @@ bool Solid::evaluate(Vec X) {
   MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, comm_);
   ++n_residuals_;
   cache_ok_ = gok == 1;
-  cached_vec_ = X;
-  cached_state_ = st;
   return cache_ok_;
 }
 
@@ -217,6 +223,15 @@ PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
   auto* s = static_cast<Solid*>(ctx);
   try {
     if (!s->evaluate(x)) {
+      PetscCall(SNESSetJacobianDomainError(snes));
+      PetscFunctionReturn(0);
+    }
+    // The deferred tangents count as material time; a rank that fails tells the others.
+    const auto tm = std::chrono::steady_clock::now();
+    int lok = s->integrator_->complete_tangents() ? 1 : 0, gok = 0;
+    s->t_material_ += seconds_since(tm);
+    MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, s->comm_);
+    if (!gok) {
       PetscCall(SNESSetJacobianDomainError(snes));
       PetscFunctionReturn(0);
     }

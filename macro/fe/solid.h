@@ -57,6 +57,9 @@ class Solid {
   StepResult solve(double t, double dt);
   /// Newton iterations before solve() gives up (initially the deck's steps.max_iterations).
   void set_max_iterations(int n);
+  /// Threads over this rank's Gauss points in the trials (the results do not depend on it).
+  void set_threads(int n) { integrator_->set_threads(n); }
+  int threads() const { return integrator_->threads(); }
   void accept();
   void reject();
 
@@ -65,6 +68,7 @@ class Solid {
     Mat3 sigma = Mat3::Zero();  ///< Cauchy stress, tension positive (Pa)
     double volume = 0, volume0 = 0;
     double plastic_volumetric_strain = 0;  ///< reference-volume average
+    double linearised_fraction = 0;  ///< of the Gauss points (adaptive FE2)
   };
   Averages averages() const;
   /// Reaction of every displacement boundary (per deck order, zero for tractions): the
@@ -139,8 +143,10 @@ class Solid {
   Vec X_ = nullptr, Xn_ = nullptr, Xprev_ = nullptr, R_ = nullptr, Xloc_ = nullptr, fext_ = nullptr;
   SNES snes_ = nullptr;
 
-  PetscObjectState cached_state_ = -1;
-  Vec cached_vec_ = nullptr;
+  // The trials are cached by the values of the local displacements they were made at:
+  // SNES's line search evaluates at a work vector and then copies it into the iterate, so
+  // the Jacobian (and the accepted state) would otherwise repeat the same trials.
+  std::vector<PetscScalar> cached_u_;
   bool cache_ok_ = false;
   double time_ = 0;
   double dt_ = 1;

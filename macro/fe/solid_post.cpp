@@ -10,20 +10,25 @@
 namespace fe2dem {
 
 Solid::Averages Solid::averages() const {
-  double loc[12] = {};  // integral of sigma (9), volume, reference volume, plastic volumetric strain
+  // integral of sigma (9), volume, reference volume, plastic volumetric strain, points,
+  // linearised points
+  double loc[14] = {};
   for (const ElementIntegrator::CellIntegral& c : integrator_->cell_integrals()) {
     for (int i = 0; i < 9; ++i) loc[i] += c.tau(i / 3, i % 3);
     loc[9] += c.volume;
     loc[10] += c.volume0;
     loc[11] += c.plastic_volumetric_strain;
+    loc[12] += c.points;
+    loc[13] += c.linearised;
   }
-  double glob[12];
-  MPI_Allreduce(loc, glob, 12, MPI_DOUBLE, MPI_SUM, comm_);
+  double glob[14];
+  MPI_Allreduce(loc, glob, 14, MPI_DOUBLE, MPI_SUM, comm_);
   Averages a;
   for (int i = 0; i < 9; ++i) a.sigma(i / 3, i % 3) = glob[i] / glob[9];
   a.volume = glob[9];
   a.volume0 = glob[10];
   a.plastic_volumetric_strain = glob[11] / glob[10];
+  a.linearised_fraction = glob[13] / glob[12];
   return a;
 }
 

@@ -21,10 +21,15 @@ inline constexpr int voigt9(int i, int J) { return 3 * i + J; }
 struct MaterialResponse {
   Eigen::Matrix3d P = Eigen::Matrix3d::Zero();  ///< first Piola-Kirchhoff stress (Pa)
   Mat9 dPdF = Mat9::Zero();                     ///< dP_iJ / dF_kL at (voigt9(i,J), voigt9(k,L))
+  /// dPdF is not filled in: the point computes it on demand (deferred_tangent()).
+  bool tangent_deferred = false;
   // Diagnostics (NaN where a material has no such quantity).
   double plastic_volumetric_strain = std::numeric_limits<double>::quiet_NaN();  ///< compaction positive
   double yield_size = std::numeric_limits<double>::quiet_NaN();  ///< hydrostatic yield stress p_c (Pa)
   bool plastic = false;  ///< the step left the elastic domain
+  /// Answered from the linearisation of an earlier evaluation, not by the model (adaptive
+  /// FE2: the DEM RVE skipped its DEM run).
+  bool linearised = false;
 };
 
 class MaterialPoint {
@@ -35,6 +40,11 @@ class MaterialPoint {
   /// rate; the rate-independent ones (Hencky elasticity, Cam Clay, the quasi-static DEM
   /// RVE) ignore it.
   virtual MaterialResponse trial(const Eigen::Matrix3d& F_new, double dt) = 0;
+  /// The tangent of the last trial when its response deferred it (tangent_deferred): a DEM
+  /// RVE condenses its contact network only for the trials the solver assembles a Jacobian
+  /// at (not for the last one of a converged step). Points that never defer need not
+  /// override it.
+  virtual Mat9 deferred_tangent() { return Mat9::Constant(std::numeric_limits<double>::quiet_NaN()); }
   /// Adopts the state of the last trial.
   virtual void commit() = 0;
   /// The committed state appended to `out` as doubles (a few for Cam Clay, a whole

@@ -33,8 +33,8 @@ DemRve stick_rve(std::shared_ptr<DemRveSettings> st) {
 
 TEST(DemRve, CondensedTangentMatchesFiniteDifferencesInAStickState) {
   auto st = std::make_shared<DemRveSettings>();
-  st->hold_tolerance = 1e-6;
-  st->max_hold_steps = 200000;
+  st->hold.tolerance = 1e-6;
+  st->hold.max_steps = 200000;
   st->fd_step = 1e-6;
   DemRve rve = stick_rve(st);
   // The tangent of the relaxed state: a trial at the committed F (the hold only).
@@ -69,12 +69,16 @@ TEST(DemRve, TrialLeavesTheCommittedStateAndIsDeterministic) {
   rve.pack(before);
   const Mat3 F = diag(1, 1, 0.995);
   const MaterialResponse a = rve.trial(F, 1);
+  EXPECT_TRUE(a.tangent_deferred);
+  const Mat9 Da = rve.deferred_tangent();
   const MaterialResponse b = rve.trial(diag(1.001, 1, 0.99), 1);
+  const Mat9 Db = rve.deferred_tangent();
   const MaterialResponse c = rve.trial(F, 1);
   rve.pack(after);
   EXPECT_EQ(before, after);
   EXPECT_EQ(a.P, c.P);  // bit for bit
-  EXPECT_EQ(a.dPdF, c.dPdF);
+  EXPECT_EQ(Da, rve.deferred_tangent());
+  EXPECT_NE(Da, Db);
   EXPECT_NE(a.P, b.P);
   // Compression raises the axial stress above the lateral ones.
   EXPECT_LT(a.P(2, 2), a.P(0, 0));
@@ -94,6 +98,73 @@ TEST(DemRve, PackedStateContinuesIdentically) {
   const Mat3 F = diag(1, 1, 0.99);
   EXPECT_EQ(rve.trial(F, 1).P, copy.trial(F, 1).P);
   EXPECT_THROW(copy.unpack(packed.data(), packed.data() + packed.size() / 2), Error);
+}
+
+// Adaptive evaluation: a small increment answers by the linearisation of the last DEM
+// state (no DEM steps), commits F and keeps the packing; the next DEM trial deforms that
+// packing from F_dem, so it gives bit for bit what an RVE that never skipped gives; the
+// packed state carries the skip; a reversal or the skip cap runs the DEM.
+TEST(DemRve, AdaptiveEvaluationLinearisesSmallIncrementsAndResumesFromTheDemState) {
+  auto full = std::make_shared<DemRveSettings>();
+  auto adaptive = std::make_shared<DemRveSettings>(*full);
+  adaptive->adaptive_strain = 1e-4;
+  adaptive->adaptive_max_skips = 2;
+  DemRve a(test::small_sample(), adaptive), f(test::small_sample(), full);
+  const Mat3 F1 = diag(1, 1, 0.998), F2 = diag(1, 1, 0.99797), F3 = diag(1, 1, 0.996);
+  MaterialResponse r1 = a.trial(F1, 1);
+  EXPECT_FALSE(r1.linearised);  // the first trial always runs the DEM
+  EXPECT_EQ(r1.P, f.trial(F1, 1).P);
+  r1.dPdF = a.deferred_tangent();
+  a.commit();
+  f.commit();
+  const MaterialResponse r2 = a.trial(F2, 1);
+  ASSERT_TRUE(r2.linearised);
+  EXPECT_EQ(a.last_record().substeps + a.last_record().hold_steps, 0);
+  // P = P_dem + A_dem : (F - F_dem), written out here independently of the RVE's loop.
+  Eigen::Matrix<double, 9, 1> dF_rows;
+  for (int i = 0; i < 3; ++i)
+    for (int J = 0; J < 3; ++J) dF_rows(voigt9(i, J)) = (F2 - F1)(i, J);
+  const Eigen::Matrix<double, 9, 1> P9 = r1.dPdF * dF_rows;
+  for (int i = 0; i < 3; ++i)
+    for (int J = 0; J < 3; ++J) EXPECT_NEAR(r2.P(i, J), r1.P(i, J) + P9(voigt9(i, J)), 1e-9 * r1.P.norm());
+  EXPECT_EQ(r2.dPdF, r1.dPdF);
+  a.commit();
+  EXPECT_EQ(a.committed_F(), F2);
+  EXPECT_EQ(a.dem_F(), F1);
+  // The skipped state travels packed: a copy continues identically.
+  std::vector<double> packed;
+  a.pack(packed);
+  DemRve copy(test::small_sample(), adaptive);
+  copy.unpack(packed.data(), packed.data() + packed.size());
+  // A large increment runs the DEM from the packing at F1, as the RVE that never skipped.
+  const MaterialResponse r3 = a.trial(F3, 1);
+  EXPECT_FALSE(r3.linearised);
+  EXPECT_GT(a.last_record().substeps, 0);
+  EXPECT_EQ(r3.P, f.trial(F3, 1).P);
+  EXPECT_EQ(a.deferred_tangent(), f.deferred_tangent());
+  EXPECT_EQ(copy.trial(F3, 1).P, r3.P);
+  // Within a step, a point that ran the DEM keeps running it, even back near F_dem.
+  EXPECT_FALSE(copy.trial(F2, 1).linearised);
+  // Reversal: from F2 back towards F1 against the increment that led to F1 runs the DEM;
+  // an increment along it within the threshold linearises, and within the step it keeps
+  // linearising up to twice the threshold.
+  DemRve fresh(test::small_sample(), adaptive);
+  fresh.unpack(packed.data(), packed.data() + packed.size());
+  EXPECT_FALSE(fresh.trial(diag(1, 1, 0.99799), 1).linearised);
+  fresh.unpack(packed.data(), packed.data() + packed.size());
+  EXPECT_TRUE(fresh.trial(diag(1, 1, 0.99792), 1).linearised);   // |F - F_dem| = 8e-5
+  EXPECT_TRUE(fresh.trial(diag(1, 1, 0.99785), 1).linearised);   // 1.5e-4 < 2e-4
+  EXPECT_FALSE(fresh.trial(diag(1, 1, 0.99775), 1).linearised);  // 2.5e-4
+  EXPECT_FALSE(fresh.trial(diag(1, 1, 0.99792), 1).linearised);  // DEM until the commit
+  // The skip cap: after two linearised commits the third trial runs the DEM.
+  DemRve c(test::small_sample(), adaptive);
+  c.trial(F1, 1);
+  c.commit();
+  for (double z : {0.99799, 0.99798}) {
+    ASSERT_TRUE(c.trial(diag(1, 1, z), 1).linearised);
+    c.commit();
+  }
+  EXPECT_FALSE(c.trial(diag(1, 1, 0.99797), 1).linearised);
 }
 
 // Hill-Mandel: the macro work sum P : dF V0 along an oedometric path against the work the

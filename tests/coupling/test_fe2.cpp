@@ -4,6 +4,8 @@
 // checkpoint/restart.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <algorithm>
 #include <fstream>
 #include <iostream>
@@ -66,13 +68,15 @@ TEST(Fe2, OneElementCompactionGivesTheProbesStress) {
 /// Triaxial compression of one element (inputs/examples/fe2_one_element_triaxial.yaml) on
 /// the small sample with friction raised to mu = 1, whose contacts then stick: lateral
 /// nominal stress 7e5 Pa (near the sample's own ~7-9e5 Pa), the top compressed by 0.5 %
-/// in two steps and unloaded by 0.05 % in two.
+/// in two steps and unloaded by 0.05 % in two; the hold to a stress window of 1e-4.
 std::vector<std::string> stick_triaxial_sets(const std::string& tangent) {
   (void)test::small_sample();
   return {"material.sample=" + (test::small_sample_dir() / "final.h5").string(),
           "material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\","
           "\"species.particle.sliding.mu=1\"]",
           "material.tangent=" + tangent,
+          // A stress resolution of 1e-4: the lateral traction is then met to 1e-3 (below).
+          "material.hold.tolerance=1e-4",
           "boundary[3].traction.x=-7e5",
           "boundary[4].traction.y=-7e5",
           "boundary[5].displacement.z={table: [[0, 0], [0.05, -0.0005], [0.1, -0.00045]]}",
@@ -170,6 +174,49 @@ TEST(Fe2, RejectedStepLeavesEveryRveAtItsCommittedState) {
   const auto plain = run(false), rejected = run(true);
   EXPECT_TRUE(plain.first == rejected.first);
   EXPECT_EQ(plain.second, rejected.second);
+}
+
+// Threads over the Gauss points give bit for bit what one thread gives, and so does an
+// adaptive threshold of 0. With a threshold above the step's increments the points answer
+// by linearisation; a step attempted and rejected then leaves every packed state (F, the
+// DEM state, its tangent, the skip count, the packing) as committed, and the retried step
+// gives bit for bit what it gives without the rejected attempt.
+TEST(Fe2, ThreadsAndAdaptiveEvaluationKeepTheCommittedStates) {
+  const MacroDeck deck = load_macro_deck(kTriaxial, stick_triaxial_sets("condensed"));
+  System sys = test::small_sample();
+  sys.particle_law.sliding.mu_static = sys.particle_law.sliding.mu_dynamic = 1.0;
+  const auto& base = *dynamic_cast<const DemRveMaterial&>(*deck.material).spec().settings;
+  const auto run = [&](int threads, double adaptive_strain, bool with_rejection) {
+    auto st = std::make_shared<DemRveSettings>(base);
+    st->adaptive_strain = adaptive_strain;
+    std::vector<std::unique_ptr<MaterialPoint>> proto;
+    proto.push_back(std::make_unique<DemRve>(sys, st));
+    Solid solid(deck, proto, PETSC_COMM_WORLD);
+    solid.set_threads(threads);
+    EXPECT_TRUE(solid.solve(0.0, 0.025).converged);
+    solid.accept();
+    if (with_rejection) {
+      const std::vector<double> before = packed_state(solid);
+      solid.solve(0.025, 0.025);
+      solid.reject();
+      EXPECT_TRUE(before == packed_state(solid)) << "a rejected step changed a committed state";
+    }
+    EXPECT_TRUE(solid.solve(0.025, 0.025).converged);
+    solid.accept();
+    return std::tuple{packed_state(solid), solid.averages().sigma, solid.averages().linearised_fraction};
+  };
+  const auto one = run(1, 0, false), two = run(2, 0, false);
+  EXPECT_TRUE(std::get<0>(one) == std::get<0>(two));
+  EXPECT_EQ(std::get<1>(one), std::get<1>(two));
+  EXPECT_EQ(std::get<2>(one), 0.0);
+  const auto skip = run(2, 1e-2, false), skip_rejected = run(1, 1e-2, true);
+  EXPECT_EQ(std::get<2>(skip), 1.0);  // every point linearised the 0.25 % step
+  EXPECT_TRUE(std::get<0>(skip) == std::get<0>(skip_rejected));
+  EXPECT_EQ(std::get<1>(skip), std::get<1>(skip_rejected));
+  // The linearised step is not the DEM's answer, but close to it on this sticking packing.
+  const Mat3 d = std::get<1>(skip) - std::get<1>(one);
+  EXPECT_GT(d.norm(), 0.0);
+  EXPECT_LT(d.norm(), 0.05 * std::get<1>(one).norm());
 }
 
 // RVE variants: each Gauss point draws one of the prototypes by a hash of its position -
