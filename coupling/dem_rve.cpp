@@ -6,7 +6,6 @@
 #include <iostream>
 #include <array>
 #include <atomic>
-#include <limits>
 #include <functional>
 #include <map>
 
@@ -110,9 +109,7 @@ MaterialResponse DemRve::trial(const Mat3& F_new, double) {
   F_trial_ = F_new;
   has_trial_ = true;
   MaterialResponse& r = response_;
-  r = MaterialResponse{};
-  r.plastic_volumetric_strain = std::numeric_limits<double>::quiet_NaN();
-  r.yield_size = std::numeric_limits<double>::quiet_NaN();
+  r = MaterialResponse{};  // its diagnostics default to NaN: an RVE has none of them
   if (step_mode_ != StepMode::Dem && may_linearise(F_new, step_mode_ == StepMode::Linearise ? 2.0 : 1.0)) {
     step_mode_ = StepMode::Linearise;
     record_ = RveTrialRecord{};

@@ -22,9 +22,8 @@ Measurement measure(const System& s) {
   Measurement m;
   m.time = s.time;
   double mass = 0;
+  m.kinetic_energy = s.kinetic_energy();
   for (std::size_t i = 0; i < n; ++i) {
-    m.kinetic_energy += 0.5 * P.mass[i] * P.v[i].squaredNorm() +
-                        0.5 * P.inertia[i] * P.omega[i].squaredNorm();
     m.centre_of_mass += P.mass[i] * P.x[i];
     m.momentum += P.mass[i] * P.v[i];
     mass += P.mass[i];
@@ -129,6 +128,14 @@ double System::contact_power() const {
     power -= p.force.dot(v_c);
   }
   return power;
+}
+
+double System::kinetic_energy() const {
+  double e = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    e += 0.5 * particles.mass[i] * particles.v[i].squaredNorm() +
+         0.5 * particles.inertia[i] * particles.omega[i].squaredNorm();
+  return e;
 }
 
 double System::elastic_energy() const {

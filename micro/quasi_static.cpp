@@ -53,12 +53,8 @@ double unbalanced_force_ratio(const System& s) {
 }
 
 double kinetic_elastic_ratio(const System& s) {
-  const Particles& P = s.particles;
-  double kinetic = 0;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    kinetic += 0.5 * P.mass[i] * P.v[i].squaredNorm() + 0.5 * P.inertia[i] * P.omega[i].squaredNorm();
   const double elastic = s.elastic_energy();
-  return elastic > 0 ? kinetic / elastic : std::numeric_limits<double>::infinity();
+  return elastic > 0 ? s.kinetic_energy() / elastic : std::numeric_limits<double>::infinity();
 }
 
 namespace {

@@ -74,6 +74,8 @@ class System {
   double contact_power() const;
   /// Elastic energy stored in the contacts, J.
   double elastic_energy() const;
+  /// Kinetic energy of the particles' (fluctuating) translations and rotations, J.
+  double kinetic_energy() const;
   /// Contact duration of the stiffest, lightest pair (undamped), s.
   double shortest_contact_duration() const;
   /// Number of list rebuilds so far.

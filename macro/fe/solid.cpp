@@ -154,10 +154,7 @@ bool Solid::evaluate(Vec X) {
   const PetscScalar* u;
   FE2DEM_PETSC(VecGetArrayRead(Xloc_, &u));
   // Every rank must take the same branch (the trials end in a collective).
-  int lsame = cache_ok_ && cached_u_.size() == std::size_t(n) && std::equal(u, u + n, cached_u_.begin());
-  int gsame = 0;
-  MPI_Allreduce(&lsame, &gsame, 1, MPI_INT, MPI_MIN, comm_);
-  if (gsame) {
+  if (on_every_rank(cache_ok_ && cached_u_.size() == std::size_t(n) && std::equal(u, u + n, cached_u_.begin()))) {
     FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
     return true;
   }
@@ -166,11 +163,15 @@ bool Solid::evaluate(Vec X) {
   FE2DEM_PETSC(VecRestoreArrayRead(Xloc_, &u));
   // This rank's own trials, before it waits for the others (the load balance).
   t_material_ += seconds_since(t0);
-  int lok = ok ? 1 : 0, gok = 0;
-  MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, comm_);
   ++n_residuals_;
-  cache_ok_ = gok == 1;
+  cache_ok_ = on_every_rank(ok);
   return cache_ok_;
+}
+
+bool Solid::on_every_rank(bool ok) const {
+  int local = ok ? 1 : 0, all = 0;
+  MPI_Allreduce(&local, &all, 1, MPI_INT, MPI_MIN, comm_);
+  return all == 1;
 }
 
 void Solid::residual(Vec x, Vec f) {
@@ -228,10 +229,9 @@ PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
     }
     // The deferred tangents count as material time; a rank that fails tells the others.
     const auto tm = std::chrono::steady_clock::now();
-    int lok = s->integrator_->complete_tangents() ? 1 : 0, gok = 0;
+    const bool ok = s->integrator_->complete_tangents();
     s->t_material_ += seconds_since(tm);
-    MPI_Allreduce(&lok, &gok, 1, MPI_INT, MPI_MIN, s->comm_);
-    if (!gok) {
+    if (!s->on_every_rank(ok)) {
       PetscCall(SNESSetJacobianDomainError(snes));
       PetscFunctionReturn(0);
     }

@@ -131,7 +131,9 @@ class Solid {
   static PetscErrorCode form_jacobian(SNES, Vec x, Mat A, Mat P, void* ctx);
   static PetscErrorCode converged(SNES, PetscInt it, PetscReal xnorm, PetscReal snorm,
                                   PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
-  bool evaluate(Vec X);  ///< trial at every Gauss point (cached by the state of X; collective)
+  bool evaluate(Vec X);  ///< trial at every Gauss point (cached by the values of X; collective)
+  /// Whether `ok` holds on every rank (collective).
+  bool on_every_rank(bool ok) const;
   void residual(Vec x, Vec f);
   void configure_solver(const std::string& options);
 
