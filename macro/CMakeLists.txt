@@ -10,6 +10,7 @@ add_library(fe2dem_macro
   fe/deck.cpp
   fe/mesh.cpp
   fe/boundaries.cpp
+  fe/drum.cpp
   fe/integrator.cpp
   fe/solid.cpp
   fe/solid_state.cpp

@@ -18,7 +18,7 @@ Boundaries::Boundaries(const MacroDeck& deck, const FeMesh& mesh)
   const VertexCoordinates coords(mesh.dm());
   for (std::size_t b = 0; b < specs_.size(); ++b) {
     const BoundarySpec& s = specs_[b];
-    const std::vector<char> on = select_nodes(deck, b, mesh);
+    const std::vector<char> on = select_nodes(s, deck, mesh);
     for (PetscInt v = mesh.vertex_begin(); v < mesh.vertex_end(); ++v) {
       if (!on[v - mesh.vertex_begin()]) continue;
       Vec3 X = Vec3::Zero();
@@ -43,8 +43,9 @@ Boundaries::~Boundaries() {
     for (Vec& v : t) VecDestroy(&v);
 }
 
-std::vector<char> Boundaries::select_nodes(const MacroDeck& deck, std::size_t b, const FeMesh& mesh) const {
-  const BoundarySpec& s = specs_[b];
+std::vector<char> select_nodes(const BoundarySpec& s, const MacroDeck& deck, const FeMesh& mesh) {
+  const int dim_ = mesh.dim();
+  const MPI_Comm comm_ = mesh.comm();
   const double* lo = mesh.lower();
   const double* hi = mesh.upper();
   double diag = 0;
@@ -109,15 +110,14 @@ std::vector<char> Boundaries::select_nodes(const MacroDeck& deck, std::size_t b,
   return on;
 }
 
-// Unit nodal loads of each component from the cell faces on the boundary (a face is on it
-// when all its nodes are), integrated on the reference configuration.
-void Boundaries::traction_loads(std::size_t b, const std::vector<char>& on, const FeMesh& mesh) {
-  const BoundarySpec& s = specs_[b];
-  for (int i = 0; i < dim_; ++i) {
-    if (!s.component[i]) continue;
-    FE2DEM_PETSC(DMCreateGlobalVector(mesh.dm(), &traction_unit_[b][i]));
-    FE2DEM_PETSC(VecSet(traction_unit_[b][i], 0));
-  }
+// The nodal areas of the cell faces on a boundary (a face is on it when all its nodes
+// are): the integral of each node's shape function over those faces, on the reference
+// configuration.
+Vec face_areas(const std::vector<char>& on, const FeMesh& mesh) {
+  const int dim = mesh.dim();
+  Vec areas;
+  FE2DEM_PETSC(DMCreateGlobalVector(mesh.dm(), &areas));
+  FE2DEM_PETSC(VecSet(areas, 0));
   const ReferenceElement& ref = mesh.element();
   const int nn = ref.nodes;
   const std::vector<PetscInt>& cv = mesh.cell_vertices();
@@ -127,12 +127,12 @@ void Boundaries::traction_loads(std::size_t b, const std::vector<char>& on, cons
   Eigen::MatrixXd dN;
   const double g = 1 / std::sqrt(3.0);
   for (int c = 0; c < mesh.local_cells(); ++c) {
-    Eigen::MatrixXd Xe(nn, dim_);
+    Eigen::MatrixXd Xe(nn, dim);
     for (int a = 0; a < nn; ++a) {
       const PetscScalar* x = coords(cv[c * nn + a]);
-      for (int i = 0; i < dim_; ++i) Xe(a, i) = x[i];
+      for (int i = 0; i < dim; ++i) Xe(a, i) = x[i];
     }
-    for (int k = 0; k < dim_; ++k)
+    for (int k = 0; k < dim; ++k)
       for (const double side : {-1.0, 1.0}) {
         bool all = true;
         for (int a = 0; a < nn && all; ++a)
@@ -140,42 +140,51 @@ void Boundaries::traction_loads(std::size_t b, const std::vector<char>& on, cons
         if (!all) continue;
         // Gauss points on the face xi_k = side.
         std::vector<Eigen::Vector3d> pts;
-        const int o1 = (k + 1) % dim_, o2 = (k + 2) % dim_;
+        const int o1 = (k + 1) % dim, o2 = (k + 2) % dim;
         for (double u : {-g, g})
-          for (double w : (dim_ == 3 ? std::vector<double>{-g, g} : std::vector<double>{0.0})) {
+          for (double w : (dim == 3 ? std::vector<double>{-g, g} : std::vector<double>{0.0})) {
             Eigen::Vector3d xi = Eigen::Vector3d::Zero();
             xi[k] = side;
             xi[o1] = u;
-            if (dim_ == 3) xi[o2] = w;
+            if (dim == 3) xi[o2] = w;
             pts.push_back(xi);
           }
         std::vector<double> fe(static_cast<std::size_t>(nn), 0.0);
         for (const auto& xi : pts) {
           ref.shape(xi, N, dN);
           const Eigen::MatrixXd T = Xe.transpose() * dN;  // columns dX/dxi_j
-          double dA;
-          if (dim_ == 3) {
-            const Eigen::Vector3d t1 = T.col(o1), t2 = T.col(o2);
-            dA = t1.cross(t2).norm();
-          } else {
-            dA = T.col(o1).norm();
-          }
+          const double dA = dim == 3 ? Eigen::Vector3d(T.col(o1)).cross(Eigen::Vector3d(T.col(o2))).norm()
+                                     : T.col(o1).norm();
           for (int a = 0; a < nn; ++a) fe[a] += N[a] * dA;
         }
-        for (int i = 0; i < dim_; ++i) {
-          if (!traction_unit_[b][i]) continue;
-          for (int a = 0; a < nn; ++a) {
-            if (fe[a] == 0) continue;
-            FE2DEM_PETSC(VecSetValue(traction_unit_[b][i], cg[c * nn + a] + i, fe[a], ADD_VALUES));
-          }
-        }
+        for (int a = 0; a < nn; ++a)
+          if (fe[a] != 0)
+            for (int i = 0; i < dim; ++i)
+              FE2DEM_PETSC(VecSetValue(areas, cg[c * nn + a] + i, fe[a], ADD_VALUES));
       }
   }
+  FE2DEM_PETSC(VecAssemblyBegin(areas));
+  FE2DEM_PETSC(VecAssemblyEnd(areas));
+  return areas;
+}
+
+// Unit nodal loads of each named component: the face areas in that component's rows.
+void Boundaries::traction_loads(std::size_t b, const std::vector<char>& on, const FeMesh& mesh) {
+  Vec areas = face_areas(on, mesh);
+  PetscInt n;
+  FE2DEM_PETSC(VecGetLocalSize(areas, &n));
   for (int i = 0; i < dim_; ++i) {
-    if (!traction_unit_[b][i]) continue;
-    FE2DEM_PETSC(VecAssemblyBegin(traction_unit_[b][i]));
-    FE2DEM_PETSC(VecAssemblyEnd(traction_unit_[b][i]));
+    if (!specs_[b].component[i]) continue;
+    FE2DEM_PETSC(VecDuplicate(areas, &traction_unit_[b][i]));
+    const PetscScalar* a;
+    PetscScalar* u;
+    FE2DEM_PETSC(VecGetArrayRead(areas, &a));
+    FE2DEM_PETSC(VecGetArray(traction_unit_[b][i], &u));
+    for (PetscInt r = 0; r < n; ++r) u[r] = r % dim_ == i ? a[r] : 0.0;  // rows are node-major
+    FE2DEM_PETSC(VecRestoreArray(traction_unit_[b][i], &u));
+    FE2DEM_PETSC(VecRestoreArrayRead(areas, &a));
   }
+  FE2DEM_PETSC(VecDestroy(&areas));
 }
 
 void Boundaries::release(std::size_t b) {

@@ -3,7 +3,8 @@
 // The boundaries of the solid (docs/macro.md, "boundary"): the nodes each one selects (a
 // coordinate plane, optionally within ranges, or a Gmsh face set), the constrained rows of
 // displacement boundaries and their release (unilateral platens), and the unit nodal loads
-// of traction boundaries (nominal, per reference area). Rigid contact with a drum goes here.
+// of traction boundaries (nominal, per reference area). Rigid contact with a drum is in
+// drum.h; it selects its surface with select_nodes and weighs its nodes by face_areas.
 #include <petscmat.h>
 #include <petscvec.h>
 
@@ -16,6 +17,14 @@
 #include "macro/fe/mesh.h"
 
 namespace fe2dem {
+
+/// The local vertices (from mesh.vertex_begin()) a boundary's `where` selects: a flag per
+/// vertex; an error naming the deck and the boundary when it selects none (collective).
+std::vector<char> select_nodes(const BoundarySpec& s, const MacroDeck& deck, const FeMesh& mesh);
+/// The nodal areas of the cell faces whose nodes are all flagged in `on` (the integral of
+/// each node's shape function over them, reference configuration), in every component's
+/// row of a new global vector (collective; the caller destroys it).
+Vec face_areas(const std::vector<char>& on, const FeMesh& mesh);
 
 class Boundaries {
  public:
@@ -67,7 +76,6 @@ class Boundaries {
   std::vector<Vec3> sums(Vec f) const;
 
  private:
-  std::vector<char> select_nodes(const MacroDeck& deck, std::size_t b, const FeMesh& mesh) const;
   void traction_loads(std::size_t b, const std::vector<char>& on, const FeMesh& mesh);
   void rebuild_constraints();
 

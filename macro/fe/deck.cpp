@@ -62,10 +62,9 @@ History read_history(InputMap& m, const std::string& key, Dim d) {
   return h;
 }
 
-BoundarySpec read_boundary(InputMap& b, int dim) {
-  BoundarySpec s;
-  s.name = b.string("name");
-  InputMap w = b.map("where");
+// The `where` of a boundary (or of the drum's surface): a coordinate plane, optionally
+// within ranges, or a Gmsh face set.
+void read_where(InputMap& w, int dim, BoundarySpec& s) {
   std::string key;
   for (const char* k : {"x", "y", "z", "face_set"})
     if (w.has(k)) {
@@ -101,6 +100,13 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
     r->finish();
   }
   w.finish();
+}
+
+BoundarySpec read_boundary(InputMap& b, int dim) {
+  BoundarySpec s;
+  s.name = b.string("name");
+  InputMap w = b.map("where");
+  read_where(w, dim, s);
   const std::string kind = b.one_of({"displacement", "traction"});
   s.kind = kind == "displacement" ? BoundarySpec::Kind::Displacement : BoundarySpec::Kind::Traction;
   InputMap c = b.map(kind);
@@ -136,6 +142,104 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
   }
   b.finish();
   return s;
+}
+
+DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
+  DrumSpec d;
+  const int dim = mesh.dim;
+  d.radius = m.number("radius", dims::length, Range::positive(), 0.6);
+  d.surface.name = "drum.surface";
+  if (m.has("surface")) {
+    InputMap w = m.map("surface");
+    read_where(w, dim, d.surface);
+  } else {
+    d.surface.axis = dim - 1;
+    d.surface.side = BoundarySpec::Side::Max;
+  }
+  // Where the drum goes: passes back and forth, or a position history.
+  if (m.has("path") && m.has("position")) m.fail("position", "either path or position, not both");
+  if (auto p = m.optional_map("path")) {
+    d.pass_from = p->number("from", dims::length);
+    d.pass_to = p->number("to", dims::length);
+    if (d.pass_to == d.pass_from) p->fail("to", "a position other than from");
+    d.passes = static_cast<int>(p->integer("passes", 1, 10000));
+    const double speed = p->number("speed", dims::velocity, Range::positive(), 1.0);
+    d.pass_start = p->number("start", dims::none, Range::non_negative(), 0.0);
+    p->finish();
+    d.pass_duration = std::abs(d.pass_to - d.pass_from) / speed;
+    History& h = d.position;
+    h.kind = History::Kind::Table;
+    h.t = {0.0};
+    h.v = {d.pass_from};
+    if (d.pass_start > 0) {
+      h.t.push_back(d.pass_start);
+      h.v.push_back(d.pass_from);
+    }
+    for (int k = 1; k <= d.passes; ++k) {
+      h.t.push_back(d.pass_start + k * d.pass_duration);
+      h.v.push_back(k % 2 ? d.pass_to : d.pass_from);
+    }
+  } else {
+    d.position = read_history(m, "position", dims::length);
+  }
+  // The load: force (line_load) or displacement (sinkage) control.
+  const std::string control = m.one_of({"line_load", "sinkage"});
+  if (control == "sinkage") {
+    d.sinkage = read_history(m, "sinkage", dims::length);
+    if (d.sinkage->at(0) > 0)
+      m.fail("sinkage", "a drum that starts above or on the surface (sinkage(0) <= 0, got " +
+                            std::to_string(d.sinkage->at(0)) + " m)");
+  } else if (m.is_scalar("line_load")) {
+    const double P = m.number("line_load", dims::stiffness, Range::positive());
+    // Ramped on over `ramp` (default: until the first pass starts) and, with unload, off
+    // again after the last pass.
+    const double ramp = m.number("ramp", dims::none, Range::non_negative(), d.pass_start);
+    const bool unload = m.boolean("unload", false);
+    History h;
+    if (ramp > 0 || unload) {
+      h.kind = History::Kind::Table;
+      h.t = {0.0, std::max(ramp, 1e-12)};
+      h.v = {ramp > 0 ? 0.0 : P, P};
+      if (unload) {
+        if (d.passes == 0) m.fail("unload", "false unless the drum follows a path of passes");
+        if (!(ramp > 0)) m.fail("ramp", "a positive time for the load to come off in, with unload");
+        const double end = d.pass_start + d.passes * d.pass_duration;
+        h.t.insert(h.t.end(), {end, end + ramp});
+        h.v.insert(h.v.end(), {P, 0.0});
+      }
+    } else {
+      h.value = P;
+    }
+    d.line_load = h;
+  } else {
+    d.line_load = read_history(m, "line_load", dims::stiffness);
+    for (double v : d.line_load->v)
+      if (v < 0) m.fail("line_load", "loads >= 0 (a drum only pushes)");
+    if (d.line_load->kind != History::Kind::Table && d.line_load->kind != History::Kind::Constant)
+      m.fail("line_load", "a number or a table");
+    if (d.line_load->kind == History::Kind::Constant && !(d.line_load->value > 0))
+      m.fail("line_load", "a load > 0 (N/m)");
+  }
+  if (m.has("rotation") && !m.is_scalar("rotation")) {
+    InputMap r = m.map("rotation");
+    d.rotation = DrumSpec::Rotation::Torque;
+    d.torque = read_history(r, "torque", Dim{1, 1, -2});
+    r.finish();
+  } else {
+    const std::string r = m.choice("rotation", {"towed", "rolling", "fixed"}, "towed");
+    d.rotation = r == "towed" ? DrumSpec::Rotation::Towed
+                 : r == "rolling" ? DrumSpec::Rotation::Rolling
+                                  : DrumSpec::Rotation::Fixed;
+  }
+  d.friction = m.number("friction", dims::none, Range::non_negative(), 0.0);
+  d.penalty = m.number("penalty", dims::none, Range::positive(), d.penalty);
+  d.tangential_penalty = m.number("tangential_penalty", dims::none, Range::positive(), d.penalty);
+  d.augmentations = static_cast<int>(m.integer("augmentations", 0, 100, 0));
+  d.augmentation_tolerance = m.number("augmentation_tolerance", dims::none, Range::open(0, 1), 1e-3);
+  if (d.rotation == DrumSpec::Rotation::Torque && d.friction == 0)
+    m.fail("rotation", "towed, rolling or fixed for a frictionless drum (a torque needs friction)");
+  m.finish();
+  return d;
 }
 
 }  // namespace
@@ -184,6 +288,8 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
       if (d.boundary[i].name == d.boundary[j].name)
         FE2DEM_FAIL(file << ": boundary[" << i << "].name '" << d.boundary[i].name
                          << "' is used twice; expected unique names (they label the outputs)");
+
+  if (auto dm = root.optional_map("drum")) d.drum = read_drum(*dm, ms);
 
   InputMap st = root.map("steps");
   StepControl& s = d.steps;

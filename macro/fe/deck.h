@@ -52,6 +52,41 @@ struct BoundarySpec {
   }
 };
 
+/// A rigid drum (a cylinder of the given radius) rolling over the body's surface
+/// (docs/roller.md). Its axis lies along the out-of-plane direction in 2D (z) and along y in
+/// 3D; it moves along x, and its height (y in 2D, z in 3D) is either prescribed (sinkage)
+/// or an unknown that carries the line load. The drum's angle is, in the rolling plane,
+/// counter-clockwise from x towards the vertical axis.
+struct DrumSpec {
+  double radius = 0.6;
+  /// The nodes the drum may touch (a `where` as for boundaries; default: the top plane).
+  BoundarySpec surface;
+  /// The axis's position along x.
+  History position;
+  /// Force control: the vertical load on the drum (N/m of drum width, in 3D too) ...
+  std::optional<History> line_load;
+  /// ... or displacement control: the depth of the drum's lowest point below the
+  /// surface's highest reference point (m, positive into the body).
+  std::optional<History> sinkage;
+  /// towed: free to rotate (no torque); torque: driven by `torque` (N m per m of width,
+  /// counter-clockwise positive); rolling: turned as if it rolled without slip (angle =
+  /// -(x - x(0)) / R); fixed: does not turn.
+  enum class Rotation { Towed, Torque, Rolling, Fixed } rotation = Rotation::Towed;
+  History torque;
+  double friction = 0;  ///< Coulomb coefficient between drum and surface
+  /// Penalty stiffnesses as multiples of E / h (traction per unit gap; h the surface
+  /// element's size, E the material's stiffness scale), normal and tangential.
+  double penalty = 10, tangential_penalty = 10;
+  /// Augmented Lagrangian: at most this many multiplier (Uzawa) updates per step after
+  /// Newton converges, until no nodal normal force changes by more than
+  /// `augmentation_tolerance` of the largest (0: pure penalty).
+  int augmentations = 0;
+  double augmentation_tolerance = 1e-3;
+  /// The passes the position was built from (0: a position history was given).
+  int passes = 0;
+  double pass_from = 0, pass_to = 0, pass_start = 0, pass_duration = 0;
+};
+
 struct MeshSpec {
   std::string kind = "box";  ///< box | layer | gmsh
   int dim = 3;
@@ -79,6 +114,7 @@ struct MacroDeck {
   /// (FE2, registered by coupling/) the DEM RVE that every Gauss point owns a copy of.
   std::shared_ptr<const MaterialModel> material;
   std::vector<BoundarySpec> boundary;
+  std::optional<DrumSpec> drum;
   StepControl steps;
   std::string petsc_options;
   std::optional<double> initial_volume_fraction;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Rank-0 gathers and scatters of per-rank arrays (output and checkpoint files are written
-// by rank 0).
+// by rank 0), and the gather onto every rank.
 #include <mpi.h>
 
 #include <cstdint>
@@ -34,6 +34,24 @@ std::vector<T> gather(const std::vector<T>& v, MPI_Comm comm, std::vector<std::i
   std::vector<T> out(rank == 0 ? total : 0);
   MPI_Gatherv(v.data(), n, mpi_type<T>(), out.data(), c.data(), displs.data(), mpi_type<T>(), 0, comm);
   if (counts && rank == 0) counts->assign(c.begin(), c.end());
+  return out;
+}
+
+/// Concatenation of every rank's `v` (rank order) on every rank.
+template <class T>
+std::vector<T> all_gather(const std::vector<T>& v, MPI_Comm comm) {
+  int size;
+  MPI_Comm_size(comm, &size);
+  int n = static_cast<int>(v.size());
+  std::vector<int> c(size), displs(size, 0);
+  MPI_Allgather(&n, 1, MPI_INT, c.data(), 1, MPI_INT, comm);
+  int total = 0;
+  for (int r = 0; r < size; ++r) {
+    displs[r] = total;
+    total += c[r];
+  }
+  std::vector<T> out(static_cast<std::size_t>(total));
+  MPI_Allgatherv(v.data(), n, mpi_type<T>(), out.data(), c.data(), displs.data(), mpi_type<T>(), comm);
   return out;
 }
 

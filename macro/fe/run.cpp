@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -13,6 +14,7 @@
 #include "base/hdf5_file.h"
 #include "base/output.h"
 #include "macro/fe/fields.h"
+#include "macro/fe/gather.h"
 #include "macro/fe/solid.h"
 #include "macro/material/cam_clay.h"
 
@@ -35,6 +37,9 @@ class MacroJob {
   void open_outputs();
   std::vector<std::string> curve_columns() const;
   void record(long step, double t, double dt, int its);
+  /// The drum's columns of curve.csv, its nodes in contact into drum_contact.csv, and its
+  /// part of the summary.
+  nlohmann::json record_drum(long step, double t, std::vector<double>& row);
   void checkpoint(const std::string& name);
   void restart();
   /// One accepted step (cut back and retried until it converges); its Newton result.
@@ -54,7 +59,7 @@ class MacroJob {
   std::unique_ptr<OutputDir> out_;
   std::filesystem::path stage_dir_;
   std::vector<std::string> cols_;
-  std::unique_ptr<CsvWriter> curve_, newton_;
+  std::unique_ptr<CsvWriter> curve_, newton_, drum_contact_;
   std::unique_ptr<FieldWriter> fields_;
   std::vector<double> curve_rows_;  ///< every row so far (they travel in checkpoints)
   nlohmann::json last_;
@@ -102,6 +107,10 @@ void MacroJob::open_outputs() {
     newton_ = std::make_unique<CsvWriter>(
         stage_dir_ / "newton.csv",
         std::vector<std::string>{"step", "attempt", "time", "dt", "iteration", "residual_norm"});
+    if (deck_.drum)
+      drum_contact_ = std::make_unique<CsvWriter>(
+          stage_dir_ / "drum_contact.csv",
+          std::vector<std::string>{"step", "time", "X", "x", "height", "pressure_Pa", "shear_Pa", "slip"});
   }
   fields_ = std::make_unique<FieldWriter>(*solid_, stage_dir_ / "fields.h5", stage_dir_ / "fields.xmf",
                                           deck_.initial_volume_fraction, comm_);
@@ -126,6 +135,13 @@ std::vector<std::string> MacroJob::curve_columns() const {
     cols.push_back(c);
   if (deck_.initial_volume_fraction) cols.push_back("volume_fraction");
   cols.push_back("linearised_fraction");
+  if (deck_.drum) {
+    for (const char* c : {"drum_x", "drum_height", "drum_angle", "drum_sinkage", "drum_line_load"}) cols.push_back(c);
+    for (int i = 0; i < dim; ++i) cols.push_back(std::string("drum_f") + kAxisNames[i]);
+    for (const char* c : {"drum_torque", "drum_contact_length", "drum_peak_pressure", "drum_nodes_in_contact",
+                          "drum_nodes_slipping"})
+      cols.push_back(c);
+  }
   return cols;
 }
 
@@ -153,6 +169,7 @@ void MacroJob::record(long step, double t, double dt, int its) {
     row.push_back(v);
   if (deck_.initial_volume_fraction) row.push_back(*deck_.initial_volume_fraction / (1 - ev));
   row.push_back(a.linearised_fraction);
+  const nlohmann::json drum = deck_.drum ? record_drum(step, t, row) : nlohmann::json();
   if (curve_) {
     curve_->row(row);
     curve_->flush();
@@ -170,6 +187,41 @@ void MacroJob::record(long step, double t, double dt, int its) {
     if (deck_.boundary[b].kind == BoundarySpec::Kind::Displacement)
       rj[deck_.boundary[b].name] = {reac[b][0], reac[b][1], reac[b][2]};
   last_["reactions_N"] = rj;
+  if (deck_.drum) last_["drum"] = drum;
+}
+
+nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& row) {
+  const DrumContact& drum = *solid_->drum();
+  const DrumContact::Measures m = drum.measures();
+  for (double v : {m.x, m.height, m.angle, m.sinkage, m.line_load}) row.push_back(v);
+  for (int i = 0; i < solid_->dim(); ++i) row.push_back(m.force[i]);
+  for (double v : {m.torque, m.contact_length, m.peak_pressure, double(m.nodes_in_contact), double(m.nodes_slipping)})
+    row.push_back(v);
+  // The nodes in contact, in the order of their reference x whatever the ranks.
+  std::vector<double> mine;
+  for (const DrumContact::NodeRow& r : drum.contact_rows())
+    mine.insert(mine.end(), {r.X, r.x, r.y, r.pressure, r.shear, r.slip ? 1.0 : 0.0});
+  std::vector<double> all = gather(mine, comm_);
+  if (drum_contact_) {
+    std::vector<std::vector<double>> rows;
+    for (std::size_t i = 0; i + 6 <= all.size(); i += 6)
+      rows.push_back({double(step), t, all[i], all[i + 1], all[i + 2], all[i + 3], all[i + 4], all[i + 5]});
+    std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
+    for (const auto& r : rows) drum_contact_->row(r);
+    drum_contact_->flush();
+  }
+  nlohmann::json j = {{"x_m", m.x},
+                   {"height_m", m.height},
+                   {"angle_rad", m.angle},
+                   {"sinkage_m", m.sinkage},
+                   {"force_N_per_m", {m.force[0], m.force[1], m.force[2]}},
+                   {"torque_N_m_per_m", m.torque},
+                   {"contact_length_m", m.contact_length},
+                   {"peak_pressure_Pa", m.peak_pressure},
+                   {"nodes_in_contact", m.nodes_in_contact},
+                   {"nodes_slipping", m.nodes_slipping}};
+  if (std::isfinite(m.line_load)) j["line_load_N_per_m"] = m.line_load;
+  return j;
 }
 
 // Checkpoints: the solid's committed state, the step controls and the curve so far.
@@ -352,6 +404,7 @@ nlohmann::json MacroJob::finish() {
   if (rank_ == 0) {
     curve_.reset();
     newton_.reset();
+    drum_contact_.reset();
     fields_.reset();
     write_json(stage_dir_ / "summary.json", summary);
     out_->commit();

@@ -40,6 +40,16 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
   for (Vec v : {X_, Xn_, Xprev_, fext_}) FE2DEM_PETSC(VecSet(v, 0));
   integrator_ = std::make_unique<ElementIntegrator>(*mesh_, prototypes);
   bnd_ = std::make_unique<Boundaries>(deck, *mesh_);
+  if (deck.drum) {
+    drum_ = std::make_unique<DrumContact>(deck, *mesh_, prototypes[0]->stiffness_scale());
+    // The drum's unknowns couple every node in contact with every other: entries outside
+    // the mesh's pattern, which follow the contact along the surface.
+    if (drum_->couples_nodes()) {
+      FE2DEM_PETSC(MatSetOption(J_, MAT_NEW_NONZERO_LOCATIONS, PETSC_TRUE));
+      FE2DEM_PETSC(MatSetOption(J_, MAT_NEW_NONZERO_LOCATION_ERR, PETSC_FALSE));
+      FE2DEM_PETSC(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+    }
+  }
 
   const MaterialPoint& prototype = *prototypes[0];
   const int dim = mesh_->dim();
@@ -180,6 +190,7 @@ void Solid::residual(Vec x, Vec f) {
   MPI_Allreduce(MPI_IN_PLACE, &flux, 1, MPI_DOUBLE, MPI_SUM, comm_);
   force_flux_ = std::sqrt(flux);
   FE2DEM_PETSC(VecAXPY(f, -1.0, fext_));
+  if (drum_) drum_->subtract_forces(f);
   // Constrained rows: u_i - u_i(t).
   bnd_->constrain_residual(f, x, time_, bc_scale_);
   t_assembly_ += seconds_since(t0);
@@ -207,7 +218,7 @@ PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
   PetscFunctionBeginUser;
   auto* s = static_cast<Solid*>(ctx);
   try {
-    if (!s->evaluate(x)) {
+    if (!s->evaluate(x) || (s->drum_ && !s->drum_->evaluate(x, s->time_))) {
       PetscCall(SNESSetFunctionDomainError(snes));
       PetscCall(VecSet(f, NAN));
       PetscFunctionReturn(0);
@@ -223,7 +234,7 @@ PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
   PetscFunctionBeginUser;
   auto* s = static_cast<Solid*>(ctx);
   try {
-    if (!s->evaluate(x)) {
+    if (!s->evaluate(x) || (s->drum_ && !s->drum_->evaluate(x, s->time_))) {
       PetscCall(SNESSetJacobianDomainError(snes));
       PetscFunctionReturn(0);
     }
@@ -237,6 +248,7 @@ PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     s->integrator_->assemble_jacobian(A);
+    if (s->drum_) s->drum_->add_jacobian(A);
     s->bnd_->constrain_jacobian(A, s->bc_scale_);
     ++s->n_jacobians_;
     s->t_assembly_ += seconds_since(t0);
@@ -262,27 +274,38 @@ Solid::StepResult Solid::solve(double t, double dt) {
   }
   bnd_->set_values(X_, t);
   bnd_->external_force(fext_, t);
-  const auto t0 = std::chrono::steady_clock::now();
-  FE2DEM_PETSC(SNESSolve(snes_, nullptr, X_));
-  t_solve_ += seconds_since(t0);
-  PetscInt lits;
-  FE2DEM_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
-  n_linear_ += lits;
-  SNESConvergedReason reason;
-  FE2DEM_PETSC(SNESGetConvergedReason(snes_, &reason));
+  if (drum_) drum_->begin_step();
   StepResult r;
-  r.converged = reason > 0;
-  r.reason = SNESConvergedReasons[reason];
-  if (reason == SNES_DIVERGED_FUNCTION_DOMAIN && !integrator_->last_error().empty())
-    r.reason += " (" + integrator_->last_error() + ")";
-  integrator_->clear_error();
-  PetscInt its, nh;
-  FE2DEM_PETSC(SNESGetIterationNumber(snes_, &its));
-  r.iterations = static_cast<int>(its);
-  PetscReal* h;
-  FE2DEM_PETSC(SNESGetConvergenceHistory(snes_, &h, nullptr, &nh));
-  r.residual_norms.assign(h, h + nh);
-  if (r.converged) r.converged = evaluate(X_);  // the accepted state's trials, for commit()
+  // Newton; with an augmented-Lagrangian drum, again from the converged state after each
+  // multiplier update until the multipliers settle.
+  for (int augmentation = 0;; ++augmentation) {
+    const auto t0 = std::chrono::steady_clock::now();
+    FE2DEM_PETSC(SNESSolve(snes_, nullptr, X_));
+    t_solve_ += seconds_since(t0);
+    PetscInt lits;
+    FE2DEM_PETSC(SNESGetLinearSolveIterations(snes_, &lits));
+    n_linear_ += lits;
+    SNESConvergedReason reason;
+    FE2DEM_PETSC(SNESGetConvergedReason(snes_, &reason));
+    r.converged = reason > 0;
+    r.reason = SNESConvergedReasons[reason];
+    if (reason == SNES_DIVERGED_FUNCTION_DOMAIN && !integrator_->last_error().empty())
+      r.reason += " (" + integrator_->last_error() + ")";
+    else if (reason == SNES_DIVERGED_FUNCTION_DOMAIN && drum_ && !drum_->last_error().empty())
+      r.reason += " (" + drum_->last_error() + ")";
+    integrator_->clear_error();
+    PetscInt its, nh;
+    FE2DEM_PETSC(SNESGetIterationNumber(snes_, &its));
+    r.iterations += static_cast<int>(its);
+    PetscReal* h;
+    FE2DEM_PETSC(SNESGetConvergenceHistory(snes_, &h, nullptr, &nh));
+    r.residual_norms.insert(r.residual_norms.end(), h, h + nh);
+    r.augmentations = augmentation;
+    if (!r.converged || !drum_ || augmentation == drum_->max_augmentations()) break;
+    if (!drum_->evaluate(X_, t) || !drum_->augment()) break;
+  }
+  // The accepted state's trials (and drum contact), for commit().
+  if (r.converged) r.converged = evaluate(X_) && (!drum_ || drum_->evaluate(X_, t));
   return r;
 }
 
@@ -296,6 +319,7 @@ void Solid::release(std::size_t b) {
 void Solid::accept() {
   FE2DEM_CHECK(cache_ok_, "accept() without a converged solve");
   integrator_->commit();
+  if (drum_) drum_->commit();
   // After a release the last increment is the body's recovery, not a trend to follow (a
   // cohesionless material extrapolated into tension has no unique state): no predictor
   // from it.

@@ -22,6 +22,7 @@
 #include "base/hdf5_file.h"
 #include "macro/fe/boundaries.h"
 #include "macro/fe/deck.h"
+#include "macro/fe/drum.h"
 #include "macro/fe/integrator.h"
 #include "macro/fe/mesh.h"
 #include "macro/material/material_point.h"
@@ -49,6 +50,7 @@ class Solid {
     int iterations = 0;
     std::string reason;
     std::vector<double> residual_norms;  ///< ||R|| at each Newton iteration (0 = initial)
+    int augmentations = 0;  ///< multiplier updates of an augmented-Lagrangian drum
   };
   /// Newton solve for the boundary values at time t (pseudo-time step dt), from the
   /// committed state. The initial guess extrapolates the last accepted increment (scaled
@@ -84,6 +86,10 @@ class Solid {
   /// Frees a displacement boundary (traction free from now on).
   void release(std::size_t b);
   bool released(std::size_t b) const { return bnd_->released(b); }
+
+  /// The rigid drum in contact with the surface, if the deck has one (else null); its
+  /// state is that of the last evaluation (after solve(): the converged one).
+  const DrumContact* drum() const { return drum_.get(); }
 
   /// Reference position and displacement of every node this rank owns.
   std::vector<std::pair<Vec3, Vec3>> nodal_displacements() const;
@@ -141,6 +147,7 @@ class Solid {
   std::unique_ptr<FeMesh> mesh_;
   std::unique_ptr<ElementIntegrator> integrator_;
   std::unique_ptr<Boundaries> bnd_;
+  std::unique_ptr<DrumContact> drum_;
   Mat J_ = nullptr;
   Vec X_ = nullptr, Xn_ = nullptr, Xprev_ = nullptr, R_ = nullptr, Xloc_ = nullptr, fext_ = nullptr;
   SNES snes_ = nullptr;

@@ -46,6 +46,16 @@ void Solid::save_state(H5Group* g) const {
     g->write("material_state", all);
     g->write("material_counts", counts);
   }
+  if (drum_) {
+    std::vector<double> ds;
+    drum_->pack(ds);
+    std::vector<std::int64_t> dcounts;
+    const std::vector<double> dall = gather(ds, comm_, &dcounts);
+    if (g) {
+      g->write("drum_state", dall);
+      g->write("drum_counts", dcounts);
+    }
+  }
 }
 
 void Solid::load_state(const H5Group* g) {
@@ -108,6 +118,17 @@ void Solid::load_state(const H5Group* g) {
   for (auto& m : mp) in = m->unpack(in, end);
   FE2DEM_CHECK(in == end, "checkpoint material state has " << st.size() << " values on this rank, "
                               << (end - in) << " more than its " << mp.size() << " material points read");
+  if (drum_) {
+    std::vector<double> dall;
+    std::vector<std::int64_t> dcounts;
+    if (g) {
+      FE2DEM_CHECK(g->has("drum_state"), "the checkpoint has no drum state, the deck has a drum");
+      dall = g->read_doubles("drum_state");
+      dcounts = g->read_ints("drum_counts");
+    }
+    const std::vector<double> ds = scatter(dall, dcounts, comm_);
+    drum_->unpack(ds.data(), ds.data() + ds.size());
+  }
   cache_ok_ = false;
 }
 

@@ -1,0 +1,436 @@
+// SPDX-License-Identifier: MIT
+#include "macro/fe/drum.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "base/error.h"
+#include "macro/fe/boundaries.h"
+#include "macro/fe/gather.h"
+#include "macro/fe/petsc_check.h"
+
+namespace fe2dem {
+
+namespace {
+
+// Steps of the central differences of the node kernel, relative to the drum's radius (and
+// in radians for the angle): the kernel is piecewise smooth with kinks only at contact
+// onset and at the stick/slip switch, so the derivatives are exact to ~1e-8 elsewhere.
+constexpr double kStep = 1e-8;
+
+}  // namespace
+
+DrumContact::DrumContact(const MacroDeck& deck, const FeMesh& mesh, double stiffness_scale)
+    : spec_(*deck.drum), file_(deck.file), comm_(mesh.comm()), dim_(mesh.dim()) {
+  const std::vector<char> on = select_nodes(spec_.surface, deck, mesh);
+  Vec areas = face_areas(on, mesh);
+  const PetscScalar* ar;
+  FE2DEM_PETSC(VecGetArrayRead(areas, &ar));
+  const VertexCoordinates coords(mesh.dm());
+  const int v = dim_ - 1;
+  double ext[4] = {-1e300, -1e300, -1e300, -1e300};  // -min x, max x, max height, -min y / max y
+  double ymax = -1e300;
+  for (PetscInt p = mesh.vertex_begin(); p < mesh.vertex_end(); ++p) {
+    if (!on[p - mesh.vertex_begin()]) continue;
+    const PetscInt row = mesh.global_dof(p, 0);
+    if (row < 0) continue;  // another rank owns it
+    Node n;
+    n.row = row;
+    for (int i = 0; i < dim_; ++i) n.X[i] = coords(p)[i];
+    n.area = ar[row - mesh.row_begin()];
+    if (!(n.area > 0)) continue;  // a node of the selection on no face of it
+    // Penalties per unit area, alpha E / h, with h the node's face size.
+    const double h = dim_ == 3 ? std::sqrt(n.area) : n.area;
+    n.kn = spec_.penalty * stiffness_scale * n.area / h;
+    n.kt = spec_.tangential_penalty * stiffness_scale * n.area / h;
+    n.xn = n.x = n.X;
+    nodes_.push_back(n);
+    ext[0] = std::max(ext[0], -n.X[0]);
+    ext[1] = std::max(ext[1], n.X[0]);
+    ext[2] = std::max(ext[2], n.X[v]);
+    if (dim_ == 3) {
+      ext[3] = std::max(ext[3], -n.X[1]);
+      ymax = std::max(ymax, n.X[1]);
+    }
+  }
+  FE2DEM_PETSC(VecRestoreArrayRead(areas, &ar));
+  FE2DEM_PETSC(VecDestroy(&areas));
+  double g[5] = {ext[0], ext[1], ext[2], ext[3], ymax};
+  MPI_Allreduce(MPI_IN_PLACE, g, 5, MPI_DOUBLE, MPI_MAX, comm_);
+  const double xlo = -g[0], xhi = g[1];
+  top_ = g[2];
+  width_ = dim_ == 3 ? g[4] + g[3] : 1.0;
+  FE2DEM_CHECK(width_ > 0, file_ << ": drum.surface has no width along the drum's axis (y)");
+
+  // The path must keep the drum's axis over the surface.
+  const History& pos = spec_.position;
+  std::vector<double> xs = pos.kind == History::Kind::Table ? pos.v : std::vector<double>{pos.at(0)};
+  if (pos.kind == History::Kind::Linear || pos.kind == History::Kind::Sine)
+    FE2DEM_FAIL(file_ << ": drum.position: a number or a table (the drum must stay over the surface)");
+  for (double x : xs)
+    if (x < xlo - 1e-12 || x > xhi + 1e-12)
+      FE2DEM_FAIL(file_ << ": drum." << (spec_.passes ? "path" : "position") << " takes the drum's axis to x = " << x
+                        << ", outside the surface it rolls on (x in [" << xlo << ", " << xhi << "])");
+
+  height_unknown_ = spec_.line_load.has_value();
+  angle_unknown_ = spec_.friction > 0 &&
+                   (spec_.rotation == DrumSpec::Rotation::Towed || spec_.rotation == DrumSpec::Rotation::Torque);
+  unknowns_ = int(height_unknown_) + int(angle_unknown_);
+  can_ = ca_ = pos.at(0);
+  thn_ = th_ = prescribed_angle(0);
+  cvn_ = cv_ = height_unknown_ ? touching_height() : prescribed_height(0);
+}
+
+double DrumContact::prescribed_height(double t) const { return top_ - spec_.sinkage->at(t); }
+
+double DrumContact::prescribed_angle(double t) const {
+  // Fixed: 0. Rolling, and a frictionless drum whatever its drive (its angle does not
+  // matter then): as if it rolled without slip.
+  if (spec_.rotation == DrumSpec::Rotation::Fixed && spec_.friction > 0) return 0;
+  return -(spec_.position.at(t) - spec_.position.at(0)) / spec_.radius;
+}
+
+double DrumContact::touching_height() const {
+  const int v = dim_ - 1;
+  const double R = spec_.radius;
+  double h = -1e300;
+  for (const Node& n : nodes_) {
+    const double dx = n.x[0] - ca_;
+    if (std::abs(dx) < R) h = std::max(h, n.x[v] - dx * dx / (R + std::sqrt(R * R - dx * dx)));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &h, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  FE2DEM_CHECK(h > -1e299, file_ << ": no surface node under the drum at x = " << ca_);
+  return h;
+}
+
+double DrumContact::gap(const Vec3& x, double cv) const {
+  // cv is the height of the drum's lowest point: the gap |x - centre| - R from small
+  // differences, free of the cancellation that a penalty of 1e11 Pa/m would feel.
+  const double R = spec_.radius;
+  const double ra = x[0] - ca_, e = x[dim_ - 1] - cv;
+  return (ra * ra + e * (e - 2 * R)) / (std::hypot(ra, e - R) + R);
+}
+
+std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, double th, bool keep) const {
+  const int v = dim_ - 1;
+  const double R = spec_.radius;
+  const double ra = x[0] - ca_, rv = x[v] - cv - R;
+  const double d = std::hypot(ra, rv);
+  const double gap = this->gap(x, cv);
+  const double fn = n.lam - n.kn * gap;  // augmented: the multiplier plus the penalty
+  std::array<double, 4> out = {0, 0, 0, 0};
+  if (keep) {
+    n.gap = gap;
+    n.fn = std::max(fn, 0.0);
+    n.contact = fn > 0;
+    n.slip = false;
+    n.tau[0] = n.tau[1] = 0;
+    n.f.setZero();
+  }
+  if (fn <= 0) return out;
+  const double na = ra / d, nv = rv / d;
+  const double ta = -nv, tv = na;  // the drum's surface direction, counter-clockwise
+  double tau[2] = {0, 0};
+  bool slip = false;
+  if (spec_.friction > 0) {
+    // Slip of the node relative to the drum's surface point it touches, since the commit.
+    const double dra = (x[0] - n.xn[0]) - (ca_ - can_), drv = (x[v] - n.xn[v]) - (cv - cvn_);
+    tau[0] = n.taun[0] - n.kt * (ta * dra + tv * drv - R * (th - thn_));
+    if (dim_ == 3) tau[1] = n.taun[1] - n.kt * (x[1] - n.xn[1]);
+    const double norm = std::hypot(tau[0], tau[1]), cap = spec_.friction * fn;
+    if (norm > cap) {
+      slip = true;
+      tau[0] *= cap / norm;
+      tau[1] *= cap / norm;
+    }
+  }
+  out[0] = fn * na + tau[0] * ta;
+  out[v] = fn * nv + tau[0] * tv;
+  if (dim_ == 3) out[1] = tau[1];
+  out[3] = -R * tau[0];  // torque on the drum: its lever R n crossed with -(force on the body)
+  if (keep) {
+    n.slip = slip;
+    n.tau[0] = tau[0];
+    n.tau[1] = tau[1];
+    for (int i = 0; i < dim_; ++i) n.f[i] = out[i];
+  }
+  return out;
+}
+
+bool DrumContact::evaluate(Vec x, double t) {
+  error_.clear();
+  t_ = t;
+  ca_ = spec_.position.at(t);
+  const int v = dim_ - 1;
+  {
+    PetscInt r0;
+    FE2DEM_PETSC(VecGetOwnershipRange(x, &r0, nullptr));
+    const PetscScalar* xa;
+    FE2DEM_PETSC(VecGetArrayRead(x, &xa));
+    for (Node& n : nodes_)
+      for (int i = 0; i < dim_; ++i) n.x[i] = n.X[i] + xa[n.row - r0 + i];
+    FE2DEM_PETSC(VecRestoreArrayRead(x, &xa));
+  }
+  const double R = spec_.radius;
+  const double W = width_;
+  const double P = height_unknown_ ? spec_.line_load->at(t) * W : 0;
+  const double M = spec_.rotation == DrumSpec::Rotation::Torque ? spec_.torque.at(t) * W : 0;
+  double cv = height_unknown_ ? cv_ : prescribed_height(t);
+  double th = angle_unknown_ ? th_ : prescribed_angle(t);
+  // The unknowns' equations: G0 = (upward force on the drum) - P, G1 = (torque on the drum)
+  // + M; their Jacobian by central differences of the node kernels.
+  const auto sweep = [&](double c, double a, double G[2], double J[2][2], double& fsum, double& count, bool keep) {
+    double s[8] = {};
+    const double hv = kStep * R, ha = kStep;
+    for (Node& n : nodes_) {
+      const std::array<double, 4> y = kernel(n, n.x, c, a, keep);
+      const double fn = n.lam - n.kn * gap(n.x, c);
+      if (fn <= 0) continue;
+      s[0] -= y[v];
+      s[1] += y[3];
+      const std::array<double, 4> yp = kernel(n, n.x, c + hv, a, false), ym = kernel(n, n.x, c - hv, a, false);
+      const std::array<double, 4> zp = kernel(n, n.x, c, a + ha, false), zm = kernel(n, n.x, c, a - ha, false);
+      s[2] -= (yp[v] - ym[v]) / (2 * hv);
+      s[3] -= (zp[v] - zm[v]) / (2 * ha);
+      s[4] += (yp[3] - ym[3]) / (2 * hv);
+      s[5] += (zp[3] - zm[3]) / (2 * ha);
+      s[6] += fn;
+      s[7] += 1;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, s, 8, MPI_DOUBLE, MPI_SUM, comm_);
+    G[0] = s[0] - P;
+    G[1] = s[1] + M;
+    J[0][0] = s[2], J[0][1] = s[3], J[1][0] = s[4], J[1][1] = s[5];
+    fsum = s[6];
+    count = s[7];
+  };
+  double G[2], J[2][2], fsum = 0, count = 0;
+  bool done = unknowns_ == 0;
+  double lo = -1e300, hi = 1e300;  // bracket of the height: the force is below P above hi
+  for (int it = 0; !done && it < 100; ++it) {
+    sweep(cv, th, G, J, fsum, count, false);
+    if (height_unknown_ && count == 0) {
+      // Not touching: lower the drum onto the surface (and stop there without a load).
+      hi = std::min(hi, cv);
+      cv = touching_height();
+      if (P == 0) break;
+      cv -= 1e-9 * R;
+      continue;
+    }
+    const double fscale = std::max(P, fsum) + 1e-300;
+    const bool ok_f = !height_unknown_ || std::abs(G[0]) <= 1e-10 * fscale;
+    const bool ok_m = !angle_unknown_ || std::abs(G[1]) <= 1e-10 * R * (spec_.friction * fsum + std::abs(M)) + 1e-300;
+    if (ok_f && ok_m) {
+      done = true;
+      break;
+    }
+    double dc = 0, da = 0;
+    if (height_unknown_ && angle_unknown_) {
+      const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+      if (std::abs(det) > 0) {
+        dc = -(J[1][1] * G[0] - J[0][1] * G[1]) / det;
+        da = -(-J[1][0] * G[0] + J[0][0] * G[1]) / det;
+      } else if (J[0][0] != 0) {
+        dc = -G[0] / J[0][0];  // every node slips: the torque cannot change with the angle
+      }
+    } else if (height_unknown_) {
+      if (J[0][0] != 0) dc = -G[0] / J[0][0];
+    } else if (J[1][1] != 0) {
+      da = -G[1] / J[1][1];
+    }
+    if (height_unknown_) {
+      if (G[0] < 0) hi = std::min(hi, cv);
+      else lo = std::max(lo, cv);
+      dc = std::clamp(dc, -0.05 * R, 0.05 * R);
+      double next = cv + dc;
+      if ((next >= hi || next <= lo) && hi < 1e299 && lo > -1e299) next = 0.5 * (lo + hi);
+      cv = next;
+    }
+    if (angle_unknown_) th += std::clamp(da, -0.05, 0.05);
+  }
+  if (!done && unknowns_ > 0 && !(height_unknown_ && P == 0 && count == 0)) {
+    std::ostringstream o;
+    o << "the drum's equilibrium has no solution at x = " << ca_ << " (force residual " << G[0] << " N, torque residual "
+      << G[1] << " N m" << (spec_.rotation == DrumSpec::Rotation::Torque ? "; is the torque beyond what friction carries?" : "")
+      << ")";
+    error_ = o.str();
+    return false;
+  }
+  cv_ = cv;
+  th_ = th;
+  sweep(cv, th, G, J, fsum, count, true);
+  // The inverse of the unknowns' Jacobian, for the coupling block.
+  Jinv_[0][0] = Jinv_[0][1] = Jinv_[1][0] = Jinv_[1][1] = 0;
+  if (height_unknown_ && angle_unknown_) {
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    if (det != 0) {
+      Jinv_[0][0] = J[1][1] / det, Jinv_[0][1] = -J[0][1] / det;
+      Jinv_[1][0] = -J[1][0] / det, Jinv_[1][1] = J[0][0] / det;
+    } else if (J[0][0] != 0) {
+      Jinv_[0][0] = 1 / J[0][0];
+    }
+  } else if (height_unknown_) {
+    if (J[0][0] != 0) Jinv_[0][0] = 1 / J[0][0];
+  } else if (angle_unknown_) {
+    if (J[1][1] != 0) Jinv_[1][1] = 1 / J[1][1];
+  }
+  return true;
+}
+
+void DrumContact::subtract_forces(Vec f) const {
+  PetscInt r0;
+  FE2DEM_PETSC(VecGetOwnershipRange(f, &r0, nullptr));
+  PetscScalar* fa;
+  FE2DEM_PETSC(VecGetArray(f, &fa));
+  for (const Node& n : nodes_)
+    if (n.contact)
+      for (int i = 0; i < dim_; ++i) fa[n.row - r0 + i] -= n.f[i];
+  FE2DEM_PETSC(VecRestoreArray(f, &fa));
+}
+
+void DrumContact::add_jacobian(Mat A) const {
+  const int v = dim_ - 1, d = dim_;
+  const double hx = kStep * spec_.radius, hv = kStep * spec_.radius, ha = kStep;
+  // Per node in contact: D_x = d(kernel)/dx (4 x dim) and D_q = d(kernel)/d(height, angle).
+  std::vector<PetscInt> rows;
+  std::vector<double> dx, dq;
+  for (const Node& n0 : nodes_) {
+    if (!n0.contact) continue;
+    Node n = n0;
+    rows.push_back(n.row);
+    std::array<double, 12> Dx{};
+    for (int j = 0; j < d; ++j) {
+      Vec3 xp = n.x, xm = n.x;
+      xp[j] += hx;
+      xm[j] -= hx;
+      const std::array<double, 4> yp = kernel(n, xp, cv_, th_, false), ym = kernel(n, xm, cv_, th_, false);
+      for (int r = 0; r < 4; ++r) Dx[r * 3 + j] = (yp[r] - ym[r]) / (2 * hx);
+    }
+    const std::array<double, 4> yp = kernel(n, n.x, cv_ + hv, th_, false), ym = kernel(n, n.x, cv_ - hv, th_, false);
+    const std::array<double, 4> zp = kernel(n, n.x, cv_, th_ + ha, false), zm = kernel(n, n.x, cv_, th_ - ha, false);
+    for (int r = 0; r < 4; ++r) {
+      dq.push_back((yp[r] - ym[r]) / (2 * hv));
+      dq.push_back((zp[r] - zm[r]) / (2 * ha));
+    }
+    dx.insert(dx.end(), Dx.begin(), Dx.end());
+    // The node's own stiffness: the residual holds -f.
+    double K[9];
+    for (int i = 0; i < d; ++i)
+      for (int j = 0; j < d; ++j) K[i * d + j] = -Dx[i * 3 + j];
+    PetscInt idx[3] = {n.row, n.row + 1, n.row + 2};
+    FE2DEM_PETSC(MatSetValues(A, d, idx, d, idx, K, ADD_VALUES));
+  }
+  if (unknowns_ > 0) {
+    // dR_i/dx_j = dF_i/dq J^-1 dG/dx_j for every pair of nodes in contact, with the
+    // equations' rows dG0/dx_j = -D_x[v] and dG1/dx_j = D_x[torque] gathered from all ranks.
+    std::vector<double> mine;  // per node: row, then dG0/dx (3), dG1/dx (3)
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      mine.push_back(double(rows[k]));
+      for (int j = 0; j < 3; ++j) mine.push_back(-dx[k * 12 + v * 3 + j]);
+      for (int j = 0; j < 3; ++j) mine.push_back(dx[k * 12 + 3 * 3 + j]);
+    }
+    const std::vector<double> all = all_gather(mine, comm_);
+    const std::size_t nall = all.size() / 7;
+    std::vector<PetscInt> cols;
+    for (std::size_t j = 0; j < nall; ++j)
+      for (int c = 0; c < d; ++c) cols.push_back(PetscInt(all[7 * j]) + c);
+    std::vector<double> block(std::size_t(d) * cols.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      // C = dF_i/dq J^-1 (dim x 2)
+      double C[3][2];
+      for (int i = 0; i < d; ++i)
+        for (int b = 0; b < 2; ++b) C[i][b] = dq[k * 8 + i * 2 + 0] * Jinv_[0][b] + dq[k * 8 + i * 2 + 1] * Jinv_[1][b];
+      for (int i = 0; i < d; ++i)
+        for (std::size_t j = 0; j < nall; ++j)
+          for (int c = 0; c < d; ++c)
+            block[i * cols.size() + j * d + c] = C[i][0] * all[7 * j + 1 + c] + C[i][1] * all[7 * j + 4 + c];
+      PetscInt idx[3] = {rows[k], rows[k] + 1, rows[k] + 2};
+      FE2DEM_PETSC(MatSetValues(A, d, idx, PetscInt(cols.size()), cols.data(), block.data(), ADD_VALUES));
+    }
+  }
+  FE2DEM_PETSC(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+  FE2DEM_PETSC(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+}
+
+void DrumContact::begin_step() {
+  for (Node& n : nodes_) n.lam = n.lamn;
+}
+
+bool DrumContact::augment() {
+  if (spec_.augmentations == 0) return false;
+  double s[2] = {0, 0};  // largest change, largest force
+  for (Node& n : nodes_) {
+    s[0] = std::max(s[0], std::abs(n.fn - n.lam));
+    s[1] = std::max(s[1], n.fn);
+    n.lam = n.fn;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, s, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  return s[0] > spec_.augmentation_tolerance * s[1];
+}
+
+void DrumContact::commit() {
+  for (Node& n : nodes_) {
+    n.xn = n.x;
+    n.lamn = n.lam = spec_.augmentations > 0 ? n.fn : 0;
+    n.taun[0] = n.contact ? n.tau[0] : 0;
+    n.taun[1] = n.contact ? n.tau[1] : 0;
+  }
+  can_ = ca_, cvn_ = cv_, thn_ = th_;
+}
+
+void DrumContact::pack(std::vector<double>& out) const {
+  out.insert(out.end(), {can_, cvn_, thn_});
+  for (const Node& n : nodes_) out.insert(out.end(), {n.xn[0], n.xn[1], n.xn[2], n.taun[0], n.taun[1], n.lamn});
+}
+
+const double* DrumContact::unpack(const double* in, const double* end) {
+  FE2DEM_CHECK(end - in == std::ptrdiff_t(3 + 6 * nodes_.size()),
+               "checkpoint drum state has " << (end - in) << " values on this rank, expected " << 3 + 6 * nodes_.size());
+  can_ = ca_ = in[0], cvn_ = cv_ = in[1], thn_ = th_ = in[2];
+  in += 3;
+  for (Node& n : nodes_) {
+    n.x = n.xn = Vec3(in[0], in[1], in[2]);
+    n.taun[0] = in[3], n.taun[1] = in[4];
+    n.lamn = n.lam = in[5];
+    in += 6;
+  }
+  return in;
+}
+
+DrumContact::Measures DrumContact::measures() const {
+  Measures m;
+  m.x = ca_, m.height = cv_ + spec_.radius, m.angle = th_;
+  m.sinkage = top_ - cv_;
+  m.line_load = height_unknown_ ? spec_.line_load->at(t_) : NAN;
+  double s[6] = {}, mx[3] = {-1e300, -1e300, 0};  // -min x, max x, peak pressure
+  for (const Node& n : nodes_) {
+    if (!n.contact) continue;
+    for (int i = 0; i < dim_; ++i) s[i] -= n.f[i];
+    s[3] -= spec_.radius * n.tau[0];
+    s[4] += 1;
+    s[5] += n.slip ? 1 : 0;
+    mx[0] = std::max(mx[0], -n.x[0]);
+    mx[1] = std::max(mx[1], n.x[0]);
+    mx[2] = std::max(mx[2], n.fn / n.area);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, s, 6, MPI_DOUBLE, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, mx, 3, MPI_DOUBLE, MPI_MAX, comm_);
+  m.force = Vec3(s[0], s[1], s[2]) / width_;
+  m.torque = s[3] / width_;
+  m.nodes_in_contact = long(s[4]);
+  m.nodes_slipping = long(s[5]);
+  m.contact_length = m.nodes_in_contact > 0 ? mx[1] + mx[0] : 0;
+  m.peak_pressure = mx[2];
+  return m;
+}
+
+std::vector<DrumContact::NodeRow> DrumContact::contact_rows() const {
+  const int v = dim_ - 1;
+  std::vector<NodeRow> out;
+  for (const Node& n : nodes_)
+    if (n.contact) out.push_back({n.X[0], n.x[0], n.x[v], n.fn / n.area, n.tau[0] / n.area, n.slip});
+  return out;
+}
+
+}  // namespace fe2dem

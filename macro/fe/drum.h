@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// A rigid drum in frictional contact with the solid's surface (docs/roller.md): node to
+// rigid cylinder, penalty in the normal and tangential directions (the normal one
+// optionally augmented: Uzawa updates of a nodal multiplier), Coulomb stick/slip with a
+// return map, history per node (its last committed position, tangential traction and
+// normal multiplier).
+//
+// The drum's unknowns - its height under a line load, its angle when it is towed or driven
+// by a torque - are eliminated: for the nodal positions of every residual evaluation they
+// are solved from the drum's equilibrium (vertical force = the line load, torque = the
+// applied one) by a small Newton iteration, so the load is held exactly at every iterate.
+// The solid's Jacobian then carries, besides each node's contact stiffness, the coupling
+// of all nodes in contact through the unknowns (implicit function theorem: a rank-1 or
+// rank-2 block over the contact nodes), and Newton keeps its quadratic rate.
+//
+// Coordinates: x (index 0) is the rolling direction, the vertical is the last axis (y in
+// 2D, z in 3D), and in 3D the drum's axis lies along y. Forces and torques are per unit
+// drum width in 2D (plane strain) and totals in 3D, where the line load is multiplied by
+// the surface's width.
+#include <petscmat.h>
+#include <petscvec.h>
+
+#include <array>
+#include <vector>
+
+#include "base/types.h"
+#include "macro/fe/deck.h"
+#include "macro/fe/mesh.h"
+
+namespace fe2dem {
+
+class DrumContact {
+ public:
+  /// Selects the surface nodes and their areas; `stiffness_scale` (E) sets the penalties.
+  /// Errors name the deck: a path that leaves the surface's extent along x.
+  DrumContact(const MacroDeck& deck, const FeMesh& mesh, double stiffness_scale);
+
+  /// The contact at displacement x (global vector; owned rows) and time t: solves the drum's
+  /// unknowns and every node's force. False when the drum's equations have no solution
+  /// (e.g. a torque beyond what friction can carry); the reason in last_error(). Collective.
+  bool evaluate(Vec x, double t);
+  const std::string& last_error() const { return error_; }
+  /// f -= the contact forces on the body (they are external loads; f is the residual).
+  void subtract_forces(Vec f) const;
+  /// The derivative of -(contact forces) at the last evaluation into A (added, assembled;
+  /// collective).
+  void add_jacobian(Mat A) const;
+  /// Adopts the last evaluation as the committed state.
+  void commit();
+  /// A new step from the committed state: the multipliers back to their committed values.
+  void begin_step();
+  /// One augmented-Lagrangian update from the last evaluation (collective): the
+  /// multipliers take the nodal normal forces; whether any changed by more than the
+  /// tolerance (another solve is then due). False without augmentation.
+  bool augment();
+  int max_augmentations() const { return spec_.augmentations; }
+  /// Whether the Jacobian may need entries outside the mesh's pattern (the coupling block).
+  bool couples_nodes() const { return unknowns_ > 0; }
+
+  /// The committed state (drum and per-node history) packed as doubles, and back.
+  void pack(std::vector<double>& out) const;
+  const double* unpack(const double* in, const double* end);
+  /// The drum's own part of the state (the same on every rank): position, the height of its
+  /// lowest point, angle.
+  std::array<double, 3> pose() const { return {ca_, cv_, th_}; }
+
+  /// The drum at the last evaluation (collective).
+  struct Measures {
+    double x = 0, height = 0, angle = 0;  ///< of the axis
+    double sinkage = 0;  ///< the drum's lowest point below the surface's highest reference point
+    Vec3 force = Vec3::Zero();  ///< on the drum from the body (N per m of width)
+    double torque = 0;          ///< on the drum from the body, about its axis (N m per m)
+    double line_load = 0;       ///< the prescribed load (force control) or NaN
+    double contact_length = 0;  ///< between the outermost nodes in contact, along x
+    double peak_pressure = 0;   ///< the largest nodal normal force over its area
+    long nodes_in_contact = 0, nodes_slipping = 0;
+  };
+  Measures measures() const;
+  /// The nodes in contact at the last evaluation (this rank's): reference and current x, the
+  /// current height, normal pressure and shear traction (Pa, tangential traction along the
+  /// drum's surface, counter-clockwise positive), whether it slips.
+  struct NodeRow {
+    double X, x, y, pressure, shear;
+    bool slip;
+  };
+  std::vector<NodeRow> contact_rows() const;
+
+  double radius() const { return spec_.radius; }
+
+ private:
+  struct Node {
+    PetscInt row;  ///< global row of its first component
+    Vec3 X = Vec3::Zero();
+    double area = 0, kn = 0, kt = 0;
+    // committed
+    Vec3 xn = Vec3::Zero();
+    double taun[2] = {0, 0};
+    double lamn = 0;  ///< normal multiplier (N), committed
+    double lam = 0;   ///< and in this step's solves
+    // last evaluation
+    Vec3 x = Vec3::Zero(), f = Vec3::Zero();
+    double tau[2] = {0, 0}, gap = 0, fn = 0;
+    bool contact = false, slip = false;
+  };
+  /// The node kernel: the force on the body (dim values) and the torque on the drum about
+  /// its axis (last entry) for a node at position x, drum at ca_ with its lowest point at
+  /// height cv and angle th; fills the
+  /// node's trial tangential traction, gap and flags when `keep` is set.
+  std::array<double, 4> kernel(Node& n, const Vec3& x, double cv, double th, bool keep) const;
+  /// The gap between a node at x and the drum with its lowest point at height cv.
+  double gap(const Vec3& x, double cv) const;
+  /// Height and angle prescribed at time t (where they are not unknowns).
+  double prescribed_height(double t) const;
+  double prescribed_angle(double t) const;
+  /// The highest drum height at which it touches a node (first contact from above).
+  double touching_height() const;
+
+  DrumSpec spec_;
+  std::string file_;
+  MPI_Comm comm_;
+  int dim_ = 2, unknowns_ = 0;
+  bool height_unknown_ = false, angle_unknown_ = false;
+  double top_ = 0, width_ = 1;
+  std::vector<Node> nodes_;
+  // The drum: position, height of its lowest point and angle, committed (n) and at the
+  // last evaluation.
+  double can_ = 0, cvn_ = 0, thn_ = 0;
+  double ca_ = 0, cv_ = 0, th_ = 0, t_ = 0;
+  // The unknowns' Jacobian (inverse) at the last evaluation.
+  double Jinv_[2][2] = {{0, 0}, {0, 0}};
+  std::string error_;
+};
+
+}  // namespace fe2dem
