@@ -16,6 +16,7 @@ add_executable(fe2dem_tests
   lab/test_units_check.cpp
   macro/material/test_cam_clay.cpp
   macro/fe/test_solid.cpp
+  macro/fe/test_drum.cpp
   macro/fe/test_ranks.cpp
   macro/fe/test_run.cpp
   macro/test_thesis_camclay.cpp

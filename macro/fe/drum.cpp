@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <limits>
 
 #include "base/error.h"
 #include "macro/fe/boundaries.h"
@@ -18,6 +19,43 @@ namespace {
 // in radians for the angle): the kernel is piecewise smooth with kinks only at contact
 // onset and at the stick/slip switch, so the derivatives are exact to ~1e-8 elsewhere.
 constexpr double kStep = 1e-8;
+
+// The root of a non-increasing function f(x) -> {value, slope, tolerance} from x0: Newton
+// steps of at most max_step, a step that doubles from `step` where the function is flat,
+// and bisection once a bracket is known and Newton would leave it or does not halve |f|. The drum's equations are piecewise smooth
+// (contact onset, stick/slip) and monotone, so this always finds the root; `ok` is
+// cleared when 200 evaluations do not.
+template <class F>
+double monotone_root(const F& f, double x0, double step, double max_step, bool& ok) {
+  double x = x0;
+  std::array<double, 3> g = f(x);
+  double lo = NAN, hi = NAN;  // f(lo) > 0 > f(hi): lo < hi
+  double last = INFINITY;     // |f| before this step
+  for (int k = 0; k < 200; ++k) {
+    if (std::abs(g[0]) <= g[2]) return x;
+    const bool slow = std::abs(g[0]) > 0.5 * last;  // Newton does not contract here
+    last = std::abs(g[0]);
+    if (g[0] > 0) lo = x;
+    else hi = x;
+    double next;
+    const bool bracket = !std::isnan(lo) && !std::isnan(hi);
+    if (bracket && slow) {
+      next = 0.5 * (lo + hi);
+    } else if (g[1] < 0) {
+      next = x - std::clamp(g[0] / g[1], -max_step, max_step);
+    } else if (bracket) {
+      next = 0.5 * (lo + hi);
+    } else {
+      next = x + (g[0] > 0 ? step : -step);
+      step = std::min(2 * step, max_step);
+    }
+    if (bracket && !(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    x = next;
+    g = f(x);
+  }
+  if (std::abs(g[0]) > g[2]) ok = false;
+  return x;
+}
 
 }  // namespace
 
@@ -173,15 +211,16 @@ bool DrumContact::evaluate(Vec x, double t) {
     FE2DEM_PETSC(VecRestoreArrayRead(x, &xa));
   }
   const double R = spec_.radius;
-  const double W = width_;
-  const double P = height_unknown_ ? spec_.line_load->at(t) * W : 0;
-  const double M = spec_.rotation == DrumSpec::Rotation::Torque ? spec_.torque.at(t) * W : 0;
-  double cv = height_unknown_ ? cv_ : prescribed_height(t);
-  double th = angle_unknown_ ? th_ : prescribed_angle(t);
-  // The unknowns' equations: G0 = (upward force on the drum) - P, G1 = (torque on the drum)
-  // + M; their Jacobian by central differences of the node kernels.
-  const auto sweep = [&](double c, double a, double G[2], double J[2][2], double& fsum, double& count, bool keep) {
-    double s[8] = {};
+  const double P = height_unknown_ ? spec_.line_load->at(t) * width_ : 0;
+  const double M = spec_.rotation == DrumSpec::Rotation::Torque ? spec_.torque.at(t) * width_ : 0;
+  // The drum's equations: G0 = (upward force on the drum) - P, G1 = (torque on the drum)
+  // + M, both non-increasing in the height and the angle; their Jacobian J by central
+  // differences of the node kernels; the sum of the normal forces and the nodes in contact.
+  struct Sweep {
+    double G[2], J[2][2], fsum, count, ksum;
+  };
+  const auto sweep = [&](double c, double a, bool keep) {
+    double s[9] = {};
     const double hv = kStep * R, ha = kStep;
     for (Node& n : nodes_) {
       const std::array<double, 4> y = kernel(n, n.x, c, a, keep);
@@ -197,83 +236,68 @@ bool DrumContact::evaluate(Vec x, double t) {
       s[5] += (zp[3] - zm[3]) / (2 * ha);
       s[6] += fn;
       s[7] += 1;
+      s[8] += n.kn;
     }
-    MPI_Allreduce(MPI_IN_PLACE, s, 8, MPI_DOUBLE, MPI_SUM, comm_);
-    G[0] = s[0] - P;
-    G[1] = s[1] + M;
-    J[0][0] = s[2], J[0][1] = s[3], J[1][0] = s[4], J[1][1] = s[5];
-    fsum = s[6];
-    count = s[7];
+    MPI_Allreduce(MPI_IN_PLACE, s, 9, MPI_DOUBLE, MPI_SUM, comm_);
+    return Sweep{{s[0] - P, s[1] + M}, {{s[2], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8]};
   };
-  double G[2], J[2][2], fsum = 0, count = 0;
-  bool done = unknowns_ == 0;
-  double lo = -1e300, hi = 1e300;  // bracket of the height: the force is below P above hi
-  for (int it = 0; !done && it < 100; ++it) {
-    sweep(cv, th, G, J, fsum, count, false);
-    if (height_unknown_ && count == 0) {
-      // Not touching: lower the drum onto the surface (and stop there without a load).
-      hi = std::min(hi, cv);
-      cv = touching_height();
-      if (P == 0) break;
-      cv -= 1e-9 * R;
-      continue;
-    }
-    const double fscale = std::max(P, fsum) + 1e-300;
-    const bool ok_f = !height_unknown_ || std::abs(G[0]) <= 1e-10 * fscale;
-    const bool ok_m = !angle_unknown_ || std::abs(G[1]) <= 1e-10 * R * (spec_.friction * fsum + std::abs(M)) + 1e-300;
-    if (ok_f && ok_m) {
-      done = true;
-      break;
-    }
-    double dc = 0, da = 0;
-    if (height_unknown_ && angle_unknown_) {
-      const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-      if (std::abs(det) > 0) {
-        dc = -(J[1][1] * G[0] - J[0][1] * G[1]) / det;
-        da = -(-J[1][0] * G[0] + J[0][0] * G[1]) / det;
-      } else if (J[0][0] != 0) {
-        dc = -G[0] / J[0][0];  // every node slips: the torque cannot change with the angle
-      }
-    } else if (height_unknown_) {
-      if (J[0][0] != 0) dc = -G[0] / J[0][0];
-    } else if (J[1][1] != 0) {
-      da = -G[1] / J[1][1];
-    }
-    if (height_unknown_) {
-      if (G[0] < 0) hi = std::min(hi, cv);
-      else lo = std::max(lo, cv);
-      dc = std::clamp(dc, -0.05 * R, 0.05 * R);
-      double next = cv + dc;
-      if ((next >= hi || next <= lo) && hi < 1e299 && lo > -1e299) next = 0.5 * (lo + hi);
-      cv = next;
-    }
-    if (angle_unknown_) th += std::clamp(da, -0.05, 0.05);
+  // The force is known to 1e-10 of the load, or to what the rounding of the heights allows
+  // (the penalties times a few ulps of the coordinates).
+  const double ulp = 8 * std::numeric_limits<double>::epsilon() * (std::abs(top_) + std::abs(cv_) + 1e-6 * R);
+  const auto force_tol = [&](const Sweep& w) { return 1e-10 * std::max(P, w.fsum) + ulp * w.ksum + 1e-300; };
+  const auto torque_tol = [&](const Sweep& w) { return 1e-10 * R * (spec_.friction * w.fsum + std::abs(M)) + 1e-300; };
+  bool ok = true, inner_ok = true;
+  // The angle for a given height (towed or driven drums); only the final one must succeed.
+  const auto solve_angle = [&](double c, double a0, bool& ok) {
+    if (!angle_unknown_) return prescribed_angle(t);
+    return monotone_root(
+        [&](double a) {
+          const Sweep w = sweep(c, a, false);
+          return std::array<double, 3>{w.G[1], w.J[1][1], torque_tol(w)};
+        },
+        a0, 1e-6, 0.05, ok);
+  };
+  double cv = height_unknown_ ? cv_ : prescribed_height(t);
+  double th = angle_unknown_ ? th_ : prescribed_angle(t);
+  if (height_unknown_ && sweep(cv, th, false).count == 0) {
+    cv = touching_height();  // not touching: lower the drum onto the surface
+    if (P > 0) cv -= 1e-9 * R;
   }
-  if (!done && unknowns_ > 0 && !(height_unknown_ && P == 0 && count == 0)) {
+  if (height_unknown_) {
+    cv = monotone_root(
+        [&](double c) {
+          th = solve_angle(c, th, inner_ok);
+          const Sweep w = sweep(c, th, false);
+          // The slope along the angle's solution.
+          const double slope = w.J[0][0] - (angle_unknown_ && w.J[1][1] != 0 ? w.J[0][1] * w.J[1][0] / w.J[1][1] : 0);
+          return std::array<double, 3>{w.G[0], slope, force_tol(w)};
+        },
+        cv, 1e-9 * R, 0.01 * R, ok);
+  }
+  th = solve_angle(cv, th, ok);
+  if (!ok) {
+    const Sweep w = sweep(cv, th, false);
     std::ostringstream o;
-    o << "the drum's equilibrium has no solution at x = " << ca_ << " (force residual " << G[0] << " N, torque residual "
-      << G[1] << " N m" << (spec_.rotation == DrumSpec::Rotation::Torque ? "; is the torque beyond what friction carries?" : "")
-      << ")";
+    o << "the drum's equilibrium has no solution at x = " << ca_ << " (force residual " << w.G[0]
+      << " N, torque residual " << w.G[1] << " N m"
+      << (spec_.rotation == DrumSpec::Rotation::Torque ? "; is the torque beyond what friction carries?" : "") << ")";
     error_ = o.str();
     return false;
   }
   cv_ = cv;
   th_ = th;
-  sweep(cv, th, G, J, fsum, count, true);
-  // The inverse of the unknowns' Jacobian, for the coupling block.
+  const Sweep w = sweep(cv, th, true);
+  // The inverse of the unknowns' Jacobian, for the coupling block (a saturated equation,
+  // every node slipping, has no inverse: its row is left out).
   Jinv_[0][0] = Jinv_[0][1] = Jinv_[1][0] = Jinv_[1][1] = 0;
-  if (height_unknown_ && angle_unknown_) {
-    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-    if (det != 0) {
-      Jinv_[0][0] = J[1][1] / det, Jinv_[0][1] = -J[0][1] / det;
-      Jinv_[1][0] = -J[1][0] / det, Jinv_[1][1] = J[0][0] / det;
-    } else if (J[0][0] != 0) {
-      Jinv_[0][0] = 1 / J[0][0];
-    }
-  } else if (height_unknown_) {
-    if (J[0][0] != 0) Jinv_[0][0] = 1 / J[0][0];
-  } else if (angle_unknown_) {
-    if (J[1][1] != 0) Jinv_[1][1] = 1 / J[1][1];
+  const double det = w.J[0][0] * w.J[1][1] - w.J[0][1] * w.J[1][0];
+  if (height_unknown_ && angle_unknown_ && det != 0) {
+    Jinv_[0][0] = w.J[1][1] / det, Jinv_[0][1] = -w.J[0][1] / det;
+    Jinv_[1][0] = -w.J[1][0] / det, Jinv_[1][1] = w.J[0][0] / det;
+  } else if (height_unknown_ && w.J[0][0] != 0) {
+    Jinv_[0][0] = 1 / w.J[0][0];
+  } else if (angle_unknown_ && !height_unknown_ && w.J[1][1] != 0) {
+    Jinv_[1][1] = 1 / w.J[1][1];
   }
   return true;
 }

@@ -22,6 +22,9 @@ namespace fe2dem {
 
 namespace {
 
+/// Columns of drum_contact.csv.
+constexpr std::size_t kDrumColumns = 8;
+
 /// One `fe2dem macro` run: the solid, its outputs and the step control.
 class MacroJob {
  public:
@@ -62,6 +65,7 @@ class MacroJob {
   std::unique_ptr<CsvWriter> curve_, newton_, drum_contact_;
   std::unique_ptr<FieldWriter> fields_;
   std::vector<double> curve_rows_;  ///< every row so far (they travel in checkpoints)
+  std::vector<double> drum_rows_;   ///< and every row of drum_contact.csv
   nlohmann::json last_;
   double t_ = 0, dt_ = 0, next_output_ = 0, eps_t_ = 0, peak_compression_ = 0;
   long total_iterations_ = 0, cutbacks_ = 0, steps_ = 0, attempts_ = 0;
@@ -207,7 +211,10 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
     for (std::size_t i = 0; i + 6 <= all.size(); i += 6)
       rows.push_back({double(step), t, all[i], all[i + 1], all[i + 2], all[i + 3], all[i + 4], all[i + 5]});
     std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
-    for (const auto& r : rows) drum_contact_->row(r);
+    for (const auto& r : rows) {
+      drum_contact_->row(r);
+      drum_rows_.insert(drum_rows_.end(), r.begin(), r.end());
+    }
     drum_contact_->flush();
   }
   nlohmann::json j = {{"x_m", m.x},
@@ -235,6 +242,7 @@ void MacroJob::checkpoint(const std::string& name) {
                                              double(attempts_), double(cutbacks_), double(total_iterations_),
                                              double(max_step_iterations_)});
     g->write("curve", curve_rows_, cols_.size());
+    if (deck_.drum) g->write("drum_contact", drum_rows_, kDrumColumns);
   }
   solid_->save_state(g.get());
   if (rank_ == 0) {
@@ -254,6 +262,7 @@ void MacroJob::restart() {
     c = g->read_doubles("controls");
     FE2DEM_CHECK(c.size() == 9, opt_.restart.string() << ": not a macro checkpoint");
     rows = g->read_doubles("curve", cols_.size());
+    if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
   }
   solid_->load_state(g.get());
   MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm_);
@@ -264,6 +273,9 @@ void MacroJob::restart() {
     for (std::size_t i = 0; i < rows.size(); i += cols_.size())
       curve_->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols_.size())));
   curve_rows_ = rows;
+  if (drum_contact_)
+    for (std::size_t i = 0; i < drum_rows_.size(); i += kDrumColumns)
+      drum_contact_->row(std::vector<double>(drum_rows_.begin() + long(i), drum_rows_.begin() + long(i + kDrumColumns)));
   if (log_)
     *log_ << "[macro] restarted from " << opt_.restart.string() << " at step " << steps_ << ", t = " << t_
           << std::endl;

@@ -90,7 +90,11 @@ void Solid::configure_solver(const std::string& options) {
   FE2DEM_PETSC(SNESGetKSP(snes_, &ksp));
   FE2DEM_PETSC(KSPGetPC(ksp, &pc));
   std::string defaults;
-  if (mesh_->global_dofs() <= 2000) {
+  // A drum's unknowns couple every node in contact: GAMG under GMRES then leaves Newton
+  // linear (a factor ~0.05 an iteration on the elastic rolling deck, quadratic with MUMPS),
+  // so plane-strain problems with a drum are factored whatever their size.
+  const bool coupled = drum_ && drum_->couples_nodes() && mesh_->dim() == 2 && mesh_->global_dofs() <= 200000;
+  if (mesh_->global_dofs() <= 2000 || coupled) {
     // Direct (MUMPS) for small problems. Above ~2000 dofs GAMG is faster (1.2 s against
     // 3.3 s for two steps on 1e3 hexahedra, Debian's reference BLAS under MUMPS).
     FE2DEM_PETSC(KSPSetType(ksp, KSPPREONLY));
@@ -275,6 +279,15 @@ Solid::StepResult Solid::solve(double t, double dt) {
   bnd_->set_values(X_, t);
   bnd_->external_force(fext_, t);
   if (drum_) drum_->begin_step();
+  if (drum_ && drum_->couples_nodes()) {
+    // The drum's coupling block follows the contact: each step starts from the mesh's
+    // pattern, so that the matrix (and a factorisation's ordering) depends on this step's
+    // contact only and a restart repeats the run bit for bit. (Every Jacobian would cost 4x
+    // in the elastic rolling example: MUMPS analyses each new pattern.)
+    FE2DEM_PETSC(MatResetPreallocation(J_));
+    FE2DEM_PETSC(MatAssemblyBegin(J_, MAT_FINAL_ASSEMBLY));
+    FE2DEM_PETSC(MatAssemblyEnd(J_, MAT_FINAL_ASSEMBLY));
+  }
   StepResult r;
   // Newton; with an augmented-Lagrangian drum, again from the converged state after each
   // multiplier update until the multipliers settle.

@@ -84,6 +84,16 @@ TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
   fs::remove_all(b);
 }
 
+// A towed rough drum rolling over an elastic layer (the contact nodes split between the
+// ranks, the drum's unknowns coupling them): the same curves to the Newton tolerance.
+TEST(MacroRanks, DrumOnOneAndTwoRanksGivesTheSameCurves) {
+  const std::string sets = "--set drum.path.passes=1 --set steps.end_time=0.1";
+  const fs::path a = run_ranks(1, "roller_elastic_layer", sets), b = run_ranks(2, "roller_elastic_layer", sets);
+  expect_same_curves(a, b, 1e-7);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // FE2 on two cells, each on its own rank with its 8 RVEs (the stick-state triaxial case of
 // tests/coupling/test_fe2.cpp; the sample is read on rank 0 and broadcast). Newton stops
 // within 3e-4 of the element forces (3 x the hold tolerance), and the ranks' iterates

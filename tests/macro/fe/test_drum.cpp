@@ -1,0 +1,218 @@
+// SPDX-License-Identifier: MIT
+// The rigid drum (macro/fe/drum.h): Hertz's line contact at two mesh sizes, the line load
+// held in force control, a towed drum rolling over an elastic layer (no residual stress, no
+// rolling resistance, rolling without slip, a steady sinkage), a driven drum's stick/slip
+// split against its torque, restart mid-pass, and bad drum decks refused before anything is
+// written.
+#include <gtest/gtest.h>
+#include <petscsys.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "base/csv_table.h"
+#include "base/error.h"
+#include "base/hdf5_file.h"
+#include "macro/fe/deck.h"
+#include "macro/fe/run.h"
+#include "macro/fe/solid.h"
+#include "tests/macro/fe/macro_helpers.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kHertz = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/drum_hertz.yaml";
+const std::string kRoller = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/roller_elastic_layer.yaml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// Load steps of the Solid to the deck's end time (no cut-back: these decks converge).
+void step_to_end(Solid& solid, const MacroDeck& deck) {
+  const double dt = deck.steps.dt;
+  ASSERT_TRUE(solid.solve(0, dt).converged);
+  solid.accept();
+  for (double t = dt; t <= deck.steps.end_time + 1e-12; t += dt) {
+    const Solid::StepResult r = solid.solve(t, dt);
+    ASSERT_TRUE(r.converged) << "t = " << t << ": " << r.reason;
+    solid.accept();
+  }
+}
+
+// Hertz: a rigid cylinder on an elastic half-space (plane strain), b = sqrt(4 P R /
+// (pi E*)), p0 = 2 P / (pi b), E* = E / (1 - nu^2). b from the pressure's second moment
+// (exact for the elliptical distribution: b^2 = 4 int p x^2 / int p), p0 the largest nodal
+// pressure; both within 2 % at h = b / 2.5 and b / 5, the finer closer for b.
+TEST(Drum, HertzLineContactAtTwoMeshSizes) {
+  const double E = 1e9, nu = 0.3, R = 0.6, P = 25e3;
+  const double b = std::sqrt(4 * P * R / (std::numbers::pi * E / (1 - nu * nu)));
+  const double p0 = 2 * P / (std::numbers::pi * b);
+  double err_b[2], err_p[2];
+  for (int k = 0; k < 2; ++k) {
+    const int n = k == 0 ? 60 : 120;
+    const MacroDeck deck = load_macro_deck(
+        kHertz, {"mesh.layer.cells=[" + std::to_string(n) + "," + std::to_string(n / 5) + "]"});
+    const auto prototypes = deck.material->make_prototypes(PETSC_COMM_WORLD, nullptr);
+    Solid solid(deck, prototypes, PETSC_COMM_WORLD);
+    step_to_end(solid, deck);
+    const DrumContact::Measures m = solid.drum()->measures();
+    EXPECT_NEAR(m.force[1], P, 1e-9 * P);  // the line load, held by the drum's height
+    EXPECT_NEAR(m.force[0], 0, 1e-9 * P);
+    double m0 = 0, m2 = 0;  // the nodes are evenly spaced in x
+    for (const DrumContact::NodeRow& r : solid.drum()->contact_rows()) {
+      m0 += r.pressure;
+      m2 += r.pressure * r.x * r.x;
+    }
+    double s[2] = {m0, m2};
+    MPI_Allreduce(MPI_IN_PLACE, s, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+    err_b[k] = 2 * std::sqrt(s[1] / s[0]) / b - 1;
+    err_p[k] = m.peak_pressure / p0 - 1;
+    EXPECT_LT(std::abs(err_b[k]), 0.02) << "h = b / " << (k == 0 ? 2.5 : 5);
+    EXPECT_LT(std::abs(err_p[k]), 0.02) << "h = b / " << (k == 0 ? 2.5 : 5);
+    EXPECT_GE(m.nodes_in_contact, k == 0 ? 5 : 9);
+  }
+  EXPECT_LT(std::abs(err_b[1]), std::abs(err_b[0]));  // converging (measured: 0.98 %, 0.60 %)
+}
+
+// One pass of a towed, rough drum over an elastic layer, then lifted: the layer returns to
+// its unstressed state; while the drum rolls, the sinkage is the same all along, there is no
+// rolling resistance and no torque, and the drum turns as if it rolled without slip, but
+// for the creep of a rigid drum on a deformable surface.
+TEST(Drum, RollingOverAnElasticLayer) {
+  const fs::path d = test::scratch("drum_roll");
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  const nlohmann::json s = run_macro(load_macro_deck(kRoller, {"drum.path.passes=1", "steps.end_time=0.2"}), opt,
+                                     PETSC_COMM_WORLD);
+  const CsvTable c = CsvTable::read((d / "out/curve.csv").string());
+  const double R = 0.6, P = 25e3;
+  double smin = 1e9, smax = 0, fx = 0, torque = 0, slip = 0;
+  int rolling = 0;
+  for (const auto& r : c.rows()) {
+    const double t = std::stod(c.cell(r, c.column("time"))), x = std::stod(c.cell(r, c.column("drum_x")));
+    if (t < 0.05 || t > 0.15) continue;  // on the path, the load on
+    if (x < 0.11 || x > 0.19) continue;  // and clear of its turning ends
+    ++rolling;
+    const double sk = std::stod(c.cell(r, c.column("drum_sinkage")));
+    smin = std::min(smin, sk), smax = std::max(smax, sk);
+    fx = std::max(fx, std::abs(std::stod(c.cell(r, c.column("drum_fx")))));
+    torque = std::max(torque, std::abs(std::stod(c.cell(r, c.column("drum_torque")))));
+    const double angle = std::stod(c.cell(r, c.column("drum_angle")));
+    slip = std::max(slip, std::abs(angle + (x - 0.1) / R) * R);  // arc length rolled minus path
+    EXPECT_NEAR(std::stod(c.cell(r, c.column("drum_fy"))), P, 1e-6 * P);
+  }
+  ASSERT_GE(rolling, 10);
+  EXPECT_LT((smax - smin) / smax, 5e-3) << smin << " .. " << smax;  // measured 1e-3
+  EXPECT_LT(fx, 1e-3 * P);                                           // measured 6e-5 P
+  EXPECT_LT(torque, 1e-6 * P * R);
+  // A rigid drum on a deformable layer creeps (Reynolds): measured 2e-3 of the path.
+  EXPECT_LT(slip, 1e-2 * (0.19 - 0.1));
+  // Lifted off: no stress and no displacement left.
+  const auto& last = c.rows().back();
+  EXPECT_EQ(std::stod(c.cell(last, c.column("drum_nodes_in_contact"))), 0);
+  EXPECT_LT(std::abs(s["final"]["p_Pa"].get<double>()), 1e-6 * 3e4);  // 3e4 Pa under the drum
+}
+
+// A driven drum at rest: the load, then a torque T. Friction carries it while T < mu P R,
+// the slipping zone growing with T (Cattaneo-Mindlin: a central stick zone of half-width
+// c = b sqrt(1 - T / (mu P R))); beyond mu P R there is no equilibrium and the step fails
+// with a message that says so.
+TEST(Drum, DrivenDrumSlipsAsItsTorqueGrows) {
+  const double mu = 0.4, R = 0.6, P = 25e3, Tmax = mu * P * R;
+  const auto deck_for = [&](double tq) {
+    std::ostringstream T;
+    T << "drum.rotation={torque: {table: [[0, 0], [1, 0], [2, " << tq << "]]}}";
+    return load_macro_deck(kHertz, {"drum.friction=" + std::to_string(mu), T.str(),
+                                    "drum.line_load={table: [[0, 0], [1, 25.0e3]]}", "steps.end_time=2"});
+  };
+  long slipping_before = -1;
+  for (const double f : {0.3, 0.6, 0.9}) {
+    const MacroDeck deck = deck_for(f * Tmax);
+    const auto prototypes = deck.material->make_prototypes(PETSC_COMM_WORLD, nullptr);
+    Solid solid(deck, prototypes, PETSC_COMM_WORLD);
+    step_to_end(solid, deck);
+    const DrumContact::Measures m = solid.drum()->measures();
+    EXPECT_NEAR(m.torque, -f * Tmax, 1e-8 * Tmax);  // the body's torque balances the drive
+    EXPECT_NEAR(m.force[1], P, 1e-8 * P);
+    const long stick = m.nodes_in_contact - m.nodes_slipping;
+    // Cattaneo-Mindlin's stick zone, to a node either side (h = b / 2.5).
+    const double c_over_b = std::sqrt(1 - f);
+    const double stick_expected = c_over_b * double(m.nodes_in_contact);
+    EXPECT_NEAR(double(stick), stick_expected, 2.0) << "T = " << f << " mu P R";
+    EXPECT_GE(m.nodes_slipping, slipping_before);
+    slipping_before = m.nodes_slipping;
+  }
+  const MacroDeck deck = deck_for(1.2 * Tmax);
+  const auto prototypes = deck.material->make_prototypes(PETSC_COMM_WORLD, nullptr);
+  Solid solid(deck, prototypes, PETSC_COMM_WORLD);
+  ASSERT_TRUE(solid.solve(0, 0.25).converged);
+  solid.accept();
+  for (double t = 0.25; t <= 1 + 1e-12; t += 0.25) {
+    ASSERT_TRUE(solid.solve(t, 0.25).converged);
+    solid.accept();
+  }
+  const Solid::StepResult r = solid.solve(2, 1);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.reason.find("beyond what friction carries"), std::string::npos) << r.reason;
+}
+
+TEST(Drum, RestartMidPassContinuesBitForBit) {
+  const fs::path d = test::scratch("drum_restart");
+  const std::vector<std::string> sets = {"drum.path.passes=1", "drum.path.to=0.13", "steps.end_time=0.08",
+                                         "steps.checkpoint_every=8", "drum.unload=false"};
+  MacroRunOptions opt;
+  opt.out = d / "full";
+  run_macro(load_macro_deck(kRoller, sets), opt, PETSC_COMM_WORLD);
+  ASSERT_TRUE(fs::exists(d / "full/checkpoint_000016.h5"));
+  opt.out = d / "restarted";
+  opt.restart = d / "full/checkpoint_000016.h5";
+  run_macro(load_macro_deck(kRoller, sets), opt, PETSC_COMM_WORLD);
+  EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
+  EXPECT_EQ(slurp(d / "full/drum_contact.csv"), slurp(d / "restarted/drum_contact.csv"));
+  H5File a((d / "full/final.h5").string(), H5File::Mode::Read), b((d / "restarted/final.h5").string(), H5File::Mode::Read);
+  for (const char* k : {"displacement", "drum_state"})
+    EXPECT_EQ(a.root().open_group("macro").read_doubles(k), b.root().open_group("macro").read_doubles(k)) << k;
+}
+
+TEST(Drum, BadDrumDecksAreRefusedAndWriteNothing) {
+  const fs::path d = test::scratch("drum_bad");
+  const auto refused = [&](const std::string& deck, const std::vector<std::string>& sets, const std::string& needle) {
+    MacroRunOptions opt;
+    opt.out = d / "out";
+    try {
+      run_macro(load_macro_deck(deck, sets), opt, PETSC_COMM_WORLD);
+      ADD_FAILURE() << "accepted: " << (sets.empty() ? deck : sets[0]);
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(fs::path(deck).filename().string()), std::string::npos) << m;
+      EXPECT_NE(m.find(needle), std::string::npos) << m;
+    }
+    EXPECT_FALSE(fs::exists(d / "out")) << needle;
+  };
+  refused(kRoller, {"drum.radius=0"}, "radius");
+  refused(kRoller, {"drum.radius=-0.5"}, "radius");
+  refused(kRoller, {"drum.line_load=0"}, "line_load");
+  refused(kRoller, {"drum.line_load=-25e3"}, "line_load");
+  refused(kRoller, {"drum.path.passes=0"}, "passes");
+  refused(kRoller, {"drum.path.to=0.4"}, "outside the surface");
+  refused(kRoller, {"drum.friction=-0.1"}, "friction");
+  refused(kRoller, {"drum.rotation=spinning"}, "rotation");
+  // A drum that starts inside the layer (displacement control).
+  std::string text = slurp(kRoller);
+  const std::string load = "line_load: 25.0e3\n  unload: true\n";
+  ASSERT_NE(text.find(load), std::string::npos);
+  text.replace(text.find(load), load.size(), "sinkage: {table: [[0, 0.001], [1, 0.002]]}\n");
+  refused(test::write_file(d / "inside.yaml", text), {}, "sinkage");
+}
+
+}  // namespace
+}  // namespace fe2dem
