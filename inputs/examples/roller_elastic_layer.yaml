@@ -6,6 +6,7 @@
 # resistance, and its sinkage is the same all along the path (docs/roller.md).
 #
 # run: fe2dem macro inputs/examples/roller_elastic_layer.yaml --out out/roller_elastic
+# test: --set drum.path.passes=1 --set drum.path.to=0.15 --set steps.end_time=0.15
 # expect: final.p_Pa = 0 +- 0.01
 # expect: final.drum.nodes_in_contact = 0 +- 0
 title: Towed drum rolling over an elastic layer

@@ -234,6 +234,7 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
   d.friction = m.number("friction", dims::none, Range::non_negative(), 0.0);
   d.penalty = m.number("penalty", dims::none, Range::positive(), d.penalty);
   d.tangential_penalty = m.number("tangential_penalty", dims::none, Range::positive(), d.penalty);
+  d.abutments = m.boolean("abutments", false);
   d.augmentations = static_cast<int>(m.integer("augmentations", 0, 100, 0));
   d.augmentation_tolerance = m.number("augmentation_tolerance", dims::none, Range::open(0, 1), 1e-3);
   if (d.rotation == DrumSpec::Rotation::Torque && d.friction == 0)

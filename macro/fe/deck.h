@@ -82,6 +82,10 @@ struct DrumSpec {
   /// `augmentation_tolerance` of the largest (0: pure penalty).
   int augmentations = 0;
   double augmentation_tolerance = 1e-3;
+  /// Rigid, frictionless slabs level with the surface's top beyond both of its ends along x
+  /// (a paving joint, an approach): the drum may start and end on them and roll on and
+  /// off the layer over their edges.
+  bool abutments = false;
   /// The passes the position was built from (0: a position history was given).
   int passes = 0;
   double pass_from = 0, pass_to = 0, pass_start = 0, pass_duration = 0;

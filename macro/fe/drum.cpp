@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <limits>
+#include <sstream>
 
 #include "base/error.h"
 #include "macro/fe/boundaries.h"
@@ -22,9 +22,9 @@ constexpr double kStep = 1e-8;
 
 // The root of a non-increasing function f(x) -> {value, slope, tolerance} from x0: Newton
 // steps of at most max_step, a step that doubles from `step` where the function is flat,
-// and bisection once a bracket is known and Newton would leave it or does not halve |f|. The drum's equations are piecewise smooth
-// (contact onset, stick/slip) and monotone, so this always finds the root; `ok` is
-// cleared when 200 evaluations do not.
+// and bisection once a bracket is known and Newton would leave it or does not halve |f|.
+// The drum's equations are piecewise smooth (contact onset, stick/slip) and monotone, so
+// this finds the root; `ok` is cleared when 200 evaluations do not.
 template <class F>
 double monotone_root(const F& f, double x0, double step, double max_step, bool& ok) {
   double x = x0;
@@ -67,8 +67,8 @@ DrumContact::DrumContact(const MacroDeck& deck, const FeMesh& mesh, double stiff
   FE2DEM_PETSC(VecGetArrayRead(areas, &ar));
   const VertexCoordinates coords(mesh.dm());
   const int v = dim_ - 1;
-  double ext[4] = {-1e300, -1e300, -1e300, -1e300};  // -min x, max x, max height, -min y / max y
-  double ymax = -1e300;
+  // Maxima over the surface nodes of -x, x, the height, -y and y (the drum's axis in 3D).
+  double ext[5] = {-1e300, -1e300, -1e300, -1e300, -1e300};
   for (PetscInt p = mesh.vertex_begin(); p < mesh.vertex_end(); ++p) {
     if (!on[p - mesh.vertex_begin()]) continue;
     const PetscInt row = mesh.global_dof(p, 0);
@@ -89,16 +89,18 @@ DrumContact::DrumContact(const MacroDeck& deck, const FeMesh& mesh, double stiff
     ext[2] = std::max(ext[2], n.X[v]);
     if (dim_ == 3) {
       ext[3] = std::max(ext[3], -n.X[1]);
-      ymax = std::max(ymax, n.X[1]);
+      ext[4] = std::max(ext[4], n.X[1]);
     }
   }
   FE2DEM_PETSC(VecRestoreArrayRead(areas, &ar));
   FE2DEM_PETSC(VecDestroy(&areas));
-  double g[5] = {ext[0], ext[1], ext[2], ext[3], ymax};
-  MPI_Allreduce(MPI_IN_PLACE, g, 5, MPI_DOUBLE, MPI_MAX, comm_);
-  const double xlo = -g[0], xhi = g[1];
-  top_ = g[2];
-  width_ = dim_ == 3 ? g[4] + g[3] : 1.0;
+  MPI_Allreduce(MPI_IN_PLACE, ext, 5, MPI_DOUBLE, MPI_MAX, comm_);
+  const double xlo = -ext[0], xhi = ext[1];
+  xlo_ = xlo, xhi_ = xhi;
+  top_ = ext[2];
+  // The abutments: ten times the normal penalty of a node of unit area.
+  abutment_stiffness_ = 10 * spec_.penalty * stiffness_scale;
+  width_ = dim_ == 3 ? ext[4] + ext[3] : 1.0;
   FE2DEM_CHECK(width_ > 0, file_ << ": drum.surface has no width along the drum's axis (y)");
 
   // The path must keep the drum's axis over the surface.
@@ -106,10 +108,12 @@ DrumContact::DrumContact(const MacroDeck& deck, const FeMesh& mesh, double stiff
   std::vector<double> xs = pos.kind == History::Kind::Table ? pos.v : std::vector<double>{pos.at(0)};
   if (pos.kind == History::Kind::Linear || pos.kind == History::Kind::Sine)
     FE2DEM_FAIL(file_ << ": drum.position: a number or a table (the drum must stay over the surface)");
+  const double reach = spec_.abutments ? spec_.radius : 0.0;  // on an abutment, beyond the ends
   for (double x : xs)
-    if (x < xlo - 1e-12 || x > xhi + 1e-12)
+    if (x < xlo - reach - 1e-12 || x > xhi + reach + 1e-12)
       FE2DEM_FAIL(file_ << ": drum." << (spec_.passes ? "path" : "position") << " takes the drum's axis to x = " << x
-                        << ", outside the surface it rolls on (x in [" << xlo << ", " << xhi << "])");
+                        << ", outside the surface it rolls on (x in [" << xlo - reach << ", " << xhi + reach << "]"
+                        << (spec_.abutments ? ", abutments included" : "") << ")");
 
   height_unknown_ = spec_.line_load.has_value();
   angle_unknown_ = spec_.friction > 0 &&
@@ -138,8 +142,30 @@ double DrumContact::touching_height() const {
     if (std::abs(dx) < R) h = std::max(h, n.x[v] - dx * dx / (R + std::sqrt(R * R - dx * dx)));
   }
   MPI_Allreduce(MPI_IN_PLACE, &h, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  if (spec_.abutments) {
+    // Level with the top beyond the ends; over the gap, the edge's corner.
+    const double dx = ca_ < xlo_ ? 0.0 : ca_ > xhi_ ? 0.0 : std::min(ca_ - xlo_, xhi_ - ca_);
+    if (dx < R) h = std::max(h, top_ - dx * dx / (R + std::sqrt(R * R - dx * dx)));
+  }
   FE2DEM_CHECK(h > -1e299, file_ << ": no surface node under the drum at x = " << ca_);
   return h;
+}
+
+std::array<double, 2> DrumContact::abutment_force(double cv) const {
+  if (!spec_.abutments) return {0, 0};
+  std::array<double, 2> f = {0, 0};
+  for (const double edge : {xlo_, xhi_}) {
+    const bool beyond = edge == xlo_ ? ca_ <= xlo_ : ca_ >= xhi_;
+    Vec3 corner = Vec3::Zero();
+    corner[0] = beyond ? ca_ : edge;  // on the slab: the point under the axis
+    corner[dim_ - 1] = top_;
+    const double g = gap(corner, cv);
+    if (g >= 0) continue;
+    const double ra = ca_ - corner[0], rv = cv + spec_.radius - top_, d = std::hypot(ra, rv);
+    f[0] += abutment_stiffness_ * (-g) * rv / d;
+    f[1] += abutment_stiffness_ * (-g) * ra / d;
+  }
+  return f;
 }
 
 double DrumContact::gap(const Vec3& x, double cv) const {
@@ -239,6 +265,16 @@ bool DrumContact::evaluate(Vec x, double t) {
       s[8] += n.kn;
     }
     MPI_Allreduce(MPI_IN_PLACE, s, 9, MPI_DOUBLE, MPI_SUM, comm_);
+    if (spec_.abutments) {  // the same on every rank: added after the sum
+      const double fa = abutment_force(c)[0] * width_;
+      if (fa > 0) {
+        s[0] += fa;
+        s[2] += (abutment_force(c + hv)[0] - abutment_force(c - hv)[0]) * width_ / (2 * hv);
+        s[6] += fa;
+        s[7] += 1;
+        s[8] += abutment_stiffness_ * width_;
+      }
+    }
     return Sweep{{s[0] - P, s[1] + M}, {{s[2], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8]};
   };
   // The force is known to 1e-10 of the load, or to what the rounding of the heights allows
@@ -441,6 +477,7 @@ DrumContact::Measures DrumContact::measures() const {
   MPI_Allreduce(MPI_IN_PLACE, s, 6, MPI_DOUBLE, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, mx, 3, MPI_DOUBLE, MPI_MAX, comm_);
   m.force = Vec3(s[0], s[1], s[2]) / width_;
+  m.abutment_force = abutment_force(cv_)[0];
   m.torque = s[3] / width_;
   m.nodes_in_contact = long(s[4]);
   m.nodes_slipping = long(s[5]);

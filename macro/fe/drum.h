@@ -74,6 +74,7 @@ class DrumContact {
     double line_load = 0;       ///< the prescribed load (force control) or NaN
     double contact_length = 0;  ///< between the outermost nodes in contact, along x
     double peak_pressure = 0;   ///< the largest nodal normal force over its area
+    double abutment_force = 0;  ///< upward, from the abutments (N per m of width)
     long nodes_in_contact = 0, nodes_slipping = 0;
   };
   Measures measures() const;
@@ -113,15 +114,20 @@ class DrumContact {
   /// Height and angle prescribed at time t (where they are not unknowns).
   double prescribed_height(double t) const;
   double prescribed_angle(double t) const;
-  /// The highest drum height at which it touches a node (first contact from above).
+  /// The highest drum height at which it touches a node or an abutment (first contact from
+  /// above).
   double touching_height() const;
+  /// The abutments' force on the drum with its lowest point at height cv (per m of width):
+  /// upward and along x.
+  std::array<double, 2> abutment_force(double cv) const;
 
   DrumSpec spec_;
   std::string file_;
   MPI_Comm comm_;
   int dim_ = 2, unknowns_ = 0;
   bool height_unknown_ = false, angle_unknown_ = false;
-  double top_ = 0, width_ = 1;
+  double top_ = 0, width_ = 1, xlo_ = 0, xhi_ = 0;
+  double abutment_stiffness_ = 0;  ///< per m of width (N/m/m)
   std::vector<Node> nodes_;
   // The drum: position, height of its lowest point and angle, committed (n) and at the
   // last evaluation.

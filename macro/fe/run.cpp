@@ -143,7 +143,7 @@ std::vector<std::string> MacroJob::curve_columns() const {
     for (const char* c : {"drum_x", "drum_height", "drum_angle", "drum_sinkage", "drum_line_load"}) cols.push_back(c);
     for (int i = 0; i < dim; ++i) cols.push_back(std::string("drum_f") + kAxisNames[i]);
     for (const char* c : {"drum_torque", "drum_contact_length", "drum_peak_pressure", "drum_nodes_in_contact",
-                          "drum_nodes_slipping"})
+                          "drum_nodes_slipping", "drum_abutment_force"})
       cols.push_back(c);
   }
   return cols;
@@ -199,7 +199,8 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
   const DrumContact::Measures m = drum.measures();
   for (double v : {m.x, m.height, m.angle, m.sinkage, m.line_load}) row.push_back(v);
   for (int i = 0; i < solid_->dim(); ++i) row.push_back(m.force[i]);
-  for (double v : {m.torque, m.contact_length, m.peak_pressure, double(m.nodes_in_contact), double(m.nodes_slipping)})
+  for (double v : {m.torque, m.contact_length, m.peak_pressure, double(m.nodes_in_contact), double(m.nodes_slipping),
+                   m.abutment_force})
     row.push_back(v);
   // The nodes in contact, in the order of their reference x whatever the ranks.
   std::vector<double> mine;
@@ -226,7 +227,8 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
                    {"contact_length_m", m.contact_length},
                    {"peak_pressure_Pa", m.peak_pressure},
                    {"nodes_in_contact", m.nodes_in_contact},
-                   {"nodes_slipping", m.nodes_slipping}};
+                   {"nodes_slipping", m.nodes_slipping},
+                   {"abutment_force_N_per_m", m.abutment_force}};
   if (std::isfinite(m.line_load)) j["line_load_N_per_m"] = m.line_load;
   return j;
 }

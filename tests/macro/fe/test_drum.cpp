@@ -2,8 +2,8 @@
 // The rigid drum (macro/fe/drum.h): Hertz's line contact at two mesh sizes, the line load
 // held in force control, a towed drum rolling over an elastic layer (no residual stress, no
 // rolling resistance, rolling without slip, a steady sinkage), a driven drum's stick/slip
-// split against its torque, restart mid-pass, and bad drum decks refused before anything is
-// written.
+// split against its torque, abutments sharing the load on and off the layer, restart
+// mid-pass, and bad drum decks refused before anything is written.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -163,6 +163,48 @@ TEST(Drum, DrivenDrumSlipsAsItsTorqueGrows) {
   const Solid::StepResult r = solid.solve(2, 1);
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.reason.find("beyond what friction carries"), std::string::npos) << r.reason;
+}
+
+// Abutments level with the surface beyond both ends: the drum starts on one, rolls over
+// its edge onto the layer and off onto the other; the layer and the abutments share the line
+// load exactly, the abutments carry all of it beyond the ends and none mid-layer.
+TEST(Drum, AbutmentsCarryTheDrumOnAndOffTheLayer) {
+  const fs::path d = test::scratch("drum_abutments");
+  std::string text = slurp(kRoller);
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"  path: {from: 0.1, to: 0.2, passes: 2, speed: 1.0, start: 0.05}\n",
+                                                                  "  path: {from: -0.05, to: 0.35, passes: 1, speed: 1.0, start: 0.05}\n  abutments: true\n"},
+                             {"  unload: true\n", ""},
+                             {"friction: 0.5", "friction: 0"},
+                             {"end_time: 0.3, dt: 0.005", "end_time: 0.45, dt: 0.01"}}) {
+    ASSERT_NE(text.find(a), std::string::npos) << a;
+    text.replace(text.find(a), a.size(), b);
+  }
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  run_macro(load_macro_deck(test::write_file(d / "abutments.yaml", text)), opt, PETSC_COMM_WORLD);
+  const CsvTable c = CsvTable::read((d / "out/curve.csv").string());
+  const double P = 25e3;
+  int beyond = 0, inside = 0, shared = 0;
+  for (const auto& r : c.rows()) {
+    const double t = std::stod(c.cell(r, c.column("time")));
+    if (t < 0.05) continue;  // the load is coming on
+    const double x = std::stod(c.cell(r, c.column("drum_x")));
+    const double layer = std::stod(c.cell(r, c.column("drum_fy")));
+    const double abut = std::stod(c.cell(r, c.column("drum_abutment_force")));
+    EXPECT_NEAR(layer + abut, P, 1e-9 * P) << "x = " << x;
+    if (x <= -0.02 || x >= 0.32) {  // beyond the ends, clear of the layer's edge nodes
+      EXPECT_NEAR(abut, P, 1e-9 * P) << "x = " << x;
+      ++beyond;
+    } else if (x > 0.05 && x < 0.25) {
+      EXPECT_EQ(abut, 0) << "x = " << x;
+      ++inside;
+    } else if (abut > 0.01 * P && layer > 0.01 * P) {
+      ++shared;
+    }
+  }
+  EXPECT_GE(beyond, 3);
+  EXPECT_GE(inside, 10);
+  EXPECT_GE(shared, 1);  // over an edge, both carry part of it
 }
 
 TEST(Drum, RestartMidPassContinuesBitForBit) {
