@@ -7,6 +7,11 @@
 
 namespace fe2dem::cli {
 
+/// The value of option args[i] (args[i + 1], and i moves onto it); throws fe2dem::Error
+/// with `usage` when there is none or when it is another option (`--out --quiet` would
+/// otherwise write into ./--quiet).
+std::string option_value(const std::vector<std::string>& args, std::size_t& i, const std::string& usage);
+
 /// The arguments of a table check, `COMMAND TABLE.csv [--out REPORT.json]`; throws
 /// fe2dem::Error with `usage` on anything else.
 struct TableArgs {

@@ -14,18 +14,26 @@
 
 namespace fe2dem::cli {
 
+std::string option_value(const std::vector<std::string>& args, std::size_t& i, const std::string& usage) {
+  if (i + 1 >= args.size()) FE2DEM_FAIL("option " << args[i] << " needs a value\n" << usage);
+  const std::string& v = args[i + 1];
+  if (v.rfind("--", 0) == 0)
+    FE2DEM_FAIL("option " << args[i] << " needs a value, not the option '" << v << "'\n" << usage);
+  return args[++i];
+}
+
 int mix(const std::vector<std::string>& args) {
   std::vector<std::string> recipes;
   std::string table, out;
+  const std::string usage = "usage: fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]";
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if ((args[i] == "--table4" || args[i] == "--out") && i + 1 < args.size()) {
-      (args[i] == "--out" ? out : table) = args[i + 1];
-      ++i;
+    if (args[i] == "--table4" || args[i] == "--out") {
+      std::string& target = args[i] == "--out" ? out : table;
+      target = option_value(args, i, usage);
     } else if (!args[i].empty() && args[i][0] != '-') {
       recipes.push_back(args[i]);
     } else {
-      FE2DEM_FAIL("mix: unexpected argument '" << args[i]
-                  << "'\nusage: fe2dem mix RECIPE.yaml... [--table4 TABLE.csv] [--out DIR]");
+      FE2DEM_FAIL("mix: unexpected argument '" << args[i] << "'\n" << usage);
     }
   }
   if (recipes.empty()) FE2DEM_FAIL("mix needs at least one RECIPE.yaml");
@@ -107,8 +115,8 @@ TableArgs parse_table_args(const std::vector<std::string>& args, const std::stri
                            const std::string& usage) {
   TableArgs a;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out" && i + 1 < args.size()) {
-      a.out = args[++i];
+    if (args[i] == "--out") {
+      a.out = option_value(args, i, usage);
     } else if (!args[i].empty() && args[i][0] != '-' && a.table.empty()) {
       a.table = args[i];
     } else {
@@ -124,10 +132,7 @@ JobArgs parse_job_args(const std::vector<std::string>& args, const std::string& 
   JobArgs j;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) FE2DEM_FAIL("option " << a << " needs a value\n" << usage);
-      return args[++i];
-    };
+    const auto value = [&]() { return option_value(args, i, usage); };
     if (a == "--out") {
       j.out = value();
     } else if (a == "--set") {

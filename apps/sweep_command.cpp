@@ -72,9 +72,8 @@ int sweep(const std::vector<std::string>& args) {
   int jobs = -1;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) FE2DEM_FAIL("sweep: option " << args[i] << " needs a value");
-      return args[++i];
+    const auto value = [&]() {
+      return option_value(args, i, "usage: fe2dem sweep SWEEP.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]");
     };
     if (args[i] == "--out") {
       out = value();

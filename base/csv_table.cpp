@@ -19,6 +19,9 @@ CsvTable CsvTable::read(const std::string& file) {
   int n = 0;
   while (std::getline(f, line)) {
     ++n;
+    // Files from Windows: a UTF-8 byte-order mark before the first line, CRLF line ends.
+    if (n == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     if (t.header_.empty()) {
       t.header_ = split_csv_line(line);

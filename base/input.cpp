@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "base/error.h"
@@ -94,6 +95,26 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
 }
 }  // namespace
 
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& file) {
+  if (n.IsSequence()) {
+    for (const YAML::Node& c : n) refuse_duplicate_keys(c, file);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> seen;  // key -> its first line
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (it->first.IsScalar()) {
+      const std::string k = it->first.Scalar();
+      const int line = it->first.Mark().line + 1;
+      const auto [at, fresh] = seen.emplace(k, line);
+      if (!fresh)
+        FE2DEM_FAIL(file << ":" << line << ": key '" << k << "' is given twice (first at line " << at->second
+                         << "); expected each key once");
+    }
+    refuse_duplicate_keys(it->second, file);
+  }
+}
+
 InputMap InputMap::load(const std::string& file, const std::vector<std::string>& overrides,
                         const std::vector<InputOverride>& typed) {
   FE2DEM_CHECK(std::filesystem::exists(file), "input file '" << file << "' does not exist");
@@ -105,6 +126,7 @@ InputMap InputMap::load(const std::string& file, const std::vector<std::string>&
                      << ": malformed YAML: " << e.msg);
   }
   if (!root.IsMap()) FE2DEM_FAIL(file << ": expected a YAML map of keys at the top level");
+  refuse_duplicate_keys(root, file);
   for (const std::string& o : overrides) apply_override(root, file, o);
   for (const InputOverride& o : typed) set_value(root, file, o.path, o.value, o.path + " (set by the program)");
   auto echo = std::make_shared<nlohmann::json>(nlohmann::json::object());

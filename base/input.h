@@ -39,6 +39,11 @@ struct InputOverride {
   YAML::Node value;
 };
 
+/// Throws fe2dem::Error naming the file and both lines when a map of `n` (at any depth)
+/// gives a key twice: YAML keeps both and a lookup finds the first, so the second (a block
+/// appended at the end of a deck) would be silently ignored.
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& file);
+
 class InputMap {
  public:
   /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML) and then the

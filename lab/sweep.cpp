@@ -10,6 +10,7 @@
 #include <set>
 
 #include "base/error.h"
+#include "base/input.h"
 
 namespace fe2dem {
 
@@ -52,6 +53,7 @@ SweepSpec read_sweep(const std::string& file, const std::vector<std::string>& ex
     FE2DEM_FAIL(file << ": cannot read the sweep: " << e.what());
   }
   if (!root.IsMap()) FE2DEM_FAIL(file << ": a sweep is a YAML map (deck, grid, collect, ...)");
+  refuse_duplicate_keys(root, file);
   const std::set<std::string> known = {"command", "deck", "set", "grid", "labels", "collect", "plot", "jobs"};
   for (const auto& kv : root) {
     const std::string k = kv.first.as<std::string>();

@@ -101,4 +101,26 @@ TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
   std::cout << n << " inputs run, " << checks << " expected values checked\n";
 }
 
+// An option that takes a value, followed by another option instead (`--out --quiet`), is
+// refused with the usage; nothing is written (not even a folder named --quiet).
+TEST(Inputs, AnOptionWithoutItsValueIsRefused) {
+  const fs::path dir = fs::temp_directory_path() / "fe2dem_cli_option_value";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/drum_hertz.yaml";
+  for (const std::string& args : std::vector<std::string>{"macro '" + deck + "' --out --quiet",
+                                                          "macro '" + deck + "' --quiet --out",
+                                                          "mold-check table.csv --out --quiet", "sweep s.yaml --out --jobs 2"}) {
+    const std::string cmd = "cd '" + dir.string() + "' && " + FE2DEM_BINARY + " " + args + " > log.txt 2>&1";
+    EXPECT_NE(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream log(dir / "log.txt");
+    std::stringstream text;
+    text << log.rdbuf();
+    EXPECT_NE(text.str().find("needs a value"), std::string::npos) << args << ": " << text.str();
+    fs::remove(dir / "log.txt");
+    EXPECT_TRUE(fs::is_empty(dir)) << args;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -115,6 +115,40 @@ TEST_F(DeckErrors, ParticlesFromCsv) {
   EXPECT_NE(m.find("packing.csv:3: radius_m = '-1'"), std::string::npos) << m;
 }
 
+// Files from Windows: CRLF line ends and a UTF-8 byte-order mark, in the YAML deck and in
+// the CSV packing it reads, give the same particles as the Unix files.
+TEST_F(DeckErrors, CrlfAndByteOrderMarkAreRead) {
+  const auto windows = [](std::string t) {
+    std::string out = "\xEF\xBB\xBF";
+    for (char c : t) out += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    return out;
+  };
+  const std::string csv = "id,radius_m,x_m,y_m,z_m\n1,0.003,0.01,0.01,0.01\n2,0.003,0.02,0.01,0.01\n";
+  const std::string deck = replace(test::small_deck(), "generate: {count: 64, radius: {uniform: [0.002, 0.004]}, speed: 0.1, seed: 3}",
+                                   "particles: packing.csv");
+  write("packing.csv", csv);
+  const Deck unix_deck = load_deck(write("unix.yaml", deck));
+  write("packing.csv", windows(csv));
+  const Deck d = load_deck(write("windows.yaml", windows(deck)));
+  ASSERT_EQ(d.system.particles.size(), 2u);
+  EXPECT_EQ(d.system.particles.radius, unix_deck.system.particles.radius);
+  EXPECT_EQ(d.system.particles.x, unix_deck.system.particles.x);
+  EXPECT_EQ(d.run.dt, unix_deck.run.dt);
+}
+
+// A key given twice (a block appended at the end of a deck) is refused with both lines,
+// not silently shadowed by the first.
+TEST_F(DeckErrors, DuplicateKeysAreRefusedWithBothLines) {
+  const std::string deck = test::small_deck();
+  const int lines = int(std::count(deck.begin(), deck.end(), '\n'));
+  const std::string m = error_of(deck + "title: appended\n" + "title: again\n");
+  EXPECT_NE(m.find("bad.yaml:" + std::to_string(lines + 2) + ": key 'title' is given twice"), std::string::npos) << m;
+  EXPECT_NE(m.find("first at line " + std::to_string(lines + 1)), std::string::npos) << m;
+  // And inside a nested map.
+  const std::string n = error_of(replace(deck, "  - name: compaction\n", "  - name: compaction\n    name: again\n"));
+  EXPECT_NE(n.find("key 'name' is given twice"), std::string::npos) << n;
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
