@@ -234,7 +234,9 @@ PetscErrorCode Solid::form_function(SNES snes, Vec x, Vec f, void* ctx) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
+// The assembled Jacobian goes into the preconditioning matrix P; with -snes_mf_operator the
+// operator A is PETSc's matrix-free difference of the residual (a check of P's consistency).
+PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat P, void* ctx) {
   PetscFunctionBeginUser;
   auto* s = static_cast<Solid*>(ctx);
   try {
@@ -251,9 +253,13 @@ PetscErrorCode Solid::form_jacobian(SNES snes, Vec x, Mat A, Mat, void* ctx) {
       PetscFunctionReturn(0);
     }
     const auto t0 = std::chrono::steady_clock::now();
-    s->integrator_->assemble_jacobian(A);
-    if (s->drum_) s->drum_->add_jacobian(A);
-    s->bnd_->constrain_jacobian(A, s->bc_scale_);
+    s->integrator_->assemble_jacobian(P);
+    if (s->drum_) s->drum_->add_jacobian(P);
+    s->bnd_->constrain_jacobian(P, s->bc_scale_);
+    if (A != P) {
+      PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+      PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    }
     ++s->n_jacobians_;
     s->t_assembly_ += seconds_since(t0);
   } catch (const std::exception& e) {
