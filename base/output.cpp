@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "base/output.h"
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -45,6 +48,16 @@ void OutputDir::commit() {
   }
   fs::remove(staging_);
   committed_ = true;
+  // The staging folders of runs that were killed (their process is gone) are no record of
+  // anything once this run has written DIR: a restarted run's folder reads as if the run
+  // had never stopped.
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(".partial-", 0) != 0 || !e.is_directory()) continue;
+    const long pid = std::strtol(name.c_str() + 9, nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
 }
 
 CsvWriter::CsvWriter(const fs::path& path, const std::vector<std::string>& columns)

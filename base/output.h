@@ -23,7 +23,8 @@ class OutputDir {
   std::filesystem::path path(const std::string& name) const { return staging_ / name; }
   const std::filesystem::path& dir() const { return dir_; }
   const std::filesystem::path& staging() const { return staging_; }
-  /// Moves every staged file into DIR (replacing files of the same name).
+  /// Moves every staged file into DIR (replacing files of the same name), then removes the
+  /// staging folders of runs into DIR whose process is gone (killed runs).
   void commit();
 
  private:

@@ -22,8 +22,8 @@ namespace fe2dem {
 
 namespace {
 
-/// Columns of drum_contact.csv.
-constexpr std::size_t kDrumColumns = 8;
+/// Columns of drum_contact.csv and of newton.csv.
+constexpr std::size_t kDrumColumns = 8, kNewtonColumns = 6;
 
 /// One `fe2dem macro` run: the solid, its outputs and the step control.
 class MacroJob {
@@ -66,6 +66,7 @@ class MacroJob {
   std::unique_ptr<FieldWriter> fields_;
   std::vector<double> curve_rows_;  ///< every row so far (they travel in checkpoints)
   std::vector<double> drum_rows_;   ///< and every row of drum_contact.csv
+  std::vector<double> newton_rows_;  ///< and of newton.csv
   nlohmann::json last_;
   double t_ = 0, dt_ = 0, next_output_ = 0, eps_t_ = 0, peak_compression_ = 0;
   long total_iterations_ = 0, cutbacks_ = 0, steps_ = 0, attempts_ = 0;
@@ -245,6 +246,7 @@ void MacroJob::checkpoint(const std::string& name) {
                                              double(max_step_iterations_)});
     g->write("curve", curve_rows_, cols_.size());
     if (deck_.drum) g->write("drum_contact", drum_rows_, kDrumColumns);
+    g->write("newton", newton_rows_, kNewtonColumns);
   }
   solid_->save_state(g.get());
   if (rank_ == 0) {
@@ -265,6 +267,7 @@ void MacroJob::restart() {
     FE2DEM_CHECK(c.size() == 9, opt_.restart.string() << ": not a macro checkpoint");
     rows = g->read_doubles("curve", cols_.size());
     if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
+    newton_rows_ = g->read_doubles("newton", kNewtonColumns);
   }
   solid_->load_state(g.get());
   MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm_);
@@ -275,6 +278,9 @@ void MacroJob::restart() {
     for (std::size_t i = 0; i < rows.size(); i += cols_.size())
       curve_->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols_.size())));
   curve_rows_ = rows;
+  if (newton_)
+    for (std::size_t i = 0; i < newton_rows_.size(); i += kNewtonColumns)
+      newton_->row(std::vector<double>(newton_rows_.begin() + long(i), newton_rows_.begin() + long(i + kNewtonColumns)));
   if (drum_contact_)
     for (std::size_t i = 0; i < drum_rows_.size(); i += kDrumColumns)
       drum_contact_->row(std::vector<double>(drum_rows_.begin() + long(i), drum_rows_.begin() + long(i + kDrumColumns)));
@@ -316,8 +322,12 @@ Solid::StepResult MacroJob::step(double& dt_try, int& attempt) {
     ++attempts_;
     const Solid::StepResult r = solid_->solve(t_ + dt_try, dt_try);
     if (newton_) {
-      for (std::size_t k = 0; k < r.residual_norms.size(); ++k)
-        newton_->row({double(steps_ + 1), double(attempt), t_ + dt_try, dt_try, double(k), r.residual_norms[k]});
+      for (std::size_t k = 0; k < r.residual_norms.size(); ++k) {
+        const std::vector<double> row = {double(steps_ + 1), double(attempt), t_ + dt_try, dt_try, double(k),
+                                         r.residual_norms[k]};
+        newton_->row(row);
+        newton_rows_.insert(newton_rows_.end(), row.begin(), row.end());
+      }
       newton_->flush();  // a long run's Newton history can be watched as it goes
     }
     if (r.converged) {

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "macro/fe/deck.h"
@@ -42,8 +43,14 @@ TEST(MacroRun, RestartContinuesBitForBit) {
                                          "steps.checkpoint_every=4"};
   run(sets, d / "full");
   ASSERT_TRUE(fs::exists(d / "full/checkpoint_000004.h5"));
+  // A killed run's staging folder in the restarted run's DIR goes once the run commits.
+  const fs::path stale = d / "restarted" / (".partial-" + std::to_string(std::numeric_limits<int>::max()) + "-1");
+  fs::create_directories(stale);
+  test::write_file(stale / "curve.csv", "step\n");
   run(sets, d / "restarted", d / "full/checkpoint_000004.h5");
   EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
+  EXPECT_EQ(slurp(d / "full/newton.csv"), slurp(d / "restarted/newton.csv"));  // the whole record
+  EXPECT_FALSE(fs::exists(stale));
   H5File a((d / "full/final.h5").string(), H5File::Mode::Read), b((d / "restarted/final.h5").string(), H5File::Mode::Read);
   for (const char* k : {"displacement", "material_state"})
     EXPECT_EQ(a.root().open_group("macro").read_doubles(k), b.root().open_group("macro").read_doubles(k)) << k;
