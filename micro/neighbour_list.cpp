@@ -69,7 +69,8 @@ void NeighbourList::rebuild(Particles& particles, const PeriodicCell* cell, cons
   for (double a : particles.radius) a_max = std::max(a_max, a);
   const double reach = 2.0 * a_max + skin;
 
-  // Bins in (fractional) box coordinates.
+  // Bins in (fractional) box coordinates, at least `reach` wide.
+  const auto bins_along = [&](double w) { return static_cast<int>(std::clamp(std::floor(w / reach), 1.0, 1e9)); };
   Vec3 origin = Vec3::Zero(), extent;
   Int3 nb;
   if (cell) {
@@ -78,20 +79,32 @@ void NeighbourList::rebuild(Particles& particles, const PeriodicCell* cell, cons
       FE2DEM_CHECK(w[d] >= 2.0 * reach,
                    "periodic cell too small: width " << w[d] << " m along cell vector " << d
                        << " is below twice the interaction reach " << reach << " m");
-      nb[d] = std::max(1, static_cast<int>(std::floor(w[d] / reach)));
+      nb[d] = bins_along(w[d]);
     }
   } else {
     origin = walls->lo();
     extent = walls->extent();
     for (int d = 0; d < 3; ++d) {
       FE2DEM_CHECK(extent[d] > 0, "wall box collapsed along axis " << d);
-      nb[d] = std::max(1, static_cast<int>(std::floor(extent[d] / reach)));
+      nb[d] = bins_along(extent[d]);
     }
   }
   const auto frac = [&](const Vec3& x) -> Vec3 {
     if (cell) return cell->H_inv() * x;
     return (x - origin).cwiseQuotient(extent);
   };
+  // At most 2^24 bins (or 8 per particle): a sparse sample in a large box (a unit slip)
+  // would otherwise ask for more bins than memory; larger bins only cost more pair checks.
+  // No deck of the project comes near it, so their pair order (and bits) are unchanged.
+  {
+    const double cap = std::max(8.0 * double(n), 16777216.0);
+    double log_bins = 0;
+    for (int d = 0; d < 3; ++d) log_bins += std::log(double(nb[d]));
+    if (log_bins > std::log(cap)) {
+      const double shrink = std::exp((log_bins - std::log(cap)) / 3);
+      for (int d = 0; d < 3; ++d) nb[d] = std::max(1, static_cast<int>(std::floor(nb[d] / shrink)));
+    }
+  }
   const int n_bins = nb[0] * nb[1] * nb[2];
   std::vector<int> bin_of(n);
   std::vector<int> count(n_bins + 1, 0);

@@ -190,6 +190,18 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
   const Mat3 H = s.cell ? s.cell->H() : Mat3(s.walls->extent().asDiagonal());
   const Vec3 origin = s.cell ? Vec3::Zero() : s.walls->lo();
   const Vec3 widths = s.cell ? s.cell->perpendicular_widths() : s.walls->extent();
+  // A sample that fills almost nothing of its box is a unit slip (a box in mm read as m):
+  // refused before the lattice, the neighbour grid or the run are sized by it.
+  const double mean_a3 = ab[1] > ab[0] ? (std::pow(ab[1], 4) - std::pow(ab[0], 4)) / (4 * (ab[1] - ab[0]))
+                                       : std::pow(ab[0], 3);
+  const double solid = static_cast<double>(count) * 4.0 / 3.0 * std::numbers::pi * mean_a3 / widths.prod();
+  if (!(std::isfinite(widths.prod()) && solid >= 1e-3)) {
+    std::ostringstream o;
+    o << "a sample that fills at least 0.1 % of its box: " << count << " particles of radius up to " << ab[1]
+      << " m fill " << solid << " of the " << widths[0] << " x " << widths[1] << " x " << widths[2]
+      << " m box (the box or the radii in other units?)";
+    g.fail("count", o.str());
+  }
   std::array<long long, 3> sites{1, 1, 1};
   for (double h = std::cbrt(widths.prod() / static_cast<double>(count));; h *= 0.999) {
     for (int d = 0; d < 3; ++d) sites[d] = std::max(1LL, static_cast<long long>(std::floor(widths[d] / h + 1e-9)));

@@ -149,6 +149,27 @@ TEST_F(DeckErrors, DuplicateKeysAreRefusedWithBothLines) {
   EXPECT_NE(n.find("key 'name' is given twice"), std::string::npos) << n;
 }
 
+// A box in the wrong units (30 m, or 1e200 m, for 64 particles of a few mm) is refused at
+// once, naming the sample and what it fills, instead of sizing a lattice or a neighbour grid
+// on it (before: a segfault at ~3 GB, bad_alloc, or an endless lattice search).
+TEST_F(DeckErrors, ASampleThatFillsAlmostNothingIsAUnitSlip) {
+  for (const std::string box : {"[30, 30, 30]", "[1.0e200, 1.0e200, 1.0e200]"}) {
+    const std::string m = error_of(replace(test::small_deck(), "walls: {box: [0.04, 0.04, 0.04]}", "walls: {box: " + box + "}"));
+    EXPECT_NE(m.find("sample.generate.count"), std::string::npos) << m;
+    EXPECT_NE(m.find("other units"), std::string::npos) << m;
+  }
+  // A packing read from CSV is taken as given; its neighbour grid is capped (2^24 bins), so
+  // two particles 29 m apart in a 30 m box build their lists without the 1.25e11 bins of a
+  // reach-sized grid.
+  write("far.csv", "x_m,y_m,z_m,radius_m\n0.5,0.5,0.5,0.003\n29.5,29.5,29.5,0.003\n");
+  Deck d = load_deck(write("far.yaml", replace(replace(test::small_deck(), "walls: {box: [0.04, 0.04, 0.04]}",
+                                                       "walls: {box: [30, 30, 30]}"),
+                                               "generate: {count: 64, radius: {uniform: [0.002, 0.004]}, speed: 0.1, seed: 3}",
+                                               "particles: far.csv")));
+  d.system.initialize();
+  EXPECT_EQ(d.system.particles.size(), 2u);
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
