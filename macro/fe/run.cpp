@@ -267,7 +267,7 @@ void MacroJob::restart() {
     FE2DEM_CHECK(c.size() == 9, opt_.restart.string() << ": not a macro checkpoint");
     rows = g->read_doubles("curve", cols_.size());
     if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
-    newton_rows_ = g->read_doubles("newton", kNewtonColumns);
+    if (g->has("newton")) newton_rows_ = g->read_doubles("newton", kNewtonColumns);  // older checkpoints: none
   }
   solid_->load_state(g.get());
   MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm_);
