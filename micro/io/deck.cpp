@@ -297,7 +297,13 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
   const std::string kind = boundary.one_of({"walls", "periodic"});
   auto bmap = boundary.map(kind);
   if (source == "from") {
-    d.sample_from = sample.string("from");
+    // A relative path is taken from the deck's folder, as for `particles`.
+    std::filesystem::path from = sample.string("from");
+    if (from.is_relative()) from = std::filesystem::path(file).parent_path() / from;
+    if (!std::ifstream(from))
+      sample.fail("from", "a readable sample file (" + from.string() +
+                              " cannot be opened; a relative path is taken from the deck's folder)");
+    d.sample_from = from.string();
     if (bmap.has("box") || bmap.has("H"))
       bmap.fail_here("the geometry comes from the sample file '" + *d.sample_from +
                      "'; remove box/H here");
@@ -426,6 +432,15 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
          << *std::min_element(s.particles.mass.begin(), s.particles.mass.end()) << " kg)";
       r.fail("dt", os.str());
     }
+    // A stage of more than 1e9 steps (days on this kind of machine) is a unit slip or a typo
+    // (a duration of 1e15, a dt of 1e-20), not a run.
+    for (const StageSpec& st : d.stages)
+      if (st.duration / s.dt > 1e9) {
+        std::ostringstream os;
+        os << "at most 1e9 steps a stage: stage '" << st.name << "' (duration "
+           << st.duration / d.units.to_si(dims::time) << ") takes " << st.duration / s.dt << " steps of this dt";
+        r.fail("dt", os.str());
+      }
     r.finish();
   }
 

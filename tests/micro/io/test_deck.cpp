@@ -170,6 +170,17 @@ TEST_F(DeckErrors, ASampleThatFillsAlmostNothingIsAUnitSlip) {
   EXPECT_EQ(d.system.particles.size(), 2u);
 }
 
+// A stage of more than 1e9 steps (a duration of 1e15, or a dt of 1e-20) is refused naming
+// the stage and its step count (before: one step and exit 0, or a misleading message).
+TEST_F(DeckErrors, AStageOfMoreThanABillionStepsIsRefused) {
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"duration: 0.4", "duration: 1.0e15"},
+                                 {"dt: 1.0e-4", "dt: 1.0e-20"}}) {
+    const std::string m = error_of(replace(test::small_deck(), from, to));
+    EXPECT_NE(m.find("'run.dt'"), std::string::npos) << m;
+    EXPECT_NE(m.find("at most 1e9 steps a stage"), std::string::npos) << m;
+  }
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
@@ -231,13 +242,15 @@ namespace fe2dem {
 namespace {
 using test::DeckTest;
 
-// A prepared sample (final.h5 of one run) starts another: same particles and contacts.
+// A prepared sample (final.h5 of one run) starts another: same particles and contacts. Its
+// path, relative, is taken from the deck's folder (as a packing's CSV is); a missing one
+// names the key and the path looked at.
 TEST_F(DeckTest, PreparedSampleStartsANewRun) {
   const nlohmann::json prep = run(write("prep.yaml", test::small_deck()), "prep");
   std::string deck = test::small_deck();
   const auto b0 = deck.find("boundary:"), b1 = deck.find("stages:");
   deck.replace(b0, b1 - b0,
-               "boundary:\n  walls: {}\nsample:\n  from: " + (dir_ / "prep" / "final.h5").string() + "\n");
+               "boundary:\n  walls: {}\nsample:\n  from: prep/final.h5\n");  // from the deck's folder
   const nlohmann::json next = run(write("next.yaml", deck), "next");
   std::vector<std::string> header;
   const auto rows = [&](const std::filesystem::path& csv) {
@@ -262,6 +275,14 @@ TEST_F(DeckTest, PreparedSampleStartsANewRun) {
     EXPECT_EQ(b.front()[col(c)], a.back()[col(c)]) << c;
   const int p = col("pressure_Pa");
   EXPECT_NEAR(std::stod(b.front()[p]) / std::stod(a.back()[p]), 1.0, 1e-4);
+  try {
+    load_deck(write("missing.yaml", replace(deck, "from: prep/final.h5", "from: nowhere/final.h5")));
+    ADD_FAILURE() << "a missing sample file was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'sample.from'"), std::string::npos) << m;
+    EXPECT_NE(m.find((dir_ / "nowhere/final.h5").string()), std::string::npos) << m;
+  }
   EXPECT_EQ(next["n_particles"].get<int>(), 64);
   // A boundary that does not match the sample is refused.
   std::string wrong = deck;
