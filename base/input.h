@@ -39,6 +39,13 @@ struct InputOverride {
   YAML::Node value;
 };
 
+/// A restart continues the run that wrote `checkpoint` only with the deck that wrote it:
+/// throws fe2dem::Error naming every key whose value differs between `saved` (the deck as
+/// read, JSON text, stored in the checkpoint) and `now`, with both values, unless the key
+/// is one of `may_differ` (controls that do not change the physics, e.g. an end time).
+void check_restart_deck(const nlohmann::json& now, const std::string& saved, const std::string& checkpoint,
+                        const std::vector<std::string>& may_differ);
+
 /// Throws fe2dem::Error naming the file and both lines when a map of `n` (at any depth)
 /// gives a key twice: YAML keeps both and a lookup finds the first, so the second (a block
 /// appended at the end of a deck) would be silently ignored.

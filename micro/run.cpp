@@ -14,6 +14,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "base/input.h"
 #include "micro/crushing.h"
 #include "micro/io/checkpoint.h"
 #include "base/output.h"
@@ -227,6 +228,10 @@ void DemJob::restart() {
   // Stage controls first (they reset stage-start data), then the exact saved state.
   const std::string& file = *opt_.restart;
   pos_ = read_run_position(file);
+  // Only the deck that wrote the checkpoint continues it (older checkpoints hold no deck).
+  if (!pos_.deck.empty())
+    check_restart_deck(deck_.as_read, pos_.deck, file,
+                       {"run.checkpoint_every", "run.snapshot_every", "run.progress_interval"});
   FE2DEM_CHECK(pos_.stage >= 0 && pos_.stage < n_stages_,
                "checkpoint '" << file << "' is in stage " << pos_.stage << ", the deck has " << n_stages_);
   begin(static_cast<int>(pos_.stage));
@@ -281,6 +286,7 @@ RunPosition DemJob::position(int k, std::int64_t first) const {
   p.stage_growth_target = growth_target_;
   p.stage_columns = rec_.columns().size();
   for (const auto& r : rec_.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
+  p.deck = deck_.as_read.dump();
   return p;
 }
 

@@ -12,6 +12,7 @@
 #include "base/clock.h"
 #include "base/error.h"
 #include "base/hdf5_file.h"
+#include "base/input.h"
 #include "base/output.h"
 #include "macro/fe/fields.h"
 #include "macro/fe/gather.h"
@@ -247,6 +248,7 @@ void MacroJob::checkpoint(const std::string& name) {
     g->write("curve", curve_rows_, cols_.size());
     if (deck_.drum) g->write("drum_contact", drum_rows_, kDrumColumns);
     g->write("newton", newton_rows_, kNewtonColumns);
+    g->write_string("deck", deck_.echo.dump());
   }
   solid_->save_state(g.get());
   if (rank_ == 0) {
@@ -260,15 +262,30 @@ void MacroJob::restart() {
   std::unique_ptr<H5File> f;
   std::unique_ptr<H5Group> g;
   std::vector<double> c(9), rows;
+  std::string refused;  // rank 0's verdict on the deck, for every rank
   if (rank_ == 0) {
     f = std::make_unique<H5File>(opt_.restart.string(), H5File::Mode::Read);
     g = std::make_unique<H5Group>(f->root().open_group("macro"));
     c = g->read_doubles("controls");
     FE2DEM_CHECK(c.size() == 9, opt_.restart.string() << ": not a macro checkpoint");
+    // Only the deck that wrote the checkpoint continues it (older checkpoints hold no deck).
+    if (g->has("deck")) {
+      try {
+        check_restart_deck(deck_.echo, g->read_string("deck"), opt_.restart.string(),
+                           {"steps.end_time", "steps.checkpoint_every", "steps.output_interval"});
+      } catch (const Error& e) {
+        refused = e.what();
+      }
+    }
     rows = g->read_doubles("curve", cols_.size());
     if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
     if (g->has("newton")) newton_rows_ = g->read_doubles("newton", kNewtonColumns);  // older checkpoints: none
   }
+  int len = static_cast<int>(refused.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, comm_);
+  refused.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(refused.data(), len, MPI_CHAR, 0, comm_);
+  if (!refused.empty()) throw Error(refused);
   solid_->load_state(g.get());
   MPI_Bcast(c.data(), 9, MPI_DOUBLE, 0, comm_);
   t_ = c[0], dt_ = c[1], next_output_ = c[2], peak_compression_ = c[3];

@@ -245,6 +245,7 @@ RunPosition read_run(const H5Group& state) {
   p.stage_growth_target = r.read_double("stage_growth_target");
   p.stage_columns = static_cast<std::size_t>(r.read_int("stage_columns"));
   if (r.has("stage_rows")) p.stage_rows = r.read_doubles("stage_rows", p.stage_columns);
+  if (r.has("deck")) p.deck = r.read_string("deck");
   return p;
 }
 
@@ -268,6 +269,7 @@ void save_checkpoint(const std::string& path, const System& s, const RunPosition
     r.write_scalar("stage_growth_target", pos.stage_growth_target);
     r.write_scalar("stage_columns", static_cast<std::int64_t>(pos.stage_columns));
     if (!pos.stage_rows.empty()) r.write("stage_rows", pos.stage_rows, pos.stage_columns);
+    if (!pos.deck.empty()) r.write_string("deck", pos.deck);
   }
   std::filesystem::rename(tmp, path);
 }

@@ -25,6 +25,7 @@ struct RunPosition {
   double stage_growth_target = 0;     ///< volume fraction found by a swelling-2 search (NaN: none)
   std::size_t stage_columns = 0;      ///< values per recorded row
   std::vector<double> stage_rows;     ///< the stage's time-series rows so far (for its analysis)
+  std::string deck;                   ///< the deck as read (JSON), for the restart's check; "" if none
 };
 
 /// Writes atomically (temporary file, then rename).

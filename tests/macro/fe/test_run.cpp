@@ -51,6 +51,19 @@ TEST(MacroRun, RestartContinuesBitForBit) {
   EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
   EXPECT_EQ(slurp(d / "full/newton.csv"), slurp(d / "restarted/newton.csv"));  // the whole record
   EXPECT_FALSE(fs::exists(stale));
+  // Another deck cannot continue it (the key and both values named); a later end time can.
+  try {
+    std::vector<std::string> other = sets;
+    other.push_back("material.M=0.7");
+    run(other, d / "other", d / "full/checkpoint_000004.h5");
+    ADD_FAILURE() << "a restart with another M was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("material.M (checkpoint: "), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(d / "other" / "curve.csv"));
+  std::vector<std::string> longer = sets;
+  longer[1] = "steps.end_time=0.8";
+  EXPECT_NO_THROW(run(longer, d / "longer", d / "full/checkpoint_000004.h5"));
   H5File a((d / "full/final.h5").string(), H5File::Mode::Read), b((d / "restarted/final.h5").string(), H5File::Mode::Read);
   for (const char* k : {"displacement", "material_state"})
     EXPECT_EQ(a.root().open_group("macro").read_doubles(k), b.root().open_group("macro").read_doubles(k)) << k;

@@ -72,10 +72,16 @@ TEST_F(DeckTest, RestartContinuesBitForBit) {
     for (std::size_t k = 0; k < b.size(); ++k) EXPECT_EQ(a[a.size() - b.size() + k], b[k]) << k;
     EXPECT_EQ(slurp(dir_ / "full" / "compaction.csv"), slurp(dir_ / out / "compaction.csv"));
   }
-  // A deck that cannot have written the checkpoint is refused.
+  // A deck that cannot have written the checkpoint is refused, naming what differs.
   EXPECT_THROW(run(deck, "wrong", (dir_ / "full" / "checkpoint_0000006000.h5").string(),
                    {"sample.generate.count=27"}),
                Error);
+  try {
+    run(deck, "other_dt", (dir_ / "full" / "checkpoint_0000006000.h5").string(), {"run.dt=5.0e-5"});
+    ADD_FAILURE() << "a restart with another dt was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run.dt (checkpoint: 0.0001, now: 5e-05)"), std::string::npos) << e.what();
+  }
 }
 
 // The same deck in the thesis's units with t_u = 1 and with t_u = sqrt(1e-5) s: times
