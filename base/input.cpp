@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -352,11 +353,51 @@ bool InputMap::boolean(const std::string& key, bool fallback) {
   return v;
 }
 
+namespace {
+
+// The length of the valid UTF-8 sequence at s[i] (1-4), or 0 when the bytes there are not
+// one (stray continuation bytes, overlong forms, surrogates, beyond U+10FFFF, cut short).
+std::size_t utf8_sequence(const std::string& s, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = b(i);
+  if (c < 0x80) return 1;
+  const std::size_t n = c < 0xC2 ? 0 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : c <= 0xF4 ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((b(i + k) & 0xC0) != 0x80) return 0;
+  if (n == 3 && ((c == 0xE0 && b(i + 1) < 0xA0) || (c == 0xED && b(i + 1) >= 0xA0))) return 0;
+  if (n == 4 && ((c == 0xF0 && b(i + 1) < 0x90) || (c == 0xF4 && b(i + 1) >= 0x90))) return 0;
+  return n;
+}
+
+}  // namespace
+
 std::string InputMap::string(const std::string& key) {
   const YAML::Node c = child(key);
   if (!c.IsScalar()) fail(key, "a string");
-  if (echo_) (*echo_)[key] = c.Scalar();
-  return c.Scalar();
+  // Text goes into JSON summaries and CSV headers: it must be UTF-8. The message shows the
+  // bytes that are not as \xNN.
+  const std::string& v = c.Scalar();
+  std::string shown;
+  bool bad = false;
+  for (std::size_t i = 0; i < v.size();) {
+    const std::size_t n = utf8_sequence(v, i);
+    if (n == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned char>(v[i]));
+      shown += hex;
+      bad = true;
+      ++i;
+    } else {
+      shown += v.substr(i, n);
+      i += n;
+    }
+  }
+  if (bad)
+    FE2DEM_FAIL(where(c) << ": key '" << key_path(key) << "': value '" << shown
+                         << "' is invalid; expected UTF-8 text (the file's encoding is another)");
+  if (echo_) (*echo_)[key] = v;
+  return v;
 }
 
 std::vector<std::string> InputMap::strings(const std::string& key) {

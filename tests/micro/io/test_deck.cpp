@@ -181,6 +181,22 @@ TEST_F(DeckErrors, AStageOfMoreThanABillionStepsIsRefused) {
   }
 }
 
+// Text that is not UTF-8 (a stage name saved in Latin-1) is refused when the deck is read,
+// naming the key and showing the bytes, not after the run started (the summary is JSON).
+TEST_F(DeckErrors, TextThatIsNotUtf8IsRefused) {
+  const std::string m = error_of(replace(test::small_deck(), "  - name: compaction\n", "  - name: compaction_\xE9t\xE9\n"));
+  EXPECT_NE(m.find("'stages[1].name'"), std::string::npos) << m;
+  EXPECT_NE(m.find("compaction_\\xE9t\\xE9"), std::string::npos) << m;
+  EXPECT_NE(m.find("UTF-8"), std::string::npos) << m;
+  // Bytes that never start a sequence (0xF5-0xFF), a cut-short one, an overlong one.
+  for (const std::string bad : {"\xF8\x88\x80\x80", "\xE2\x82", "\xC0\xAF"})
+    EXPECT_NE(error_of(replace(test::small_deck(), "  - name: compaction\n", "  - name: c" + bad + "\n")).find("UTF-8"),
+              std::string::npos);
+  // UTF-8 itself is fine.
+  EXPECT_NO_THROW(load_deck(write("utf8.yaml", replace(test::small_deck(), "  - name: compaction\n",
+                                                       "  - name: compaction_\xC3\xA9t\xC3\xA9\n"))));
+}
+
 TEST_F(DeckErrors, MalformedYaml) {
   const std::string m = error_of("species: [unclosed\n");
   EXPECT_NE(m.find("bad.yaml:"), std::string::npos) << m;
