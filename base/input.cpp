@@ -2,6 +2,7 @@
 #include "base/input.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -99,9 +100,9 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
 
 namespace {
 
-// Key paths ("a.b[2].c") where two JSON values differ.
+// Key paths ("a.b[2].c") where two JSON values differ, with both values.
 void differences(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
-                 std::vector<std::string>& out) {
+                 std::vector<std::array<std::string, 3>>& out) {
   if (a.is_object() && b.is_object()) {
     for (const auto& [k, v] : a.items())
       differences(v, b.contains(k) ? b[k] : nlohmann::json(), path.empty() ? k : path + "." + k, out);
@@ -110,46 +111,21 @@ void differences(const nlohmann::json& a, const nlohmann::json& b, const std::st
   } else if (a.is_array() && b.is_array() && a.size() == b.size()) {
     for (std::size_t i = 0; i < a.size(); ++i) differences(a[i], b[i], path + "[" + std::to_string(i) + "]", out);
   } else if (a != b) {
-    out.push_back(path);
+    out.push_back({path, a.dump(), b.dump()});
   }
-}
-
-const nlohmann::json& at_path(const nlohmann::json& j, const std::string& path) {
-  static const nlohmann::json none;
-  const nlohmann::json* cur = &j;
-  std::size_t i = 0;
-  while (i < path.size()) {
-    if (path[i] == '.') ++i;
-    if (path[i] == '[') {
-      const std::size_t e = path.find(']', i);
-      const std::size_t k = std::stoul(path.substr(i + 1, e - i - 1));
-      if (!cur->is_array() || k >= cur->size()) return none;
-      cur = &(*cur)[k];
-      i = e + 1;
-    } else {
-      const std::size_t e = path.find_first_of(".[", i);
-      const std::string key = path.substr(i, e == std::string::npos ? std::string::npos : e - i);
-      if (!cur->is_object() || !cur->contains(key)) return none;
-      cur = &(*cur)[key];
-      i = e == std::string::npos ? path.size() : e;
-    }
-  }
-  return *cur;
 }
 
 }  // namespace
 
 void check_restart_deck(const nlohmann::json& now, const std::string& saved, const std::string& checkpoint,
                         const std::vector<std::string>& may_differ) {
-  const nlohmann::json then = nlohmann::json::parse(saved);
-  std::vector<std::string> diff;
-  differences(then, now, "", diff);
+  std::vector<std::array<std::string, 3>> diff;  // key, checkpoint's value, this deck's
+  differences(nlohmann::json::parse(saved), now, "", diff);
   std::ostringstream o;
   int n = 0;
-  for (const std::string& k : diff) {
+  for (const auto& [k, then, here] : diff) {
     if (std::find(may_differ.begin(), may_differ.end(), k) != may_differ.end()) continue;
-    o << (n++ ? "; " : "") << k << " (checkpoint: " << at_path(then, k).dump() << ", now: " << at_path(now, k).dump()
-      << ")";
+    o << (n++ ? "; " : "") << k << " (checkpoint: " << then << ", now: " << here << ")";
   }
   if (n == 0) return;
   std::string allowed;

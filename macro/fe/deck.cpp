@@ -158,26 +158,28 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
   }
   // Where the drum goes: passes back and forth, or a position history.
   if (m.has("path") && m.has("position")) m.fail("position", "either path or position, not both");
+  double start = 0, passes_end = 0;  // when the first pass starts and the last one ends
   if (auto p = m.optional_map("path")) {
-    d.pass_from = p->number("from", dims::length);
-    d.pass_to = p->number("to", dims::length);
-    if (d.pass_to == d.pass_from) p->fail("to", "a position other than from");
+    const double from = p->number("from", dims::length);
+    const double to = p->number("to", dims::length);
+    if (to == from) p->fail("to", "a position other than from");
     d.passes = static_cast<int>(p->integer("passes", 1, 10000));
     const double speed = p->number("speed", dims::velocity, Range::positive(), 1.0);
-    d.pass_start = p->number("start", dims::none, Range::non_negative(), 0.0);
+    start = p->number("start", dims::none, Range::non_negative(), 0.0);
     p->finish();
-    d.pass_duration = std::abs(d.pass_to - d.pass_from) / speed;
+    const double duration = std::abs(to - from) / speed;
+    passes_end = start + d.passes * duration;
     History& h = d.position;
     h.kind = History::Kind::Table;
     h.t = {0.0};
-    h.v = {d.pass_from};
-    if (d.pass_start > 0) {
-      h.t.push_back(d.pass_start);
-      h.v.push_back(d.pass_from);
+    h.v = {from};
+    if (start > 0) {
+      h.t.push_back(start);
+      h.v.push_back(from);
     }
     for (int k = 1; k <= d.passes; ++k) {
-      h.t.push_back(d.pass_start + k * d.pass_duration);
-      h.v.push_back(k % 2 ? d.pass_to : d.pass_from);
+      h.t.push_back(start + k * duration);
+      h.v.push_back(k % 2 ? to : from);
     }
   } else {
     d.position = read_history(m, "position", dims::length);
@@ -193,7 +195,7 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
     const double P = m.number("line_load", dims::stiffness, Range::positive());
     // Ramped on over `ramp` (default: until the first pass starts) and, with unload, off
     // again after the last pass.
-    const double ramp = m.number("ramp", dims::none, Range::non_negative(), d.pass_start);
+    const double ramp = m.number("ramp", dims::none, Range::non_negative(), start);
     const bool unload = m.boolean("unload", false);
     History h;
     if (ramp > 0 || unload) {
@@ -203,8 +205,7 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
       if (unload) {
         if (d.passes == 0) m.fail("unload", "false unless the drum follows a path of passes");
         if (!(ramp > 0)) m.fail("ramp", "a positive time for the load to come off in, with unload");
-        const double end = d.pass_start + d.passes * d.pass_duration;
-        h.t.insert(h.t.end(), {end, end + ramp});
+        h.t.insert(h.t.end(), {passes_end, passes_end + ramp});
         h.v.insert(h.v.end(), {P, 0.0});
       }
     } else {

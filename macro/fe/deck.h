@@ -88,7 +88,6 @@ struct DrumSpec {
   bool abutments = false;
   /// The passes the position was built from (0: a position history was given).
   int passes = 0;
-  double pass_from = 0, pass_to = 0, pass_start = 0, pass_duration = 0;
 };
 
 struct MeshSpec {

@@ -291,16 +291,16 @@ void MacroJob::restart() {
   t_ = c[0], dt_ = c[1], next_output_ = c[2], peak_compression_ = c[3];
   steps_ = long(c[4]), attempts_ = long(c[5]), cutbacks_ = long(c[6]), total_iterations_ = long(c[7]);
   max_step_iterations_ = int(c[8]);
-  if (curve_)
-    for (std::size_t i = 0; i < rows.size(); i += cols_.size())
-      curve_->row(std::vector<double>(rows.begin() + long(i), rows.begin() + long(i + cols_.size())));
+  // The rows before the checkpoint, so that the restarted run's tables are whole.
+  const auto replay = [](CsvWriter* w, const std::vector<double>& r, std::size_t cols) {
+    if (w)
+      for (std::size_t i = 0; i < r.size(); i += cols)
+        w->row(std::vector<double>(r.begin() + long(i), r.begin() + long(i + cols)));
+  };
   curve_rows_ = rows;
-  if (newton_)
-    for (std::size_t i = 0; i < newton_rows_.size(); i += kNewtonColumns)
-      newton_->row(std::vector<double>(newton_rows_.begin() + long(i), newton_rows_.begin() + long(i + kNewtonColumns)));
-  if (drum_contact_)
-    for (std::size_t i = 0; i < drum_rows_.size(); i += kDrumColumns)
-      drum_contact_->row(std::vector<double>(drum_rows_.begin() + long(i), drum_rows_.begin() + long(i + kDrumColumns)));
+  replay(curve_.get(), curve_rows_, cols_.size());
+  replay(newton_.get(), newton_rows_, kNewtonColumns);
+  replay(drum_contact_.get(), drum_rows_, kDrumColumns);
   if (log_)
     *log_ << "[macro] restarted from " << opt_.restart.string() << " at step " << steps_ << ", t = " << t_
           << std::endl;

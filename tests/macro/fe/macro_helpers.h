@@ -41,6 +41,14 @@ inline std::filesystem::path scratch(const std::string& name) {
   return d;
 }
 
+/// The whole text of a file.
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
 inline std::string write_file(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p) << text;
   return p.string();

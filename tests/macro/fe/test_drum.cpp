@@ -29,13 +29,6 @@ namespace fs = std::filesystem;
 const std::string kHertz = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/drum_hertz.yaml";
 const std::string kRoller = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/roller_elastic_layer.yaml";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 /// Load steps of the Solid to the deck's end time (no cut-back: these decks converge).
 void step_to_end(Solid& solid, const MacroDeck& deck) {
   const double dt = deck.steps.dt;
@@ -170,7 +163,7 @@ TEST(Drum, DrivenDrumSlipsAsItsTorqueGrows) {
 // load exactly, the abutments carry all of it beyond the ends and none mid-layer.
 TEST(Drum, AbutmentsCarryTheDrumOnAndOffTheLayer) {
   const fs::path d = test::scratch("drum_abutments");
-  std::string text = slurp(kRoller);
+  std::string text = test::slurp(kRoller);
   for (const auto& [a, b] : {std::pair<std::string, std::string>{"  path: {from: 0.1, to: 0.2, passes: 2, speed: 1.0, start: 0.05}\n",
                                                                   "  path: {from: -0.05, to: 0.35, passes: 1, speed: 1.0, start: 0.05}\n  abutments: true\n"},
                              {"  unload: true\n", ""},
@@ -218,8 +211,8 @@ TEST(Drum, RestartMidPassContinuesBitForBit) {
   opt.out = d / "restarted";
   opt.restart = d / "full/checkpoint_000016.h5";
   run_macro(load_macro_deck(kRoller, sets), opt, PETSC_COMM_WORLD);
-  EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
-  EXPECT_EQ(slurp(d / "full/drum_contact.csv"), slurp(d / "restarted/drum_contact.csv"));
+  EXPECT_EQ(test::slurp(d / "full/curve.csv"), test::slurp(d / "restarted/curve.csv"));
+  EXPECT_EQ(test::slurp(d / "full/drum_contact.csv"), test::slurp(d / "restarted/drum_contact.csv"));
   H5File a((d / "full/final.h5").string(), H5File::Mode::Read), b((d / "restarted/final.h5").string(), H5File::Mode::Read);
   for (const char* k : {"displacement", "drum_state"})
     EXPECT_EQ(a.root().open_group("macro").read_doubles(k), b.root().open_group("macro").read_doubles(k)) << k;
@@ -249,7 +242,7 @@ TEST(Drum, BadDrumDecksAreRefusedAndWriteNothing) {
   refused(kRoller, {"drum.friction=-0.1"}, "friction");
   refused(kRoller, {"drum.rotation=spinning"}, "rotation");
   // A drum that starts inside the layer (displacement control).
-  std::string text = slurp(kRoller);
+  std::string text = test::slurp(kRoller);
   const std::string load = "line_load: 25.0e3\n  unload: true\n";
   ASSERT_NE(text.find(load), std::string::npos);
   text.replace(text.find(load), load.size(), "sinkage: {table: [[0, 0.001], [1, 0.002]]}\n");

@@ -22,13 +22,6 @@ namespace fs = std::filesystem;
 
 const std::string kDeck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/macro_tilted_platen.yaml";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 nlohmann::json run(const std::vector<std::string>& sets, const fs::path& out,
                    const fs::path& restart = {}) {
   MacroRunOptions opt;
@@ -48,8 +41,8 @@ TEST(MacroRun, RestartContinuesBitForBit) {
   fs::create_directories(stale);
   test::write_file(stale / "curve.csv", "step\n");
   run(sets, d / "restarted", d / "full/checkpoint_000004.h5");
-  EXPECT_EQ(slurp(d / "full/curve.csv"), slurp(d / "restarted/curve.csv"));
-  EXPECT_EQ(slurp(d / "full/newton.csv"), slurp(d / "restarted/newton.csv"));  // the whole record
+  EXPECT_EQ(test::slurp(d / "full/curve.csv"), test::slurp(d / "restarted/curve.csv"));
+  EXPECT_EQ(test::slurp(d / "full/newton.csv"), test::slurp(d / "restarted/newton.csv"));  // the whole record
   EXPECT_FALSE(fs::exists(stale));
   // Another deck cannot continue it (the key and both values named); a later end time can.
   try {
