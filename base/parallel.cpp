@@ -12,12 +12,15 @@ namespace fe2dem {
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
+  const std::size_t chunk = std::max<std::size_t>(1, n / (32 * std::size_t(std::max(threads, 1))));
   const auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < n;) {
-      try {
-        fn(k);
-      } catch (...) {
-        errors[k] = std::current_exception();
+    for (std::size_t k0; (k0 = next.fetch_add(chunk)) < n;) {
+      for (std::size_t k = k0; k < std::min(n, k0 + chunk); ++k) {
+        try {
+          fn(k);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
       }
     }
   };

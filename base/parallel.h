@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Threads over independent work items (the Gauss points of one rank): a shared counter
-// hands the items out one at a time, so a slow item does not hold up a whole chunk. Each
-// item's result goes to its own slot, so the results do not depend on the thread count.
+// hands the items out in small chunks (n / (32 threads), at least one item), so a slow item
+// holds up little and a cheap one does not pay a shared counter each. Each item's result
+// goes to its own slot, so the results do not depend on the thread count.
 #include <cstddef>
 #include <functional>
 

@@ -36,5 +36,5 @@ drum:
   abutments: true
   friction: 0.5
   rotation: towed
-steps: {end_time: 1.42, dt: 0.0025, output_interval: 0.05}
+steps: {end_time: 1.42, dt: 0.0025, max_iterations: 50, output_interval: 0.05}
 initial_volume_fraction: 0.5

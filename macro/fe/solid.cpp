@@ -95,12 +95,22 @@ void Solid::configure_solver(const std::string& options) {
   // linear (a factor ~0.05 an iteration on the elastic rolling deck, quadratic with MUMPS),
   // so plane-strain problems with a drum are factored whatever their size.
   const bool coupled = drum_ && drum_->couples_nodes() && mesh_->dim() == 2 && mesh_->global_dofs() <= 200000;
+  int ranks = 1;
+  MPI_Comm_size(comm_, &ranks);
   if (mesh_->global_dofs() <= 2000 || coupled) {
     // Direct (MUMPS) for small problems. Above ~2000 dofs GAMG is faster (1.2 s against
     // 3.3 s for two steps on 1e3 hexahedra, Debian's reference BLAS under MUMPS).
     FE2DEM_PETSC(KSPSetType(ksp, KSPPREONLY));
     FE2DEM_PETSC(PCSetType(pc, PCLU));
-    FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    if (coupled && ranks == 1) {
+      // A drum's step starts from a new pattern, which MUMPS analyses anew, and its dense
+      // kernels run on the reference BLAS: PETSc's own LU in nested-dissection order takes a
+      // fifth off (a 1.5 m Cam Clay roller: 42.6 s against 52.9 s over 160 steps).
+      FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERPETSC));
+      FE2DEM_PETSC(PCFactorSetMatOrderingType(pc, MATORDERINGND));
+    } else {
+      FE2DEM_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    }
   } else {
     // GMRES with smoothed-aggregation AMG on the rigid-body near-null space, the levels
     // smoothed by 3 GMRES iterations on Jacobi. The plastic tangent is not symmetric and

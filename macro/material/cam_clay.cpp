@@ -267,51 +267,60 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const PrincipalReturn ret = cam_clay_return(*p_, e_tr, eps_vol_pl_);
 
   const Mat3 tau = Q * ret.tau.asDiagonal() * Q.transpose();
-  const Mat3 FinvT = F.inverse().transpose();
+  const Mat3 Finv = F.inverse();
   MaterialResponse out;
-  out.P = tau * FinvT;
+  out.P = tau * Finv.transpose();
   out.plastic = ret.plastic;
   out.plastic_volumetric_strain = ret.eps_vol_pl;
   out.yield_size = p_->plastic ? p_->hardening.p_c(ret.eps_vol_pl) : NAN;
-
-  // Tangent. d(ln b) in the eigenbasis of b is Gamma o (Q^T db Q) (Daleckii-Krein); the
-  // isotropic function tau(e) acts with D on the diagonal and with the divided differences
-  // (tau_A - tau_B)/(e_A - e_B) on the off-diagonal entries.
-  Mat3 Gam, Theta;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      Gam(i, j) = i == j ? 1 / lb[i] : log_divided_difference(lb[i], lb[j]);
-      if (i == j) continue;
-      const double de = e_tr[i] - e_tr[j];
-      Theta(i, j) = std::abs(de) < 1e-7
-                        ? 0.5 * (ret.D(i, i) - ret.D(i, j) + ret.D(j, j) - ret.D(j, i))
-                        : (ret.tau[i] - ret.tau[j]) / de;
-    }
-  const Mat3 A = Cp_inv_ * F.transpose();  // db = dF A + A^T dF^T
-  for (int k = 0; k < 3; ++k)
-    for (int L = 0; L < 3; ++L) {
-      Mat3 dF = Mat3::Zero();
-      dF(k, L) = 1;
-      const Mat3 dFA = dF * A;
-      const Mat3 db = dFA + dFA.transpose();
-      const Mat3 dep = 0.5 * Gam.cwiseProduct(Q.transpose() * db * Q);
-      Mat3 dtp = Theta.cwiseProduct(dep);
-      const Vec3 dd = ret.D * dep.diagonal();
-      for (int i = 0; i < 3; ++i) dtp(i, i) = dd[i];
-      const Mat3 dtau = Q * dtp * Q.transpose();
-      const Mat3 dP = dtau * FinvT - tau * FinvT * dF.transpose() * FinvT;
-      for (int i = 0; i < 3; ++i)
-        for (int J = 0; J < 3; ++J) out.dPdF(voigt9(i, J), voigt9(k, L)) = dP(i, J);
-    }
+  // The tangent waits for deferred_tangent(): the solver needs it only where it assembles a
+  // Jacobian, not at a line search's trial points.
+  out.tangent_deferred = true;
+  last_ = Trial{Cp_inv_ * F.transpose(), Finv, Q, lb, e_tr, ret.tau, ret.D, tau};
 
   Vec3 be;
   for (int i = 0; i < 3; ++i) be[i] = std::exp(2 * ret.e_elastic[i]);
-  const Mat3 Finv = F.inverse();
   Cp_inv_trial_ = Finv * (Q * be.asDiagonal() * Q.transpose()) * Finv.transpose();
   Cp_inv_trial_ = 0.5 * (Cp_inv_trial_ + Cp_inv_trial_.transpose()).eval();
   eps_vol_pl_trial_ = ret.eps_vol_pl;
   has_trial_ = true;
   return out;
+}
+
+Mat9 HenckyCamClay::deferred_tangent() {
+  FE2DEM_CHECK(has_trial_, "deferred_tangent() without a trial");
+  const Trial& t = last_;
+  // d(ln b) in the eigenbasis of b is Gamma o (Q^T db Q) (Daleckii-Krein); the isotropic
+  // function tau(e) acts with D on the diagonal and with the divided differences
+  // (tau_A - tau_B)/(e_A - e_B) on the off-diagonal entries.
+  Mat3 Gam, Theta = Mat3::Zero();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      Gam(i, j) = i == j ? 1 / t.lb[i] : log_divided_difference(t.lb[i], t.lb[j]);
+      if (i == j) continue;
+      const double de = t.e_tr[i] - t.e_tr[j];
+      Theta(i, j) = std::abs(de) < 1e-7 ? 0.5 * (t.D(i, i) - t.D(i, j) + t.D(j, j) - t.D(j, i))
+                                        : (t.tau_p[i] - t.tau_p[j]) / de;
+    }
+  // For dF = e_k e_L^T: db = dF A + (dF A)^T with A = Cp^-1 F^T, so that
+  // Q^T db Q = u_k w_L^T + w_L u_k^T with u_k = Q^T e_k and w_L = Q^T A^T e_L; and
+  // d(F^-T) = -F^-T dF^T F^-T contributes -(tau F^-T e_L) (e_k^T F^-T).
+  const Mat3 FinvT = t.Finv.transpose();
+  const Mat3 U = t.Q.transpose();
+  const Mat3 W = t.Q.transpose() * t.A.transpose();
+  const Mat3 C = t.tau * FinvT, QtFinvT = t.Q.transpose() * FinvT;
+  Mat9 dPdF;
+  for (int k = 0; k < 3; ++k)
+    for (int L = 0; L < 3; ++L) {
+      const Mat3 M = U.col(k) * W.col(L).transpose();
+      const Mat3 dep = 0.5 * Gam.cwiseProduct(M + M.transpose());
+      Mat3 dtp = Theta.cwiseProduct(dep);
+      dtp.diagonal() = t.D * dep.diagonal();
+      const Mat3 dP = t.Q * dtp * QtFinvT - C.col(L) * FinvT.row(k);
+      for (int i = 0; i < 3; ++i)
+        for (int J = 0; J < 3; ++J) dPdF(voigt9(i, J), voigt9(k, L)) = dP(i, J);
+    }
+  return dPdF;
 }
 
 double HenckyCamClay::contact_modulus() const {

@@ -88,7 +88,9 @@ double mises(const Mat3& s);
 class HenckyCamClay final : public MaterialPoint {
  public:
   explicit HenckyCamClay(std::shared_ptr<const CamClayParams> p);
+  /// The response with its tangent deferred (deferred_tangent()).
   MaterialResponse trial(const Mat3& F_new, double dt) override;
+  Mat9 deferred_tangent() override;
   void commit() override;
   std::unique_ptr<MaterialPoint> clone() const override {
     return std::make_unique<HenckyCamClay>(*this);
@@ -108,6 +110,12 @@ class HenckyCamClay final : public MaterialPoint {
   Mat3 Cp_inv_trial_ = Mat3::Identity();
   double eps_vol_pl_trial_ = 0;
   bool has_trial_ = false;
+  /// What the last trial's tangent is computed from.
+  struct Trial {
+    Mat3 A, Finv, Q;  ///< Cp^-1 F^T (db = dF A + A^T dF^T), F^-1, eigenvectors of the trial b
+    Vec3 lb, e_tr, tau_p;  ///< eigenvalues of b, trial log strains, principal Kirchhoff stresses
+    Mat3 D, tau;           ///< algorithmic dtau_A/de_B, Kirchhoff stress
+  } last_;
 };
 
 }  // namespace fe2dem

@@ -33,8 +33,16 @@ std::shared_ptr<CamClayParams> params(double E, double nu, double M, double beta
 
 Mat3 kirchhoff(const MaterialResponse& r, const Mat3& F) { return r.P * F.transpose(); }
 
+/// A trial with its (deferred) tangent filled in.
+MaterialResponse trial_with_tangent(HenckyCamClay& m, const Mat3& F) {
+  MaterialResponse r = m.trial(F, 1);
+  EXPECT_TRUE(r.tangent_deferred);
+  r.dPdF = m.deferred_tangent();
+  return r;
+}
+
 double tangent_error(HenckyCamClay m, const Mat3& F) {
-  const MaterialResponse r = m.trial(F, 1);
+  const MaterialResponse r = trial_with_tangent(m, F);
   Mat9 fd;
   for (int k = 0; k < 3; ++k)
     for (int L = 0; L < 3; ++L) {
@@ -224,7 +232,7 @@ TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
     double lam = 1;
     for (int it = 0; it < 50; ++it) {
       const Mat3 F = lam * Mat3::Identity();
-      const MaterialResponse r = m.trial(F, 1);
+      const MaterialResponse r = trial_with_tangent(m, F);
       const double pk = pressure(kirchhoff(r, F));
       if (std::abs(pk - p0) < 1e-10 * p0) break;
       // dp/dlam from the tangent: d tau = dP F^T + P dF^T
@@ -242,7 +250,7 @@ TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
       ax *= std::exp(-4e-4);
       for (int it = 0; it < 30; ++it) {  // lateral stretch holding tau_11 = tau_22 = -p0
         const Mat3 F = Vec3(lat, lat, ax).asDiagonal();
-        const MaterialResponse r = m.trial(F, 1);
+        const MaterialResponse r = trial_with_tangent(m, F);
         const double t11 = r.P(0, 0) * lat;
         const double dt =
             (r.dPdF(voigt9(0, 0), voigt9(0, 0)) + r.dPdF(voigt9(0, 0), voigt9(1, 1))) * lat +
