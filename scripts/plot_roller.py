@@ -2,7 +2,9 @@
 """Figures of a `fe2dem macro` run with a drum rolling passes (docs/roller.md),
 DIR/roller.png: the rolled zone's volume fraction (or volumetric strain) against the pass,
 the profile over depth after each pass, the surface after each pass (rut behind, bow wave
-ahead), and the contact pressure under the drum at the end of each pass's middle step; and
+ahead), the contact pressure under the drum at each pass's middle step, the stresses left
+over depth after each pass, and the drum's work per pass split into the energy the layer
+stored and the energy it dissipated; and
 DIR/drum.png: the drum's sinkage, contact length and horizontal force along the path.
 Usage: plot_roller.py DIR"""
 import os
@@ -38,7 +40,7 @@ def main(d):
     has_nu = all(v == v for v in passes["volume_fraction"])  # NaN without an initial fraction
     key, label = ("volume_fraction", "volume fraction") if has_nu else ("eps_vol", "volumetric strain 1 - V/V0")
 
-    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    fig, ax = plt.subplots(2, 3, figsize=(15, 8))
     start = curve[key][0] if key in curve else 0.0  # before the first pass
     ax[0, 0].plot([0] + passes["pass"], [start] + passes[key], "o-")
     ax[0, 0].set_xlabel("pass")
@@ -73,6 +75,26 @@ def main(d):
         ax[1, 1].set_xlabel("x (m)")
         ax[1, 1].set_ylabel("contact pressure (kPa)")
         ax[1, 1].legend(fontsize=7)
+    # What each pass leaves: the horizontal stress over depth, and where the work went.
+    if any("sigma_x_Pa" in r for r in depth.values()):
+        for k, rows in depth.items():
+            ax[0, 2].plot([v / 1e3 for v in rows["sigma_x_Pa"]], [1e3 * z for z in rows["depth"]], ".-",
+                          label=f"pass {k}")
+        ax[0, 2].invert_yaxis()
+        ax[0, 2].set_xlabel("residual stress along the path (kPa)")
+        ax[0, 2].set_ylabel("depth (mm)")
+        ax[0, 2].set_title("mid-zone, after each pass", fontsize=9)
+        ax[0, 2].legend(fontsize=7)
+    if "dissipated_J_per_m" in passes:
+        w = 0.4
+        ax[1, 2].bar([k - w / 2 for k in passes["pass"]], passes["drum_work_J_per_m"], w, label="drum work")
+        ax[1, 2].bar([k + w / 2 for k in passes["pass"]], passes["dissipated_J_per_m"], w, label="dissipated")
+        ax[1, 2].plot(passes["pass"], passes["stored_energy_J_per_m"], "ko-", ms=3, label="stored (at the pass end)")
+        if min(passes["stored_energy_J_per_m"] + passes["dissipated_J_per_m"]) > 0:
+            ax[1, 2].set_yscale("log")  # a stiff layer stores a thousandth of the work
+        ax[1, 2].set_xlabel("pass")
+        ax[1, 2].set_ylabel("energy (J/m)")
+        ax[1, 2].legend(fontsize=7)
     for a in ax.flat:
         a.grid(alpha=0.3)
     fig.suptitle(os.path.basename(os.path.normpath(d)))

@@ -473,9 +473,11 @@ DrumContact::Measures DrumContact::measures() const {
   m.x = ca_, m.height = cv_ + spec_.radius, m.angle = th_;
   m.sinkage = top_ - cv_;
   m.line_load = height_unknown_ ? spec_.line_load->at(t_) : NAN;
-  double s[6] = {}, mx[3] = {-1e300, -1e300, 0};  // -min x, max x, peak pressure
+  double s[7] = {}, mx[3] = {-1e300, -1e300, 0};  // -min x, max x, peak pressure
   for (const Node& n : nodes_) {
     if (!n.contact) continue;
+    s[6] += 0.5 * n.kn * n.gap * n.gap;
+    if (n.kt > 0) s[6] += 0.5 * (n.tau[0] * n.tau[0] + n.tau[1] * n.tau[1]) / n.kt;
     for (int i = 0; i < dim_; ++i) s[i] -= n.f[i];
     s[3] -= spec_.radius * n.tau[0];
     s[4] += 1;
@@ -484,7 +486,7 @@ DrumContact::Measures DrumContact::measures() const {
     mx[1] = std::max(mx[1], n.x[0]);
     mx[2] = std::max(mx[2], n.fn / n.area);
   }
-  MPI_Allreduce(MPI_IN_PLACE, s, 6, MPI_DOUBLE, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, s, 7, MPI_DOUBLE, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, mx, 3, MPI_DOUBLE, MPI_MAX, comm_);
   m.force = Vec3(s[0], s[1], s[2]) / width_;
   m.abutment_force = abutment_force(cv_)[0];
@@ -493,6 +495,7 @@ DrumContact::Measures DrumContact::measures() const {
   m.nodes_slipping = long(s[5]);
   m.contact_length = m.nodes_in_contact > 0 ? mx[1] + mx[0] : 0;
   m.peak_pressure = mx[2];
+  m.spring_energy = s[6] / width_;
   return m;
 }
 

@@ -77,6 +77,9 @@ class DrumContact {
     double contact_length = 0;  ///< between the outermost nodes in contact, along x
     double peak_pressure = 0;   ///< the largest nodal normal force over its area
     double abutment_force = 0;  ///< upward, from the abutments (N per m of width)
+    /// The energy held in the layer's contact springs (J per m of width): the normal
+    /// penalty's 1/2 k_n g^2 and the sticking tangential spring's 1/2 |t|^2 / k_t.
+    double spring_energy = 0;
     long nodes_in_contact = 0, nodes_slipping = 0;
   };
   Measures measures() const;

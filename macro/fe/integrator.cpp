@@ -162,6 +162,7 @@ std::vector<ElementIntegrator::CellIntegral> ElementIntegrator::cell_integrals()
       ci.volume += F_[k].determinant() * w;
       ci.volume0 += w;
       ci.plastic_volumetric_strain += resp_[k].plastic_volumetric_strain * w;
+      ci.stored_energy += resp_[k].stored_energy * w;
       ++ci.points;
       ci.linearised += resp_[k].linearised;
     }

@@ -49,10 +49,10 @@ class ElementIntegrator {
 
   /// Integrals over one cell's deformed volume of the last trials: tau = integral of the
   /// Cauchy stress (sum of P F^T w), the deformed and reference volumes, and the reference
-  /// integral of the plastic volumetric strain.
+  /// integrals of the plastic volumetric strain and of the stored elastic energy.
   struct CellIntegral {
     Mat3 tau = Mat3::Zero();
-    double volume = 0, volume0 = 0, plastic_volumetric_strain = 0;
+    double volume = 0, volume0 = 0, plastic_volumetric_strain = 0, stored_energy = 0;
     int points = 0, linearised = 0;  ///< Gauss points, and those answered by linearisation
   };
   std::vector<CellIntegral> cell_integrals() const;

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // What a roller study reads after each pass of the drum (docs/roller.md): the layer's
-// density in the rolled zone, its profile over depth at mid-length, the surface (rut and
-// bow wave), and the drum's sinkage, contact, rolling resistance and work over the pass.
+// density in the rolled zone, its profile over depth at mid-length with the stresses left
+// in it, the surface (rut and bow wave), the drum's sinkage, contact, rolling resistance
+// and work over the pass, and how much of that work the layer stored and dissipated.
 //
 // The rolled zone is the part of the surface's extent that the drum's axis passes over
 // (the path clipped to the surface); the rut and the depth profile are means over its
@@ -45,7 +46,7 @@ class PassRecorder {
   void load(const H5Group* g);
   void close();
 
-  static constexpr std::size_t kPassColumns = 14, kSurfaceColumns = 6, kDepthColumns = 6;
+  static constexpr std::size_t kPassColumns = 16, kSurfaceColumns = 6, kDepthColumns = 9;
 
  private:
   struct Accumulator {
@@ -53,6 +54,8 @@ class PassRecorder {
     double x = NAN, height = NAN, f[2] = {0, 0};  ///< the drum at the previous step
   };
   void write_rows(CsvWriter* w, const std::vector<double>& rows, std::size_t cols) const;
+  static constexpr std::size_t kCell = 8;          ///< values per cell gathered at a pass's end
+  static constexpr std::size_t kStoredColumn = 13;  ///< stored_energy_J_per_m in a pass row
 
   MPI_Comm comm_;
   int rank_ = 0, dim_ = 2;
@@ -61,6 +64,7 @@ class PassRecorder {
   double zone_lo_ = 0, zone_hi_ = 0, top_ = 0;
   int done_ = 0;
   Accumulator acc_;
+  double springs_before_ = 0;  ///< the contact springs' energy at the last pass's end
   std::vector<double> pass_rows_, surface_rows_, depth_rows_;  // rank 0
   std::unique_ptr<CsvWriter> passes_, surface_, depth_;
 };

@@ -53,6 +53,7 @@ Solid::CellFields Solid::cell_fields() const {
     f.q.push_back(std::sqrt(1.5 * (d.array() * d.array()).sum()));
     f.eps_vol.push_back(1 - c.volume / c.volume0);
     f.eps_vol_plastic.push_back(c.plastic_volumetric_strain / c.volume0);
+    f.stored_energy.push_back(c.stored_energy);
   }
   return f;
 }

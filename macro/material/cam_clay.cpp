@@ -273,6 +273,10 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   out.plastic = ret.plastic;
   out.plastic_volumetric_strain = ret.eps_vol_pl;
   out.yield_size = p_->plastic ? p_->hardening.p_c(ret.eps_vol_pl) : NAN;
+  // Hencky's energy of the elastic log strains, psi = lambda/2 (tr e)^2 + mu e:e, per unit
+  // reference volume (tau = dpsi/de).
+  const Vec3& ee = ret.e_elastic;
+  out.stored_energy = 0.5 * p_->lame_lambda() * ee.sum() * ee.sum() + p_->shear_modulus() * ee.squaredNorm();
   // The tangent waits for deferred_tangent(): the solver needs it only where it assembles a
   // Jacobian, not at a line search's trial points.
   out.tangent_deferred = true;

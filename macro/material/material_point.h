@@ -26,6 +26,8 @@ struct MaterialResponse {
   // Diagnostics (NaN where a material has no such quantity).
   double plastic_volumetric_strain = std::numeric_limits<double>::quiet_NaN();  ///< compaction positive
   double yield_size = std::numeric_limits<double>::quiet_NaN();  ///< hydrostatic yield stress p_c (Pa)
+  /// Elastic energy stored per unit reference volume (J/m^3): what unloading would give back.
+  double stored_energy = std::numeric_limits<double>::quiet_NaN();
   bool plastic = false;  ///< the step left the elastic domain
   /// Answered from the linearisation of an earlier evaluation, not by the model (adaptive
   /// FE2: the DEM RVE skipped its DEM run).

@@ -130,6 +130,10 @@ TEST(Drum, RollingOverAnElasticLayer) {
   EXPECT_LT(std::abs(pcol("rut_depth_m")), 0.1 * smax);
   EXPECT_NEAR(pcol("max_sinkage_m"), smax, 1e-3 * smax);
   EXPECT_NEAR(pcol("drum_work_J_per_m"), ramp_work, 0.02 * ramp_work);
+  // The work is stored: Hencky's energy of the layer (and the contact springs' little)
+  // accounts for the force-displacement integral, and nearly nothing dissipates.
+  EXPECT_NEAR(pcol("stored_energy_J_per_m"), ramp_work, 0.03 * ramp_work);   // measured 1.9 % below
+  EXPECT_LT(std::abs(pcol("dissipated_J_per_m")), 0.02 * pcol("drum_work_J_per_m"));  // measured 0.9 %
   // Lifted off: no stress and no displacement left.
   const auto& last = c.rows().back();
   EXPECT_EQ(std::stod(c.cell(last, c.column("drum_nodes_in_contact"))), 0);
@@ -283,6 +287,16 @@ TEST(Drum, RollsOverALooseCamClayLayer) {
     area += (pts[i + 1].first - pts[i].first) * (pts[i + 1].second + pts[i].second) / 2;
   EXPECT_NEAR(1 - area / (0.3 * 0.05), ev, 1e-9);
   EXPECT_GT(pcol("drum_work_J_per_m"), 0);
+  // A layer this stiff elastically (E = 1 GPa) stores almost nothing: the drum's work is
+  // dissipated by the compaction (second law: not less than zero).
+  EXPECT_GT(pcol("dissipated_J_per_m"), 0.99 * pcol("drum_work_J_per_m"));  // measured 1 - 1.4e-4
+  // The stresses left behind: compressive along the path, and at the traction-free surface
+  // almost no vertical stress (the top row's centroids are 2 mm deep).
+  const CsvTable depth = CsvTable::read((d / "out/depth_profiles.csv").string());
+  const auto dcol = [&](std::size_t r, const char* k) { return std::stod(depth.cell(depth.rows()[r], depth.column(k))); };
+  ASSERT_EQ(depth.rows().size(), 8u);
+  EXPECT_LT(dcol(0, "sigma_x_Pa"), 0);
+  EXPECT_LT(std::abs(dcol(0, "sigma_vertical_Pa")), 0.1 * std::abs(dcol(0, "sigma_x_Pa")));  // measured 0.024
   EXPECT_GT(pcol("rolling_resistance_N_per_m"), 0);  // towed through a bow wave
   EXPECT_GE(pcol("max_sinkage_m"), sink_min);
   EXPECT_EQ(s["passes"].size(), 1u);
