@@ -223,6 +223,19 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
     if (d.line_load->kind == History::Kind::Constant && !(d.line_load->value > 0))
       m.fail("line_load", "a load > 0 (N/m)");
   }
+  if (auto v = m.optional_map("vibration")) {
+    if (control != "line_load" || !m.is_scalar("line_load"))
+      v->fail_here("a drum under a line load given as a number (force control)");
+    if (d.passes == 0) v->fail_here("a drum that follows a path of passes");
+    const double P = m.number("line_load", dims::stiffness, Range::positive());
+    d.vibration_force = v->number("force_amplitude", dims::stiffness, Range::positive());
+    d.vibration_frequency = v->number("frequency", dims::rate, Range::positive());
+    if (!(d.vibration_force < P))
+      v->fail("force_amplitude", "an amplitude below the line load (" + std::to_string(P) +
+                                     " N/m): without the drum's inertia the quasi-static model cannot lift off");
+    v->finish();
+    d.vibration_from = start, d.vibration_to = passes_end;
+  }
   if (m.has("rotation") && !m.is_scalar("rotation")) {
     InputMap r = m.map("rotation");
     d.rotation = DrumSpec::Rotation::Torque;
@@ -309,6 +322,10 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   s.checkpoint_every = static_cast<int>(st.integer("checkpoint_every", 0, 1 << 30, 0));
   s.force_tolerance = st.optional_number("force_tolerance", dims::none, Range{0, 0.1});
   if (s.dt_min > s.dt) st.fail("dt_min", "at most dt");
+  if (d.drum && d.drum->vibration_frequency > 0 && s.dt_max > 0.125 / d.drum->vibration_frequency)
+    st.fail(st.has("dt_max") ? "dt_max" : "dt",
+            "steps of at most 1/8 of the drum's vibration period (" + std::to_string(0.125 / d.drum->vibration_frequency) +
+                " s at " + std::to_string(d.drum->vibration_frequency) + " Hz)");
   st.finish();
 
   d.petsc_options = root.string("petsc_options", "");

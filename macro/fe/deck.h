@@ -65,6 +65,11 @@ struct DrumSpec {
   History position;
   /// Force control: the vertical load on the drum (N/m of drum width, in 3D too) ...
   std::optional<History> line_load;
+  /// A vibrating drum (force control): an exciter's vertical force F0 sin(2 pi f (t - t0))
+  /// per m of width on top of the line load while the drum rolls its passes (t0: the first
+  /// pass's start, until the last one's end). Quasi-static: no inertia, so F0 stays below the
+  /// static load (no lift-off) and every period is resolved by at least 8 steps.
+  double vibration_force = 0, vibration_frequency = 0, vibration_from = 0, vibration_to = 0;
   /// ... or displacement control: the depth of the drum's lowest point below the
   /// surface's highest reference point (m, positive into the body).
   std::optional<History> sinkage;

@@ -130,6 +130,13 @@ DrumContact::DrumContact(const MacroDeck& deck, const FeMesh& mesh, const Materi
 
 double DrumContact::prescribed_height(double t) const { return top_ - spec_.sinkage->at(t); }
 
+double DrumContact::load(double t) const {
+  double P = spec_.line_load->at(t);
+  if (spec_.vibration_force > 0 && t > spec_.vibration_from && t < spec_.vibration_to)
+    P += spec_.vibration_force * std::sin(2 * M_PI * spec_.vibration_frequency * (t - spec_.vibration_from));
+  return P;
+}
+
 double DrumContact::prescribed_angle(double t) const {
   // Fixed: 0. Rolling, and a frictionless drum whatever its drive (its angle does not
   // matter then): as if it rolled without slip.
@@ -241,7 +248,7 @@ bool DrumContact::evaluate(Vec x, double t) {
     FE2DEM_PETSC(VecRestoreArrayRead(x, &xa));
   }
   const double R = spec_.radius;
-  const double P = height_unknown_ ? spec_.line_load->at(t) * width_ : 0;
+  const double P = height_unknown_ ? load(t) * width_ : 0;
   const double M = spec_.rotation == DrumSpec::Rotation::Torque ? spec_.torque.at(t) * width_ : 0;
   // The drum's equations: G0 = (upward force on the drum) - P, G1 = (torque on the drum)
   // + M, both non-increasing in the height and the angle; their Jacobian J by central
@@ -472,7 +479,7 @@ DrumContact::Measures DrumContact::measures() const {
   Measures m;
   m.x = ca_, m.height = cv_ + spec_.radius, m.angle = th_;
   m.sinkage = top_ - cv_;
-  m.line_load = height_unknown_ ? spec_.line_load->at(t_) : NAN;
+  m.line_load = height_unknown_ ? load(t_) : NAN;
   double s[7] = {}, mx[3] = {-1e300, -1e300, 0};  // -min x, max x, peak pressure
   for (const Node& n : nodes_) {
     if (!n.contact) continue;

@@ -125,6 +125,8 @@ class DrumContact {
   /// Height and angle prescribed at time t (where they are not unknowns).
   double prescribed_height(double t) const;
   double prescribed_angle(double t) const;
+  /// The line load at time t (force control), with the exciter's force of a vibrating drum.
+  double load(double t) const;
   /// The highest drum height at which it touches a node or an abutment (first contact from
   /// above).
   double touching_height() const;

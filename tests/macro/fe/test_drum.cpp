@@ -140,6 +140,45 @@ TEST(Drum, RollingOverAnElasticLayer) {
   EXPECT_LT(std::abs(s["final"]["p_Pa"].get<double>()), 1e-6 * 3e4);  // 3e4 Pa under the drum
 }
 
+// A vibrating drum (an exciter's force on top of the line load, quasi-static) over the
+// elastic layer: force control holds the oscillating load at every step, and the sinkage
+// follows the load as an elastic layer's does - rising with it, and the plain drum's steady
+// sinkage where the load is the plain one.
+TEST(Drum, VibratingDrumHoldsItsOscillatingLoad) {
+  const fs::path d = test::scratch("drum_vibration");
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  const double P = 25e3, F0 = 0.4 * P, f = 50;  // 5 periods over the pass
+  run_macro(load_macro_deck(kRoller, {"drum.path.passes=1", "steps.end_time=0.15", "steps.dt=0.0025",
+                                      "drum.vibration={force_amplitude: 10.0e3, frequency: 50}"}),
+            opt, PETSC_COMM_WORLD);
+  const CsvTable c = CsvTable::read((d / "out/curve.csv").string());
+  const auto col = [&](const auto& r, const char* k) { return std::stod(c.cell(r, c.column(k))); };
+  std::vector<std::pair<double, double>> load_sinkage;
+  for (const auto& r : c.rows()) {
+    const double t = col(r, "time"), x = col(r, "drum_x");
+    if (t <= 0.05 + 1e-12) continue;  // the load ramp, before the exciter starts
+    const double phase = std::sin(2 * std::numbers::pi * f * (t - 0.05));
+    EXPECT_NEAR(col(r, "drum_line_load"), P + F0 * phase, 1e-9 * P);
+    EXPECT_NEAR(col(r, "drum_fy"), P + F0 * phase, 1e-6 * P) << "t = " << t;
+    if (x > 0.11 && x < 0.19) load_sinkage.push_back({col(r, "drum_line_load"), col(r, "drum_sinkage")});
+  }
+  ASSERT_GE(load_sinkage.size(), 20u);
+  std::sort(load_sinkage.begin(), load_sinkage.end());
+  EXPECT_LT(load_sinkage.front().first, P - 0.9 * F0);  // troughs and peaks were stepped on
+  EXPECT_GT(load_sinkage.back().first, P + 0.9 * F0);
+  int near_plain = 0;
+  for (std::size_t i = 0; i < load_sinkage.size(); ++i) {
+    const auto [load, sk] = load_sinkage[i];
+    if (i > 0) EXPECT_GT(sk, load_sinkage[i - 1].second - 1e-3 * sk) << "at " << load << " N/m";
+    if (std::abs(load - P) < 0.02 * P) {
+      ++near_plain;  // the plain drum's steady sinkage, 0.2922-0.2925 mm, to first order in the load
+      EXPECT_NEAR(sk, 0.2923e-3 * (1 + 0.8 * (load - P) / P), 0.01 * 0.2923e-3) << "at " << load << " N/m";
+    }
+  }
+  EXPECT_GE(near_plain, 1);
+}
+
 // A driven drum at rest: the load, then a torque T. Friction carries it while T < mu P R,
 // the slipping zone growing with T (Cattaneo-Mindlin: a central stick zone of half-width
 // c = b sqrt(1 - T / (mu P R))); beyond mu P R there is no equilibrium and the step fails
@@ -344,6 +383,8 @@ TEST(Drum, BadDrumDecksAreRefusedAndWriteNothing) {
   refused(kRoller, {"drum.path.to=0.4"}, "outside the surface");
   refused(kRoller, {"drum.friction=-0.1"}, "friction");
   refused(kRoller, {"drum.rotation=spinning"}, "rotation");
+  refused(kRoller, {"drum.vibration={force_amplitude: 25.0e3, frequency: 50}", "steps.dt=0.001"}, "lift off");
+  refused(kRoller, {"drum.vibration={force_amplitude: 1.0e3, frequency: 50}"}, "vibration period");
   // A drum that starts inside the layer (displacement control).
   std::string text = test::slurp(kRoller);
   const std::string load = "line_load: 25.0e3\n  unload: true\n";
