@@ -79,6 +79,36 @@ TEST(Drum, HertzLineContactAtTwoMeshSizes) {
   EXPECT_LT(std::abs(err_b[1]), std::abs(err_b[0]));  // converging (measured: 0.98 %, 0.60 %)
 }
 
+// The 3D kernel (axis along y, z up) on a one-cell strip held in y is the plane-strain
+// problem: under the Hertz load it gives the 2D run's sinkage and peak pressure.
+TEST(Drum, AThreeDimensionalStripRepeatsThePlaneStrainRun) {
+  const fs::path d = test::scratch("drum_strip");
+  const std::string text = test::slurp(kHertz);
+  const std::vector<std::pair<std::string, std::string>> to3d = {
+      {"dim: 2, cells: [60, 12], lower: [-0.05, -0.05], upper: [0.05, 0]",
+       "dim: 3, cells: [36, 1, 8], lower: [-0.05, 0, -0.05], upper: [0.05, 0.005, 0]"},
+      {"{name: base, where: {y: min}, displacement: {x: 0, y: 0}}",
+       "{name: base, where: {z: min}, displacement: {x: 0, y: 0, z: 0}}\n  - {name: strip, where: {y: both}, displacement: {y: 0}}"}};
+  std::string t3 = text, t2 = text;
+  for (const auto& [from, to] : to3d) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    t3.replace(t3.find(from), from.size(), to);
+  }
+  t2.replace(t2.find(to3d[0].first), to3d[0].first.size(), "dim: 2, cells: [36, 8], lower: [-0.05, -0.05], upper: [0.05, 0]");
+  DrumContact::Measures m[2];
+  for (int k = 0; k < 2; ++k) {
+    const MacroDeck deck = load_macro_deck(test::write_file(d / (k ? "strip.yaml" : "plane.yaml"), k ? t3 : t2), {});
+    const auto prototypes = deck.material->make_prototypes(PETSC_COMM_WORLD, nullptr);
+    Solid solid(deck, prototypes, PETSC_COMM_WORLD);
+    step_to_end(solid, deck);
+    m[k] = solid.drum()->measures();
+  }
+  EXPECT_NEAR(m[1].force[2], 25e3, 1e-9 * 25e3);  // the line load, per m of the strip's width
+  EXPECT_NEAR(m[1].sinkage, m[0].sinkage, 1e-6 * m[0].sinkage);               // measured 5e-8
+  EXPECT_NEAR(m[1].peak_pressure, m[0].peak_pressure, 1e-4 * m[0].peak_pressure);  // measured 1.4e-5
+  EXPECT_EQ(m[1].nodes_in_contact, 2 * m[0].nodes_in_contact);  // both rows of the strip
+}
+
 // One pass of a towed, rough drum over an elastic layer, then lifted: the layer returns to
 // its unstressed state; while the drum rolls, the sinkage is the same all along, there is no
 // rolling resistance and no torque, and the drum turns as if it rolled without slip, but
@@ -339,6 +369,16 @@ TEST(Drum, RollsOverALooseCamClayLayer) {
   EXPECT_GT(pcol("rolling_resistance_N_per_m"), 0);  // towed through a bow wave
   EXPECT_GE(pcol("max_sinkage_m"), sink_min);
   EXPECT_EQ(s["passes"].size(), 1u);
+}
+
+// The roller study's deck (bench/roller, not run here): it reads, and it ends with its
+// eighth pass, on a rolled zone more than 10 contact lengths (~0.14 m) long.
+TEST(Drum, TheStudyDeckEndsWithItsLastPass) {
+  const MacroDeck deck = load_macro_deck(std::string(FE2DEM_SOURCE_DIR) + "/bench/roller/roller_8_passes.yaml", {});
+  ASSERT_TRUE(deck.drum);
+  ASSERT_EQ(deck.drum->pass_ends.size(), 8u);
+  EXPECT_NEAR(deck.steps.end_time, deck.drum->pass_ends.back(), 1e-12);
+  EXPECT_GE(deck.mesh.upper[0] - deck.mesh.lower[0], 10 * 0.14);
 }
 
 TEST(Drum, RestartMidPassContinuesBitForBit) {
