@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "base/error.h"
@@ -133,7 +134,7 @@ double DrumContact::prescribed_height(double t) const { return top_ - spec_.sink
 double DrumContact::load(double t) const {
   double P = spec_.line_load->at(t);
   if (spec_.vibration_force > 0 && t > spec_.vibration_from && t < spec_.vibration_to)
-    P += spec_.vibration_force * std::sin(2 * M_PI * spec_.vibration_frequency * (t - spec_.vibration_from));
+    P += spec_.vibration_force * std::sin(2 * std::numbers::pi * spec_.vibration_frequency * (t - spec_.vibration_from));
   return P;
 }
 

@@ -94,8 +94,7 @@ void Solid::configure_solver(const std::string& options) {
   // A drum's unknowns couple every node in contact: GAMG under GMRES then leaves Newton
   // linear (a factor ~0.05 an iteration on the elastic rolling deck, quadratic with MUMPS),
   // so plane-strain problems with a drum are factored up to 2e5 dofs, 3D ones up to 2e4 (a
-  // one-cell strip of the Cam Clay roller, 6.5e3 dofs: 406 s under GAMG, against 10.5 s for
-  // the plane-strain run it repeats).
+  // one-cell strip of the Cam Clay roller, 6.5e3 dofs: 406 s under GAMG, 81 s factored).
   const bool coupled = drum_ && drum_->couples_nodes() && mesh_->global_dofs() <= (mesh_->dim() == 2 ? 200000 : 20000);
   int ranks = 1;
   MPI_Comm_size(comm_, &ranks);
