@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "base/error.h"
 #include "base/hdf5_file.h"
@@ -13,6 +14,14 @@
 namespace fe2dem {
 
 namespace {
+
+/// The columns of passes.csv and the keys of summary.json's `passes`.
+constexpr std::array<const char*, PassRecorder::kPassColumns> kPassNames = {
+    "pass", "time", "volume_fraction", "air_voids", "eps_vol", "eps_vol_plastic", "rut_depth_m", "bow_wave_m",
+    "max_sinkage_m", "contact_length_m", "peak_pressure_Pa", "rolling_resistance_N_per_m", "drum_work_J_per_m",
+    "stored_energy_J_per_m", "dissipated_J_per_m", "zone_length_m"};
+constexpr std::size_t kStoredColumn = 13;
+static_assert(std::string_view(kPassNames[kStoredColumn]) == "stored_energy_J_per_m");
 
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -44,12 +53,8 @@ PassRecorder::PassRecorder(const MacroDeck& deck, const Solid& solid, const std:
   zone_hi_ = std::min(hi, ext[1]);
   top_ = ext[2];
   if (rank_ != 0) return;
-  passes_ = std::make_unique<CsvWriter>(
-      dir / "passes.csv",
-      std::vector<std::string>{"pass", "time", "volume_fraction", "air_voids", "eps_vol", "eps_vol_plastic",
-                               "rut_depth_m", "bow_wave_m", "max_sinkage_m", "contact_length_m", "peak_pressure_Pa",
-                               "rolling_resistance_N_per_m", "drum_work_J_per_m", "stored_energy_J_per_m",
-                               "dissipated_J_per_m", "zone_length_m"});
+  passes_ = std::make_unique<CsvWriter>(dir / "passes.csv",
+                                        std::vector<std::string>(kPassNames.begin(), kPassNames.end()));
   surface_ = std::make_unique<CsvWriter>(dir / "surface_profiles.csv",
                                          std::vector<std::string>{"pass", "X", "Y", "ux", "uv", "height"});
   depth_ = std::make_unique<CsvWriter>(
@@ -193,15 +198,10 @@ void PassRecorder::pass_end(const Solid& solid, double t) {
 
 nlohmann::json PassRecorder::summary() const {
   nlohmann::json out = nlohmann::json::array();
-  static const char* names[kPassColumns] = {"pass", "time", "volume_fraction", "air_voids", "eps_vol",
-                                            "eps_vol_plastic", "rut_depth_m", "bow_wave_m", "max_sinkage_m",
-                                            "contact_length_m", "peak_pressure_Pa", "rolling_resistance_N_per_m",
-                                            "drum_work_J_per_m", "stored_energy_J_per_m", "dissipated_J_per_m",
-                                            "zone_length_m"};
   for (std::size_t i = 0; i + kPassColumns <= pass_rows_.size(); i += kPassColumns) {
     nlohmann::json p;
     for (std::size_t k = 0; k < kPassColumns; ++k)
-      if (std::isfinite(pass_rows_[i + k])) p[names[k]] = pass_rows_[i + k];
+      if (std::isfinite(pass_rows_[i + k])) p[kPassNames[k]] = pass_rows_[i + k];
     p["pass"] = long(pass_rows_[i]);
     out.push_back(p);
   }

@@ -54,8 +54,7 @@ class PassRecorder {
     double x = NAN, height = NAN, f[2] = {0, 0};  ///< the drum at the previous step
   };
   void write_rows(CsvWriter* w, const std::vector<double>& rows, std::size_t cols) const;
-  static constexpr std::size_t kCell = 8;          ///< values per cell gathered at a pass's end
-  static constexpr std::size_t kStoredColumn = 13;  ///< stored_energy_J_per_m in a pass row
+  static constexpr std::size_t kCell = 8;  ///< values per cell gathered at a pass's end
 
   MPI_Comm comm_;
   int rank_ = 0, dim_ = 2;
