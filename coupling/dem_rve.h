@@ -38,6 +38,12 @@ inline QuasiStaticRule default_rve_hold() {
   return r;
 }
 
+/// The adaptive threshold of an FE2 material (`material: {model: dem_rve}`) whose deck
+/// gives none, chosen from the error-cost study on a strip footing and a tilting platen
+/// (docs/fe2.md, "Adaptive evaluation"). A DemRve built in code and a probe evaluate every
+/// trial (DemRveSettings::adaptive_strain = 0).
+inline constexpr double kDefaultAdaptiveStrain = 3e-4;
+
 struct DemRveSettings {
   double inertial_number = 1e-2;  ///< target I of the deformation sub-steps
   int min_substeps = 20;          ///< sub-steps of the smallest increments

@@ -41,7 +41,7 @@ nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const
 
 void register_dem_rve_material(MaterialRegistry& registry) {
   registry.add("dem_rve", [](InputMap& m, const std::filesystem::path& dir) {
-    return std::make_shared<const DemRveMaterial>(read_rve_spec(m, dir));
+    return std::make_shared<const DemRveMaterial>(read_rve_spec(m, dir, kDefaultAdaptiveStrain));
   });
 }
 

@@ -11,7 +11,7 @@
 
 namespace fe2dem {
 
-RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
+RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir, double adaptive_strain) {
   RveSpec s;
   s.deck = (deck_dir / m.string("deck")).string();
   if (!std::filesystem::exists(s.deck)) m.fail("deck", "an existing DEM deck (.yaml)");
@@ -58,6 +58,7 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir) {
   st.fd_step = m.number("fd_step", dims::none, Range::open(0, 0.1), st.fd_step);
   st.regularisation = m.number("regularisation", dims::none, Range::open(0, 1), st.regularisation);
   st.track_work = m.boolean("track_work", st.track_work);
+  st.adaptive_strain = adaptive_strain;
   if (auto a = m.optional_map("adaptive")) {
     st.adaptive_strain = a->number("strain", dims::none, Range::non_negative(), st.adaptive_strain);
     st.adaptive_max_skips = int(a->integer("max_skips", 0, 1 << 30, st.adaptive_max_skips));

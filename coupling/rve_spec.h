@@ -30,8 +30,9 @@ struct RveSpec {
   int variants = 1;
 };
 
-/// Reads an `rve` map; paths are relative to `deck_dir`.
-RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir);
+/// Reads an `rve` map; paths are relative to `deck_dir`. `adaptive_strain`: the adaptive
+/// threshold when the map gives none (FE2: kDefaultAdaptiveStrain; a probe: 0).
+RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir, double adaptive_strain = 0);
 
 /// The prepared sample as an initialised system: read from spec.sample, or made by
 /// running spec.deck in memory (its final state is the sample). Progress to `log`.

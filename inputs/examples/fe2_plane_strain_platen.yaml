@@ -3,14 +3,15 @@
 # frictionless base between frictionless end walls, compacted by a rough platen that tilts
 # as it goes down: u = s(t) G X, 0.5 % of the thickness at x = 0 to 1 % at x = 0.1 m, in 20
 # steps. The compaction is not homogeneous, so the Gauss points' increments differ; with
-# `adaptive: {strain: ...}` the points whose increment since their last DEM evaluation is
-# small answer by its linearisation (curve.csv: linearised_fraction per step).
+# adaptive evaluation (on by default, `adaptive: {strain: 3.0e-4}`; 0 turns it off) the
+# points whose increment since their last DEM evaluation is small answer by its
+# linearisation (curve.csv: linearised_fraction per step; fields.xmf: per cell).
 #
 # run: fe2dem macro inputs/examples/fe2_plane_strain_platen.yaml --out out/fe2_platen
 # test: --set mesh.box.cells=[2,1] --set steps.end_time=0.1
 # expect: steps.accepted = 2 +- 0
-# expect: peak_compressive_stress_Pa = 924174.1425 +- 0.0001%
-# expect: final.p_Pa = 856211.1873 +- 0.0001%
+# expect: peak_compressive_stress_Pa = 923915.6183 +- 0.0001%
+# expect: final.p_Pa = 856130.4493 +- 0.0001%
 title: FE2 plane-strain layer under a tilting rough platen
 mesh:
   box: {dim: 2, cells: [10, 4], lower: [0, 0], upper: [0.1, 0.04]}

@@ -42,8 +42,8 @@ std::vector<double> by_id(const std::vector<std::int64_t>& ids, const std::vecto
 }  // namespace
 
 FieldWriter::FieldWriter(const Solid& s, const fs::path& h5, const fs::path& xdmf,
-                         std::optional<double> nu0, MPI_Comm comm)
-    : h5_(h5), xdmf_(xdmf), nu0_(nu0), comm_(comm), dim_(s.dim()),
+                         std::optional<double> nu0, MPI_Comm comm, bool linearised_fraction)
+    : h5_(h5), xdmf_(xdmf), nu0_(nu0), linearised_(linearised_fraction), comm_(comm), dim_(s.dim()),
       nodes_per_cell_(s.nodes_per_cell()) {
   MPI_Comm_rank(comm_, &rank_);
   nodes_ = s.global_dofs() / dim_;
@@ -107,7 +107,7 @@ void FieldWriter::write(const Solid& s, double time) {
   const auto all_u = gather(u, comm_);
   const auto sigma = gather(f.sigma, comm_), p = gather(f.p, comm_), q = gather(f.q, comm_),
              ev = gather(f.eps_vol, comm_), evp = gather(f.eps_vol_plastic, comm_),
-             all_nu = gather(nu, comm_);
+             all_nu = gather(nu, comm_), lin = gather(f.linearised_fraction, comm_);
   if (rank_ != 0) return;
   std::ostringstream name;
   name << "step_" << std::setw(5) << std::setfill('0') << times_.size();
@@ -120,6 +120,7 @@ void FieldWriter::write(const Solid& s, double time) {
   g.write("eps_vol", ev);
   g.write("eps_vol_plastic", evp);
   if (nu0_) g.write("volume_fraction", all_nu);
+  if (linearised_) g.write("linearised_fraction", lin);
   file_->flush();
   times_.push_back(time);
   write_xdmf();
@@ -150,6 +151,7 @@ void FieldWriter::write_xdmf() const {
       << item(gn + "/stress", cells_, 6, "Float") << "</Attribute>\n";
     std::vector<std::string> scalars = {"p", "q", "eps_vol", "eps_vol_plastic"};
     if (nu0_) scalars.push_back("volume_fraction");
+    if (linearised_) scalars.push_back("linearised_fraction");
     for (const std::string& s : scalars)
       x << "    <Attribute Name=\"" << s << "\" AttributeType=\"Scalar\" Center=\"Cell\">"
         << item(gn + "/" + s, cells_, 1, "Float") << "</Attribute>\n";

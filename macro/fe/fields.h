@@ -20,7 +20,8 @@ class H5File;
 class FieldWriter {
  public:
   FieldWriter(const Solid& s, const std::filesystem::path& h5, const std::filesystem::path& xdmf,
-              std::optional<double> initial_volume_fraction, MPI_Comm comm);
+              std::optional<double> initial_volume_fraction, MPI_Comm comm,
+              bool linearised_fraction = false);
   ~FieldWriter();
   void write(const Solid& s, double time);
 
@@ -28,6 +29,7 @@ class FieldWriter {
   void write_xdmf() const;
   std::filesystem::path h5_, xdmf_;
   std::optional<double> nu0_;
+  bool linearised_;  ///< write each cell's fraction of points answered by linearisation (FE2)
   MPI_Comm comm_;
   int rank_ = 0, dim_ = 3, nodes_per_cell_ = 8;
   long nodes_ = 0, cells_ = 0;

@@ -60,6 +60,8 @@ class MacroJob {
   int rank_ = 0, size_ = 1;
   std::ostream* log_ = nullptr;
   std::chrono::steady_clock::time_point t_start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point t_progress_ = t_start_;  ///< of the last progress line
+  double last_linearised_ = 0;  ///< fraction of the Gauss points linearised in the last step
   Prototypes prototypes_;
   std::unique_ptr<Solid> solid_;
   std::unique_ptr<OutputDir> out_;
@@ -123,7 +125,8 @@ void MacroJob::open_outputs() {
           std::vector<std::string>{"step", "time", "X", "x", "height", "pressure_Pa", "shear_Pa", "slip"});
   }
   fields_ = std::make_unique<FieldWriter>(*solid_, stage_dir_ / "fields.h5", stage_dir_ / "fields.xmf",
-                                          deck_.initial_volume_fraction, comm_);
+                                          deck_.initial_volume_fraction, comm_,
+                                          deck_.material->name() == "dem_rve");
   if (deck_.drum && !deck_.drum->pass_ends.empty())
     passes_ = std::make_unique<PassRecorder>(deck_, *solid_, stage_dir_, comm_);
 }
@@ -181,6 +184,7 @@ void MacroJob::record(long step, double t, double dt, int its) {
     row.push_back(v);
   if (deck_.initial_volume_fraction) row.push_back(*deck_.initial_volume_fraction / (1 - ev));
   row.push_back(a.linearised_fraction);
+  last_linearised_ = a.linearised_fraction;
   const nlohmann::json drum = deck_.drum ? record_drum(step, t, row) : nlohmann::json();
   if (curve_) {
     curve_->row(row);
@@ -446,10 +450,17 @@ void MacroJob::run_steps() {
       name << "checkpoint_" << std::setw(6) << std::setfill('0') << steps_ << ".h5";
       checkpoint(name.str());
     }
-    if (log_ && (steps_ % 10 == 0 || t_ >= sc.end_time - eps_t_))
+    // Every 10 steps, and every step that comes 10 s or more after the last line (FE2).
+    const auto now = std::chrono::steady_clock::now();
+    if (log_ && (steps_ % 10 == 0 || t_ >= sc.end_time - eps_t_ || now - t_progress_ >= std::chrono::seconds(10))) {
       *log_ << "[macro] step " << steps_ << "  t = " << std::setprecision(4) << t_ << "  dt = " << dt_try
             << "  iterations " << r.iterations << "  p = " << last_["p_Pa"].get<double>()
-            << " Pa  q = " << last_["q_Pa"].get<double>() << " Pa" << std::endl;
+            << " Pa  q = " << last_["q_Pa"].get<double>() << " Pa";
+      if (last_linearised_ > 0) *log_ << "  linearised " << std::setprecision(2) << last_linearised_;
+      *log_ << "  (" << std::setprecision(4) << std::chrono::duration<double>(now - t_start_).count() << " s)"
+            << std::endl;
+      t_progress_ = now;
+    }
   }
 }
 

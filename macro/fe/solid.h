@@ -112,6 +112,7 @@ class Solid {
     std::vector<double> p, q, eps_vol, eps_vol_plastic;
     std::vector<double> centroid, volume0;  ///< reference centroid (3 per cell) and volume
     std::vector<double> stored_energy;      ///< the cell's elastic energy (J; J/m in 2D), NaN if unknown
+    std::vector<double> linearised_fraction;  ///< of the cell's Gauss points (adaptive FE2)
   };
   CellFields cell_fields() const;
   /// Local cells' vertex points (closure order).

@@ -54,6 +54,7 @@ Solid::CellFields Solid::cell_fields() const {
     f.eps_vol.push_back(1 - c.volume / c.volume0);
     f.eps_vol_plastic.push_back(c.plastic_volumetric_strain / c.volume0);
     f.stored_energy.push_back(c.stored_energy);
+    f.linearised_fraction.push_back(c.points > 0 ? double(c.linearised) / c.points : 0.0);
   }
   return f;
 }

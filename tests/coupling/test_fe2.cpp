@@ -75,6 +75,7 @@ std::vector<std::string> stick_triaxial_sets(const std::string& tangent) {
           "material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\","
           "\"species.particle.sliding.mu=1\"]",
           "material.tangent=" + tangent,
+          "material.adaptive={strain: 0}",  // every trial runs the DEM: Newton on the RVEs' own map
           // A stress resolution of 1e-4: the lateral traction is then met to 1e-3 (below).
           "material.hold.tolerance=1e-4",
           "boundary[3].traction.x=-7e5",
@@ -219,6 +220,50 @@ TEST(Fe2, ThreadsAndAdaptiveEvaluationKeepTheCommittedStates) {
   EXPECT_LT(d.norm(), 0.05 * std::get<1>(one).norm());
 }
 
+// Adaptive evaluation on a structure (inputs/examples/fe2_strip_footing.yaml on 5 cells):
+// a rough footing on the first cell goes down by 0.2 % of the layer's depth per step. The
+// points under it run the DEM; those of the far cells, which barely move, answer by
+// linearisation; and the footing's reaction (its change from the preload) stays within 2 %
+// of full evaluation's.
+TEST(Fe2, AdaptiveEvaluationSkipsThePointsFarFromAFooting) {
+  auto sets = rve_sets("material");
+  sets.insert(sets.end(), {"mesh.box.cells=[5,1]", "boundary[2].displacement.y={table: [[0, 0], [1, -1.6e-3]]}"});
+  const MacroDeck deck =
+      load_macro_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/fe2_strip_footing.yaml", sets);
+  const auto& base = *dynamic_cast<const DemRveMaterial&>(*deck.material).spec().settings;
+  EXPECT_EQ(base.adaptive_strain, kDefaultAdaptiveStrain);  // the deck gives none
+  const auto run = [&](double adaptive_strain) {
+    auto st = std::make_shared<DemRveSettings>(base);
+    st->adaptive_strain = adaptive_strain;
+    std::vector<std::unique_ptr<MaterialPoint>> proto;
+    proto.push_back(std::make_unique<DemRve>(test::small_sample(), st));
+    Solid solid(deck, proto, PETSC_COMM_WORLD);
+    std::vector<double> reaction;
+    Solid::CellFields fields;
+    for (int k = 0; k <= 2; ++k) {
+      EXPECT_TRUE(solid.solve(0.05 * k, k == 0 ? 0.0 : 0.05).converged) << "step " << k;
+      solid.accept();
+      reaction.push_back(solid.reactions()[2].y());
+      fields = solid.cell_fields();
+    }
+    return std::pair{reaction, fields};
+  };
+  const auto [full, full_fields] = run(0);
+  const auto [adaptive, fields] = run(kDefaultAdaptiveStrain);
+  for (double f : full_fields.linearised_fraction) EXPECT_EQ(f, 0.0);
+  ASSERT_EQ(fields.linearised_fraction.size(), 5u);
+  EXPECT_LT(fields.centroid[0], 0.04);
+  EXPECT_EQ(fields.linearised_fraction.front(), 0.0) << "the footing's cell did not run the DEM";
+  EXPECT_EQ(fields.linearised_fraction.back(), 1.0) << "the far cell did not linearise";
+  EXPECT_LT(full[2], full[0]);  // the footing pushes down harder (y up)
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    std::cout << "[ footing ] step " << k << ": reaction " << full[k] << " N/m (full), " << adaptive[k]
+              << " (adaptive)\n";
+    // The reaction's change from the surcharge's preload (measured: within 0.05 %).
+    EXPECT_NEAR(adaptive[k] - adaptive[0], full[k] - full[0], 0.02 * std::abs(full[k] - full[0])) << "step " << k;
+  }
+}
+
 // RVE variants: each Gauss point draws one of the prototypes by a hash of its position -
 // all of them in use, the same draw for the same mesh - and re-seeded variants are
 // prepared from the deck with sample.generate.seed + k.
@@ -266,17 +311,21 @@ TEST(Fe2, VariantsAreDrawnByPositionAndReseeded) {
 }
 
 // Checkpoint at step 2, restart, and the run continues as the uninterrupted one, bit for
-// bit (the macro fields and every RVE's packing travel in the checkpoint).
+// bit (the macro fields and every RVE's packing travel in the checkpoint). With an adaptive
+// threshold above the first step's increment (0.25 %) the points linearise that step, so
+// the checkpoint after it holds skipped states (F, F_dem, P_dem, A_dem, the skip count)
+// and the restarted second step deforms the packing from F_dem.
 TEST(Fe2, RestartFromACheckpointContinuesIdentically) {
   auto sets = stick_triaxial_sets("condensed");
-  sets.push_back("steps.checkpoint_every=2");
+  sets.push_back("material.adaptive={strain: 3.0e-3}");
+  sets.push_back("steps.checkpoint_every=1");
   const MacroDeck deck = load_macro_deck(kTriaxial, sets);
   MacroRunOptions full;
   full.out = test::scratch("fe2_restart_full");
   run_macro(deck, full, PETSC_COMM_WORLD);
   MacroRunOptions cont;
   cont.out = test::scratch("fe2_restart_cont");
-  cont.restart = full.out / "checkpoint_000002.h5";
+  cont.restart = full.out / "checkpoint_000001.h5";
   run_macro(deck, cont, PETSC_COMM_WORLD);
   const CsvTable a = CsvTable::read((full.out / "curve.csv").string());
   const CsvTable b = CsvTable::read((cont.out / "curve.csv").string());
@@ -284,6 +333,9 @@ TEST(Fe2, RestartFromACheckpointContinuesIdentically) {
   ASSERT_EQ(b.rows().size(), 5u);
   for (std::size_t i = 0; i < a.rows().size(); ++i)
     EXPECT_EQ(a.rows()[i].cells, b.rows()[i].cells) << "row " << i;
+  const int lin = a.column("linearised_fraction");
+  EXPECT_EQ(a.number(a.rows()[1], lin, -1, 2), 1.0) << "step 1 did not linearise: the test misses skipped states";
+  EXPECT_EQ(a.number(a.rows()[2], lin, -1, 2), 0.0) << "step 2 did not run the DEM";
 }
 
 }  // namespace

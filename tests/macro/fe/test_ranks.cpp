@@ -112,7 +112,7 @@ TEST(MacroRanks, Fe2OnOneAndTwoRanksGivesTheSameCurves) {
       "' --set 'material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\","
       "\"species.particle.sliding.mu=1\"]' "
       "--set boundary[3].traction.x=-7e5 --set boundary[4].traction.y=-7e5 "
-      "--set steps.end_time=0.025 --set steps.dt=0.025";
+      "--set steps.end_time=0.025 --set steps.dt=0.025 --set 'material.adaptive={strain: 0}'";
   const fs::path a = run_ranks(1, "fe2_one_element_triaxial", sets);
   const fs::path b = run_ranks(2, "fe2_one_element_triaxial", sets);
   std::ifstream sb(b / "summary.json");
