@@ -7,6 +7,7 @@ add_library(fe2dem_base
   hdf5_file.cpp
   csv_table.cpp
   parallel.cpp
+  memory.cpp
 )
 fe2dem_include_root(fe2dem_base base)
 target_include_directories(fe2dem_base PUBLIC ${HDF5_INCLUDE_DIRS})

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <algorithm>
 #include <iomanip>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -13,6 +15,7 @@
 #include "base/error.h"
 #include "base/hdf5_file.h"
 #include "base/input.h"
+#include "base/memory.h"
 #include "base/output.h"
 #include "macro/fe/fields.h"
 #include "macro/fe/gather.h"
@@ -23,6 +26,39 @@
 namespace fe2dem {
 
 namespace {
+
+// A box or layer mesh's memory, estimated before PETSc allocates it, against what this
+// node has: the share of the ranks on it (of the dofs) must fit in MemAvailable. Measured
+// with the default solvers: 6.4 kB a dof in 3D (GAMG, 28k dofs), 5.1 kB in 2D (LU, 33k
+// dofs), over ~60 MB for the process; the check uses 4 and 2 kB, a lower bound, so that it
+// only refuses what cannot run. Gmsh meshes are read by PETSc and not estimated.
+void check_mesh_fits(const MacroDeck& deck, MPI_Comm comm) {
+  const MeshSpec& m = deck.mesh;
+  if (m.kind == "gmsh") return;
+  double nodes = 1;
+  for (int i = 0; i < m.dim; ++i) nodes *= m.cells[std::size_t(i)] + 1.0;
+  const double dofs = m.dim * nodes, per_dof = m.dim == 3 ? 4096.0 : 2048.0;
+  MPI_Comm node;
+  MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+  int here = 1, size = 1;
+  MPI_Comm_size(node, &here);
+  MPI_Comm_free(&node);
+  MPI_Comm_size(comm, &size);
+  const double need = dofs * per_dof * here / size;
+  const std::optional<double> avail = available_memory_bytes();
+  int refuse = avail && need > *avail, any = 0;
+  MPI_Allreduce(&refuse, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (!any) return;
+  double a = avail ? *avail : std::numeric_limits<double>::infinity(), least = a;
+  MPI_Allreduce(&a, &least, 1, MPI_DOUBLE, MPI_MIN, comm);
+  std::ostringstream cells;
+  for (int i = 0; i < m.dim; ++i) cells << (i ? ", " : "") << m.cells[std::size_t(i)];
+  FE2DEM_FAIL(deck.file << ": mesh." << m.kind << ".cells = [" << cells.str() << "] gives "
+                        << std::setprecision(3) << dofs << " dofs, which need at least " << need / 1e9
+                        << " GB on a node (" << per_dof / 1024 << " kB a dof, " << here << " of " << size
+                        << " ranks there), and the node has " << least / 1e9
+                        << " GB available; expected a mesh that fits (fewer cells, or more nodes)");
+}
 
 /// Columns of drum_contact.csv and of newton.csv.
 constexpr std::size_t kDrumColumns = 8, kNewtonColumns = 6;
@@ -85,6 +121,7 @@ MacroJob::MacroJob(const MacroDeck& deck, const MacroRunOptions& opt, MPI_Comm c
   MPI_Comm_rank(comm, &rank_);
   MPI_Comm_size(comm, &size_);
   log_ = rank_ == 0 ? opt.log : nullptr;
+  check_mesh_fits(deck, comm);
   prototypes_ = deck.material->make_prototypes(comm, log_);
   solid_ = std::make_unique<Solid>(deck, prototypes_, comm, opt.petsc_options);
   solid_->set_threads(opt.threads);

@@ -112,5 +112,28 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
                  "where");
 }
 
+// A mesh far beyond the node's memory (cells typed in thousands) is refused before PETSc
+// allocates it, naming the key, the estimate and what the node has; nothing is written.
+TEST(MacroRun, AMeshBeyondTheNodesMemoryIsRefusedNamingTheKey) {
+  const fs::path d = test::scratch("too_big");
+  const std::string f = test::write_file(
+      d / "big.yaml",
+      "mesh: {box: {dim: 3, cells: [3000, 3000, 3000], lower: [0, 0, 0], upper: [1, 1, 1]}}\n"
+      "material: {model: elastic, E: 1.0e9, nu: 0.3}\n"
+      "boundary:\n  - {name: b, where: {z: min}, displacement: {z: 0}}\n"
+      "steps: {end_time: 1, dt: 0.1}\n");
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  try {
+    run_macro(load_macro_deck(f), opt, PETSC_COMM_WORLD);
+    ADD_FAILURE() << "a mesh of 8.1e10 dofs was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    for (const char* needle : {"big.yaml", "mesh.box.cells = [3000, 3000, 3000]", "GB available"})
+      EXPECT_NE(m.find(needle), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(opt.out));
+}
+
 }  // namespace
 }  // namespace fe2dem
