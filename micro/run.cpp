@@ -174,6 +174,8 @@ class DemJob {
   double v0_ = 0, bottom_max_ = 0, top_max_ = 0;
   std::chrono::steady_clock::time_point t_start_, t_last_print_;
   nlohmann::json stages_ = nlohmann::json::array();
+  std::vector<double> series_;    ///< every row written to timeseries.csv (checkpoints carry it)
+  std::int64_t run_first_step_ = 0;  ///< the step the run began at (before any restart)
 };
 
 // The analyses the stages name must be given, before anything is written.
@@ -248,6 +250,9 @@ void DemJob::restart() {
   const std::size_t nc = rec_.columns().size();
   for (std::size_t i = 0; i + nc <= pos_.stage_rows.size(); i += nc)
     rec_.add({pos_.stage_rows.begin() + i, pos_.stage_rows.begin() + i + nc});
+  // The record before the checkpoint, so that the outputs read as an uninterrupted run's.
+  series_ = pos_.series_rows;
+  if (!pos_.stages.empty()) stages_ = nlohmann::json::parse(pos_.stages);
 }
 
 void DemJob::start() {
@@ -260,10 +265,15 @@ void DemJob::start() {
   }
   if (out_) {
     csv_ = std::make_unique<CsvWriter>(out_->path("timeseries.csv"), rec_.columns());
+    const std::size_t nc = rec_.columns().size();
+    for (std::size_t i = 0; i + nc <= series_.size(); i += nc)
+      csv_->row({series_.begin() + std::ptrdiff_t(i), series_.begin() + std::ptrdiff_t(i + nc)});
     snaps_ = std::make_unique<SnapshotWriter>(out_->path("particles.h5"), out_->path("particles.xmf"));
   }
   v0_ = opt_.restart ? pos_.reference_volume : s_.volume();
   first_step_ = s_.step;
+  // Checkpoints before the run's first step was kept started at step 0.
+  run_first_step_ = opt_.restart ? pos_.run_first_step : s_.step;
   t_start_ = t_last_print_ = std::chrono::steady_clock::now();
   bottom_max_ = pos_.stress_bottom_max;
   top_max_ = pos_.stress_top_max;
@@ -287,6 +297,9 @@ RunPosition DemJob::position(int k, std::int64_t first) const {
   p.stage_columns = rec_.columns().size();
   for (const auto& r : rec_.rows()) p.stage_rows.insert(p.stage_rows.end(), r.begin(), r.end());
   p.deck = deck_.as_read.dump();
+  p.series_rows = series_;
+  p.stages = stages_.dump();
+  p.run_first_step = run_first_step_;
   return p;
 }
 
@@ -298,7 +311,10 @@ Measurement DemJob::record(int stage, bool to_csv) {
                "the simulation became unstable (non-finite energy or stress) at t = "
                    << s_.time << " s, step " << s_.step << "; reduce run.dt");
   std::vector<double> r = row(s_, m, stage, v0_, ref_);
-  if (to_csv && csv_) csv_->row(r);
+  if (to_csv && csv_) {
+    csv_->row(r);
+    series_.insert(series_.end(), r.begin(), r.end());
+  }
   rec_.add(std::move(r));
   if (s_.walls) {
     bottom_max_ = std::max(bottom_max_, m.wall_stress[4]);
@@ -389,14 +405,14 @@ nlohmann::json DemJob::finish() {
   }
   const double elapsed = seconds_since(t_start_);
   const Measurement m = measure(s_);
-  const std::int64_t steps = s_.step - first_step_;
+  const std::int64_t steps = s_.step - first_step_;  // this process's (the rate's)
   nlohmann::json summary;
   summary["fe2dem_version"] = FE2DEM_VERSION;
   summary["input_file"] = deck_.file;
   summary["input"] = deck_.as_read;
   summary["seed"] = deck_.seed;
   summary["n_particles"] = s_.particles.size();
-  summary["steps"] = steps;
+  summary["steps"] = s_.step - run_first_step_;  // the run's, restarts included
   summary["dt_s"] = s_.dt;
   summary["contact_duration_min_s"] = s_.shortest_contact_duration();
   summary["simulated_time_s"] = s_.time;

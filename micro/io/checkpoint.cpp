@@ -246,6 +246,9 @@ RunPosition read_run(const H5Group& state) {
   p.stage_columns = static_cast<std::size_t>(r.read_int("stage_columns"));
   if (r.has("stage_rows")) p.stage_rows = r.read_doubles("stage_rows", p.stage_columns);
   if (r.has("deck")) p.deck = r.read_string("deck");
+  if (r.has("series_rows")) p.series_rows = r.read_doubles("series_rows", p.stage_columns);
+  if (r.has("stages")) p.stages = r.read_string("stages");
+  if (r.has("run_first_step")) p.run_first_step = r.read_int("run_first_step");
   return p;
 }
 
@@ -270,6 +273,9 @@ void save_checkpoint(const std::string& path, const System& s, const RunPosition
     r.write_scalar("stage_columns", static_cast<std::int64_t>(pos.stage_columns));
     if (!pos.stage_rows.empty()) r.write("stage_rows", pos.stage_rows, pos.stage_columns);
     if (!pos.deck.empty()) r.write_string("deck", pos.deck);
+    if (!pos.series_rows.empty()) r.write("series_rows", pos.series_rows, pos.stage_columns);
+    if (!pos.stages.empty()) r.write_string("stages", pos.stages);
+    r.write_scalar("run_first_step", pos.run_first_step);
   }
   std::filesystem::rename(tmp, path);
 }

@@ -26,6 +26,12 @@ struct RunPosition {
   std::size_t stage_columns = 0;      ///< values per recorded row
   std::vector<double> stage_rows;     ///< the stage's time-series rows so far (for its analysis)
   std::string deck;                   ///< the deck as read (JSON), for the restart's check; "" if none
+  /// The run's record so far, so that a restarted run's outputs read as the uninterrupted
+  /// run's: every row of timeseries.csv (stage_columns values each), the summary entries of
+  /// the finished stages (JSON array; "" in older checkpoints) and the step the run began at.
+  std::vector<double> series_rows;
+  std::string stages;
+  std::int64_t run_first_step = 0;
 };
 
 /// Writes atomically (temporary file, then rename).

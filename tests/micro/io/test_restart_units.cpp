@@ -64,13 +64,19 @@ TEST_F(DeckTest, RestartContinuesBitForBit) {
       EXPECT_EQ(final_dataset(dir_ / "full" / "final.h5", name),
                 final_dataset(dir_ / out / "final.h5", name))
           << name;
-    // The restarted time series is the tail of the uninterrupted one, digit for digit.
-    const auto a = read_csv(dir_ / "full" / "timeseries.csv");
-    const auto b = read_csv(dir_ / out / "timeseries.csv");
-    ASSERT_FALSE(b.empty());
-    ASSERT_LE(b.size(), a.size());
-    for (std::size_t k = 0; k < b.size(); ++k) EXPECT_EQ(a[a.size() - b.size() + k], b[k]) << k;
+    // The restarted run's record reads as the uninterrupted one's: the whole time series
+    // (the rows before the checkpoint travel in it), digit for digit, and the summary's
+    // stages and step count.
+    EXPECT_EQ(slurp(dir_ / "full" / "timeseries.csv"), slurp(dir_ / out / "timeseries.csv"));
     EXPECT_EQ(slurp(dir_ / "full" / "compaction.csv"), slurp(dir_ / out / "compaction.csv"));
+    const auto summary = [&](const std::string& d) {
+      std::ifstream in(dir_ / d / "summary.json");
+      return nlohmann::json::parse(in);
+    };
+    const nlohmann::json sa = summary("full"), sb = summary(out);
+    EXPECT_EQ(sa["stages"], sb["stages"]);
+    EXPECT_EQ(sa["steps"], sb["steps"]);
+    EXPECT_EQ(sa["stages"].size(), 2u);
   }
   // A deck that cannot have written the checkpoint is refused, naming what differs.
   EXPECT_THROW(run(deck, "wrong", (dir_ / "full" / "checkpoint_0000006000.h5").string(),
