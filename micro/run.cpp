@@ -272,7 +272,7 @@ void DemJob::start() {
   }
   v0_ = opt_.restart ? pos_.reference_volume : s_.volume();
   first_step_ = s_.step;
-  // Checkpoints before the run's first step was kept started at step 0.
+  // A checkpoint of an older version holds no first step: read as 0.
   run_first_step_ = opt_.restart ? pos_.run_first_step : s_.step;
   t_start_ = t_last_print_ = std::chrono::steady_clock::now();
   bottom_max_ = pos_.stress_bottom_max;
