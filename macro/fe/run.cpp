@@ -163,7 +163,7 @@ void MacroJob::open_outputs() {
   }
   fields_ = std::make_unique<FieldWriter>(*solid_, stage_dir_ / "fields.h5", stage_dir_ / "fields.xmf",
                                           deck_.initial_volume_fraction, comm_,
-                                          deck_.material->name() == "dem_rve");
+                                          deck_.material->linearises());
   if (deck_.drum && !deck_.drum->pass_ends.empty())
     passes_ = std::make_unique<PassRecorder>(deck_, *solid_, stage_dir_, comm_);
 }

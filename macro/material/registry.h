@@ -36,6 +36,9 @@ class MaterialModel {
   /// Entries the material adds to the run's summary.json (an object), or null; collective
   /// on `comm`.
   virtual nlohmann::json summary(const Prototypes&, MPI_Comm) const { return nullptr; }
+  /// Whether its points may answer a trial by linearisation (MaterialResponse::linearised):
+  /// the fields then show each cell's linearised fraction.
+  virtual bool linearises() const { return false; }
 };
 
 /// Reads the rest of a `material:` map (the `model` key already read); paths relative to
