@@ -11,8 +11,22 @@
 namespace fe2dem {
 
 void CamClayParams::validate(const std::string& where) const {
-  if (!(youngs_modulus > 0)) FE2DEM_FAIL(where << ": E = " << youngs_modulus << " Pa, expected > 0");
-  if (!(nu > -1 && nu < 0.5)) FE2DEM_FAIL(where << ": nu = " << nu << ", expected in (-1, 0.5)");
+  if (porous) {
+    const PorousElasticity& e = *porous;
+    if (!(e.kappa > 0)) FE2DEM_FAIL(where << ": elasticity kappa = " << e.kappa << ", expected > 0");
+    if (!(e.e0 > 0)) FE2DEM_FAIL(where << ": elasticity e0 = " << e.e0 << ", expected > 0");
+    if (!(e.tensile_limit > 0))
+      FE2DEM_FAIL(where << ": elasticity tensile_limit = " << e.tensile_limit
+                        << " Pa, expected > 0 (it is the unstressed material's stiffness, "
+                           "K0 = tensile_limit (1 + e0) / kappa)");
+    if (!(e.shear_modulus >= 0))
+      FE2DEM_FAIL(where << ": elasticity shear_modulus = " << e.shear_modulus << " Pa, expected > 0");
+    if (e.shear_modulus == 0 && !(nu > -1 && nu < 0.5))
+      FE2DEM_FAIL(where << ": elasticity nu = " << nu << ", expected in (-1, 0.5)");
+  } else {
+    if (!(youngs_modulus > 0)) FE2DEM_FAIL(where << ": E = " << youngs_modulus << " Pa, expected > 0");
+    if (!(nu > -1 && nu < 0.5)) FE2DEM_FAIL(where << ": nu = " << nu << ", expected in (-1, 0.5)");
+  }
   if (!plastic) return;
   if (!(M > 0)) FE2DEM_FAIL(where << ": M = " << M << ", expected > 0");
   if (!(beta > 0)) FE2DEM_FAIL(where << ": beta = " << beta << ", expected > 0");
@@ -26,6 +40,70 @@ void CamClayParams::validate(const std::string& where) const {
     FE2DEM_FAIL(where << ": initial_plastic_strain = " << initial_plastic_strain
                       << ", expected >= 0");
   if (hardening.strains().empty()) FE2DEM_FAIL(where << ": no hardening table");
+}
+
+namespace {
+
+/// Porous elasticity's potential psi = psi_v(e_v) + G(e_v) s, s = e_dev:e_dev, with
+/// psi_v = kappa_hat p_t (exp(-e_v/kappa_hat) - 1) + p_t e_v (dpsi_v/de_v = -(P - p_t),
+/// P = p_t exp(-e_v/kappa_hat)) and G constant or c P / kappa_hat: its value and the
+/// derivatives of psi_v and G with respect to e_v.
+struct PorousTerms {
+  double P, psi_v, dpsi_v, d2psi_v, G, dG, d2G;
+};
+
+PorousTerms porous_terms(const PorousElasticity& pe, double nu, double ev) {
+  const double kh = pe.kappa_hat(), pt = pe.tensile_limit;
+  PorousTerms t;
+  t.P = pt * std::exp(-ev / kh);
+  t.psi_v = kh * (t.P - pt) + pt * ev;
+  t.dpsi_v = -(t.P - pt);
+  t.d2psi_v = t.P / kh;
+  if (pe.shear_modulus > 0) {
+    t.G = pe.shear_modulus;
+    t.dG = t.d2G = 0;
+  } else {
+    t.G = 1.5 * (1 - 2 * nu) / (1 + nu) * t.P / kh;
+    t.dG = -t.G / kh;
+    t.d2G = t.G / (kh * kh);
+  }
+  return t;
+}
+
+}  // namespace
+
+CamClayParams::Elastic CamClayParams::elastic(const Vec3& e) const {
+  Elastic r;
+  if (!porous) {
+    r.D = lame_lambda() * Mat3::Ones() + 2 * shear_modulus() * Mat3::Identity();
+    r.tau = r.D * e;
+    return r;
+  }
+  const double ev = e.sum();
+  const Vec3 ed = e - ev / 3 * Vec3::Ones(), one = Vec3::Ones();
+  const PorousTerms t = porous_terms(*porous, nu, ev);
+  const double s = ed.squaredNorm();
+  // tau_A = dpsi/de_A = psi_v' + G' s + 2 G ed_A; D = d2psi/de_A de_B.
+  r.tau = (t.dpsi_v + t.dG * s) * one + 2 * t.G * ed;
+  r.D = (t.d2psi_v + t.d2G * s) * Mat3::Ones() + 2 * t.dG * (ed * one.transpose() + one * ed.transpose()) +
+        2 * t.G * (Mat3::Identity() - Mat3::Ones() / 3);
+  return r;
+}
+
+double CamClayParams::elastic_energy(const Vec3& e) const {
+  const double ev = e.sum();
+  if (!porous) return 0.5 * lame_lambda() * ev * ev + shear_modulus() * e.squaredNorm();
+  const PorousTerms t = porous_terms(*porous, nu, ev);
+  return t.psi_v + t.G * (e - ev / 3 * Vec3::Ones()).squaredNorm();
+}
+
+double CamClayParams::youngs_modulus_at(double p) const {
+  if (!porous) return youngs_modulus;
+  const PorousElasticity& pe = *porous;
+  const double K = std::max(p + pe.tensile_limit, pe.tensile_limit) / pe.kappa_hat();
+  if (pe.shear_modulus == 0) return 3 * K * (1 - 2 * nu);
+  const double G = pe.shear_modulus;
+  return 9 * K * G / (3 * K + G);
 }
 
 namespace {
@@ -140,20 +218,19 @@ void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F
 }  // namespace
 
 PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double eps_vol_pl_n) {
-  const double lam = c.lame_lambda(), mu = c.shear_modulus();
-  const Mat3 C = lam * Mat3::Ones() + 2 * mu * Mat3::Identity();
+  const CamClayParams::Elastic trial = c.elastic(e_trial);
   PrincipalReturn r;
   r.e_elastic = e_trial;
-  r.tau = C * e_trial;
-  r.D = C;
+  r.tau = trial.tau;
+  r.D = trial.D;
   r.eps_vol_pl = eps_vol_pl_n;
   if (!c.plastic) return r;
   const double a_n = c.a(eps_vol_pl_n);
   const double x0[4] = {r.tau[0], r.tau[1], r.tau[2], a_n};
   if (yield_function(c, x0) <= 1e-12 * a_n) return r;
-  // Phi is divided by the P-wave modulus so that every residual is a strain: the line
-  // search's merit function then weighs them alike.
-  const double s = lam + 2 * mu;
+  // Phi is divided by the P-wave modulus (at the trial state) so that every residual is a
+  // strain: the line search's merit function then weighs them alike.
+  const double s = trial.D.diagonal().mean();
 
   using Vec5 = Eigen::Matrix<double, 5, 1>;
   using Mat5 = Eigen::Matrix<double, 5, 5>;
@@ -164,7 +241,9 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   for (int it = 0; it < 60; ++it) {
     const double a = c.a(eps_vol_pl);
     const double ap = c.hardening.slope(eps_vol_pl) / (1 + c.beta);
-    const Vec3 tau = C * e;
+    const CamClayParams::Elastic el = c.elastic(e);
+    const Mat3& C = el.D;
+    const Vec3& tau = el.tau;
     const YieldDerivatives y = cam_clay_yield(c, tau, a);
     Vec5 R;
     R.head<3>() = e - e_trial + dl * y.n;
@@ -181,8 +260,8 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     J(4, 4) = 1 + dl * one.dot(y.h) * ap;
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
     // Phi cannot be resolved better than the round-off of the stress computed from
-    // e = e_trial - dlambda n, i.e. (lam + 2 mu) eps |e_trial|.
-    const double phi_tol = 1e-12 * a + 8e-16 * s * e_trial.cwiseAbs().maxCoeff();  // Pa
+    // e = e_trial - dlambda n, i.e. (lambda + 2 mu) eps |e_trial|.
+    const double phi_tol = 1e-12 * a + 8e-16 * C.diagonal().maxCoeff() * e_trial.cwiseAbs().maxCoeff();  // Pa
     if (R.head<3>().cwiseAbs().maxCoeff() < strain_tol && std::abs(y.F) < phi_tol &&
         std::abs(R[4]) < strain_tol) {
       r.iterations = it;
@@ -204,7 +283,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     const auto residual_norm = [&](const Vec3& e1, double dl1, double k1) {
       double F1;
       Vec3 n1;
-      yield_gradient(c, C * e1, c.a(k1), F1, n1);
+      yield_gradient(c, c.elastic(e1).tau, c.a(k1), F1, n1);
       Vec5 R1;
       R1.head<3>() = e1 - e_trial + dl1 * n1;
       R1[3] = F1 / s;
@@ -273,10 +352,8 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   out.plastic = ret.plastic;
   out.plastic_volumetric_strain = ret.eps_vol_pl;
   out.yield_size = p_->plastic ? p_->hardening.p_c(ret.eps_vol_pl) : NAN;
-  // Hencky's energy of the elastic log strains, psi = lambda/2 (tr e)^2 + mu e:e, per unit
-  // reference volume (tau = dpsi/de).
-  const Vec3& ee = ret.e_elastic;
-  out.stored_energy = 0.5 * p_->lame_lambda() * ee.sum() * ee.sum() + p_->shear_modulus() * ee.squaredNorm();
+  // The energy of the elastic log strains per unit reference volume (tau = dpsi/de).
+  out.stored_energy = p_->elastic_energy(ret.e_elastic);
   // The tangent waits for deferred_tangent(): the solver needs it only where it assembles a
   // Jacobian, not at a line search's trial points.
   out.tangent_deferred = true;
@@ -327,8 +404,12 @@ Mat9 HenckyCamClay::deferred_tangent() {
   return dPdF;
 }
 
+double HenckyCamClay::stiffness_scale() const {
+  return p_->youngs_modulus_at(p_->plastic ? p_->hardening.p_c(eps_vol_pl_) : 0.0);
+}
+
 double HenckyCamClay::contact_modulus() const {
-  const double E10 = 10 * p_->youngs_modulus;
+  const double E10 = 10 * stiffness_scale();
   if (!p_->plastic) return E10;
   const double H = p_->hardening.slope(eps_vol_pl_);
   return H > 0 ? std::min(H, E10) : E10;

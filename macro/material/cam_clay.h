@@ -6,7 +6,9 @@
 // t = q/g with g = 2K / (1 + K + (1 - K)(r/q)^3) (eq. 36), a = p_c / (1 + beta) (eq. 39),
 // optionally shifted by a hydrostatic tensile strength X as Abaqus's tension hardening does
 // (p - p_t in place of p, p_t = -X, a = (p_c - p_t) / (1 + beta)),
-// associated flow, p_c tabulated against the plastic volumetric strain, linear elasticity.
+// associated flow, p_c tabulated against the plastic volumetric strain; linear elasticity
+// (the thesis's) or Abaqus's porous elasticity (pressure-dependent bulk modulus,
+// `PorousElasticity`).
 //
 // Finite strain (Simo's exponential map): Hencky elastic strain e = 1/2 ln b_e with the
 // Kirchhoff stress tau = lambda tr(e) I + 2 mu e; the plastic flow is integrated with the
@@ -15,6 +17,7 @@
 // yield function are the Kirchhoff ones; p is compression positive, the plastic volumetric
 // strain compaction positive. The tangent is the algorithmic (consistent) one.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "macro/material/material_point.h"
@@ -23,10 +26,35 @@
 
 namespace fe2dem {
 
+/// Abaqus's porous elasticity ("Elastic behavior of porous materials") in logarithmic
+/// strains, hyperelastic: with e_v = tr e the elastic volumetric log strain (extension
+/// positive) and e_dev its deviator, psi = psi_v(e_v) + G e_dev:e_dev, where psi_v gives
+///     (kappa / (1 + e0)) ln((p + p_t) / p_t) = -e_v,  i.e.  p = p_t (exp(-e_v / kappa_hat) - 1)
+/// at zero shear (kappa_hat = kappa / (1 + e0)): unloading is a straight line of slope
+/// -kappa_hat in the ln V - ln(p + p_t) plane and the bulk modulus K = (p + p_t) / kappa_hat
+/// grows with the pressure. Abaqus writes J_el - 1 where this has ln J_el (the same to
+/// first order). The unstressed state is the reference (p_0 = 0), so the elastic tensile
+/// limit p_t must be positive: the unstressed material's bulk modulus is p_t / kappa_hat.
+/// The shear modulus G is constant, or proportional to K at constant Poisson's ratio,
+/// G = 3 (1 - 2 nu) / (2 (1 + nu)) p_t exp(-e_v / kappa_hat) / kappa_hat: from the
+/// potential, which adds (G / kappa_hat) e_dev:e_dev to the pressure (the coupling that
+/// keeps the law conservative, as in Houlsby's and Borja's hyperelastic Cam Clay; convex
+/// while q / (p + p_t) < sqrt(6 c), c = G / K: near the critical state line for usual M,
+/// not on the dry side of a large surface at p ~ p_t). Abaqus's constant-nu option is
+/// hypoelastic instead.
+struct PorousElasticity {
+  double kappa = 0;          ///< logarithmic bulk modulus (slope of e against ln p)
+  double e0 = 0;             ///< initial void ratio
+  double tensile_limit = 0;  ///< p_t (Pa) > 0
+  double shear_modulus = 0;  ///< G (Pa); 0: from Poisson's ratio (CamClayParams::nu)
+  double kappa_hat() const { return kappa / (1 + e0); }
+};
+
 /// Deck keys are Abaqus's (E, nu, M, beta, K); the members say what they are.
 struct CamClayParams {
-  double youngs_modulus = 0;  ///< E (Pa)
-  double nu = 0;              ///< Poisson's ratio
+  double youngs_modulus = 0;  ///< E (Pa); unused with porous elasticity
+  double nu = 0;              ///< Poisson's ratio (porous elasticity: when shear_modulus is 0)
+  std::optional<PorousElasticity> porous;  ///< absent: linear (Hencky) elasticity
   bool plastic = true;        ///< false: Hencky elasticity only
   double M = 1;               ///< slope of the critical state line in the p-t plane
   double beta = 1;            ///< wet-side shape of the yield surface (b for p > a)
@@ -42,10 +70,24 @@ struct CamClayParams {
 
   /// Throws fe2dem::Error (prefixed by `where`) on values outside the model's domain:
   /// E > 0, -1 < nu < 0.5, M > 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
-  /// section).
+  /// section); porous: kappa > 0, e0 > 0, p_t > 0, G > 0 or a valid nu.
   void validate(const std::string& where) const;
+  /// Linear elasticity's Lame constants.
   double lame_lambda() const { return youngs_modulus * nu / ((1 + nu) * (1 - 2 * nu)); }
   double shear_modulus() const { return youngs_modulus / (2 * (1 + nu)); }
+
+  /// Principal Kirchhoff stresses of the principal elastic log strains e, and their
+  /// derivatives D = dtau_A/de_B (symmetric: both laws have a potential).
+  struct Elastic {
+    Vec3 tau;
+    Mat3 D;
+  };
+  Elastic elastic(const Vec3& e) const;
+  /// Stored elastic energy per unit reference volume at elastic log strains e (the
+  /// potential of elastic()).
+  double elastic_energy(const Vec3& e) const;
+  /// Young's modulus at pressure p (compression positive): E, or porous elasticity's.
+  double youngs_modulus_at(double p) const;
   /// Size a of the yield surface at plastic volumetric strain eps_vol_pl: (p_c - p_t)/(1 + beta).
   double a(double eps_vol_pl) const {
     return (hardening.p_c(eps_vol_pl) + tensile_strength) / (1 + beta);
@@ -97,9 +139,11 @@ class HenckyCamClay final : public MaterialPoint {
   }
   void pack(std::vector<double>& out) const override;
   const double* unpack(const double* in, const double* end) override;
-  double stiffness_scale() const override { return p_->youngs_modulus; }
-  /// Plastic: the compaction modulus dp_c/deps_vol^pl at the committed state (at most 10 E),
-  /// since a loose layer yields as soon as a tool touches it.
+  /// Young's modulus (porous elasticity: at the committed yield pressure p_c, the stiffest
+  /// the elastic domain holds; at the unstressed state when elastic).
+  double stiffness_scale() const override;
+  /// Plastic: the compaction modulus dp_c/deps_vol^pl at the committed state (at most 10
+  /// times stiffness_scale()), since a loose layer yields as soon as a tool touches it.
   double contact_modulus() const override;
   double plastic_volumetric_strain() const { return eps_vol_pl_; }
 

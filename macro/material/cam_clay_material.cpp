@@ -15,8 +15,23 @@ Prototypes CamClayMaterial::make_prototypes(MPI_Comm, std::ostream*) const {
 std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std::filesystem::path& deck_dir,
                                                           bool plastic) {
   auto p = std::make_shared<CamClayParams>();
-  p->youngs_modulus = m.number("E", dims::stress, Range::positive());
-  p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
+  if (m.one_of({"E", "elasticity"}) == "E") {
+    p->youngs_modulus = m.number("E", dims::stress, Range::positive());
+    p->nu = m.number("nu", dims::none, Range::open(-1, 0.5));
+  } else {
+    InputMap e = m.map("elasticity");
+    e.choice("model", {"porous"}, "porous");
+    PorousElasticity pe;
+    pe.kappa = e.number("kappa", dims::none, Range::positive());
+    pe.e0 = e.number("e0", dims::none, Range::positive());
+    pe.tensile_limit = e.number("tensile_limit", dims::stress, Range::positive());
+    if (e.one_of({"shear_modulus", "nu"}) == "shear_modulus")
+      pe.shear_modulus = e.number("shear_modulus", dims::stress, Range::positive());
+    else
+      p->nu = e.number("nu", dims::none, Range::open(-1, 0.5));
+    e.finish();
+    p->porous = pe;
+  }
   p->plastic = plastic;
   if (p->plastic) {
     p->M = m.number("M", dims::none, Range::positive());

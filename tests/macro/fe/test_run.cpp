@@ -106,6 +106,16 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
                      bc + steps,
                  "expected 0");
   expect_refused(mesh + "material: {model: elastic, E: 1.0e9, nu: 0.3, colour: red}\n" + bc + steps, "colour");
+  // Porous elasticity replaces E and nu; its tensile limit is the unstressed stiffness.
+  const std::string porous = "elasticity: {model: porous, kappa: 0.02, e0: 0.8, tensile_limit: 2.0e3, nu: 0.3}";
+  expect_refused(mesh + "material: {model: elastic, E: 1.0e9, " + porous + "}\n" + bc + steps,
+                 "expected exactly one of the keys {E, elasticity}");
+  expect_refused(mesh + "material: {model: elastic, elasticity: {model: porous, kappa: 0.02, e0: 0.8, "
+                        "tensile_limit: 0, nu: 0.3}}\n" + bc + steps,
+                 "material.elasticity.tensile_limit");
+  expect_refused(mesh + "material: {model: elastic, elasticity: {model: porous, kappa: 0.02, e0: 0.8, "
+                        "tensile_limit: 1, nu: 0.3, shear_modulus: 1.0e6}}\n" + bc + steps,
+                 "{shear_modulus, nu}");
   expect_refused("mesh: {gmsh: {file: nowhere.msh}}\nmaterial: {model: elastic, E: 1, nu: 0}\n" + bc + steps,
                  "nowhere.msh");
   expect_refused(mesh + "material: {model: elastic, E: 1, nu: 0}\nboundary:\n  - {name: b, where: {w: min}, displacement: {z: 0}}\n" + steps,

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Cam Clay (Abaqus form) at one material point: consistent tangent against central finite
 // differences, the hydrostatic test returning the hardening table, the drained triaxial
-// critical state, and oedometric compaction against an independent p-q stress-path ODE.
+// critical state, oedometric compaction against an independent p-q stress-path ODE, and
+// porous elasticity: an isotropic load-unload-reload cycle against its closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,6 +28,16 @@ std::shared_ptr<CamClayParams> params(double E, double nu, double M, double beta
   p->beta = beta;
   p->flow_stress_ratio = K;
   p->hardening = HardeningTable(kTable7Eps, kTable7Pc, "table 7");
+  p->validate("test");
+  return p;
+}
+
+/// Table 7's M = 0.6 with porous elasticity (kappa = 0.02, e0 = 0.8, p_t = 2 kPa) at
+/// constant Poisson's ratio 0.3, or at constant shear modulus G when G > 0.
+std::shared_ptr<CamClayParams> porous_params(double G = 0, double beta = 1, double K = 1) {
+  auto p = params(1, 0.3, 0.6, beta, K);
+  p->youngs_modulus = 0;
+  p->porous = PorousElasticity{0.02, 0.8, 2e3, G};
   p->validate("test");
   return p;
 }
@@ -103,6 +114,116 @@ TEST(CamClay, TangentMatchesFiniteDifferencesElasticAndPlastic) {
     EXPECT_LT(pressure(td), p->a(rd.plastic_volumetric_strain));
     EXPECT_LT(rd.plastic_volumetric_strain, d.plastic_volumetric_strain());  // dilation
     EXPECT_LT(tangent_error(d, F_dry), 1e-6);
+  }
+}
+
+TEST(CamClay, TangentMatchesFiniteDifferencesWithPorousElasticity) {
+  // The same three states as above with a pressure-dependent elasticity.
+  for (const double G : {0.0, 3e6}) {
+    for (const double K : {1.0, 0.85}) {
+      SCOPED_TRACE(testing::Message() << "G " << G << " K " << K);
+      auto p = porous_params(G, 0.8, K);
+      HenckyCamClay m(p);
+      const Mat3 F_el = deformation(5e-3, 1e-4, 0.3);
+      EXPECT_FALSE(m.trial(F_el, 1).plastic);
+      EXPECT_LT(tangent_error(m, F_el), 1e-6);
+      m.trial(deformation(0.05, 0.0, 0.0), 1);
+      m.commit();
+      const Mat3 F_wet = deformation(0.08, 0.004, 0.5);
+      const MaterialResponse rw = m.trial(F_wet, 1);
+      ASSERT_TRUE(rw.plastic);
+      EXPECT_GT(pressure(kirchhoff(rw, F_wet)), p->a(rw.plastic_volumetric_strain));
+      EXPECT_LT(tangent_error(m, F_wet), 1e-6);
+      HenckyCamClay d(p);
+      d.trial(deformation(0.12, 0, 0), 1);
+      d.commit();
+      // Unload to a tenth of p_c: the elastic volume change is kappa_hat ln(11 / 1.1) or so.
+      const double pc = p->hardening.p_c(d.plastic_volumetric_strain());
+      const double kh = p->porous->kappa_hat(), pt = p->porous->tensile_limit;
+      const double back = kh * std::log((pc + pt) / (0.1 * pc + pt));
+      const Mat3 F_un = std::exp((-0.12 + back) / 3) * Mat3::Identity();
+      ASSERT_FALSE(d.trial(F_un, 1).plastic);
+      d.commit();
+      const Mat3 F_dry = F_un * deformation(0.0, 0.03, 0.2);
+      const MaterialResponse rd = d.trial(F_dry, 1);
+      ASSERT_TRUE(rd.plastic);
+      EXPECT_LT(pressure(kirchhoff(rd, F_dry)), p->a(rd.plastic_volumetric_strain));
+      EXPECT_LT(tangent_error(d, F_dry), 1e-6);
+      HenckyCamClay o(p);
+      EXPECT_LT(tangent_error(o, Vec3(1, 1, std::exp(-0.06)).asDiagonal()), 1e-6);
+    }
+  }
+}
+
+TEST(CamClay, PorousElasticityIsotropicCycleMatchesItsClosedForm) {
+  // Hydrostatic load to a log volume strain of 0.2, unload to p = 0, reload to 0.3. With
+  // e_c the compaction (-ln J) and e_pl the largest plastic strain so far, elasticity gives
+  // p = p_t (exp((e_c - e_pl) / kappa_hat) - 1); on the yield surface p = p_c(e_pl) and
+  // e_c = e_pl + kappa_hat ln((p_c(e_pl) + p_t) / p_t), solved here by bisection.
+  for (const double G : {0.0, 3e5}) {
+    SCOPED_TRACE(testing::Message() << "G " << G);
+    auto p = porous_params(G);
+    const double kh = p->porous->kappa_hat(), pt = p->porous->tensile_limit;
+    const auto loading_plastic_strain = [&](double ec) {
+      double lo = 0, hi = ec;
+      for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (mid + kh * std::log((p->hardening.p_c(mid) + pt) / pt) < ec ? lo : hi) = mid;
+      }
+      return 0.5 * (lo + hi);
+    };
+    std::vector<double> path;
+    for (int i = 1; i <= 200; ++i) path.push_back(0.2 * i / 200);
+    // Unload to the closed form's zero-pressure strain (the plastic strain at 0.2).
+    const double e_pl_peak = loading_plastic_strain(0.2);
+    for (int i = 1; i <= 100; ++i) path.push_back(0.2 - (0.2 - e_pl_peak) * i / 100);
+    for (int i = 1; i <= 200; ++i) path.push_back(e_pl_peak + (0.3 - e_pl_peak) * i / 200);
+    HenckyCamClay m(p);
+    double e_pl = 0, worst = 0;
+    std::vector<std::pair<double, double>> unloading;  // (ln J, ln(p + p_t))
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const double ec = path[k];
+      const Mat3 F = std::exp(-ec / 3) * Mat3::Identity();
+      const MaterialResponse r = m.trial(F, 1);
+      m.commit();
+      double expect = pt * (std::exp((ec - e_pl) / kh) - 1);
+      if (expect > p->hardening.p_c(e_pl)) {
+        e_pl = loading_plastic_strain(ec);
+        expect = p->hardening.p_c(e_pl);
+      }
+      const double pk = pressure(kirchhoff(r, F));
+      worst = std::max(worst, std::abs(pk - expect) / (expect + pt));
+      EXPECT_NEAR(r.plastic_volumetric_strain, e_pl, 1e-9);
+      if (k >= 200 && k < 300) unloading.emplace_back(-ec, std::log(pk + pt));
+    }
+    EXPECT_LT(worst, 1e-8);
+    // Residual strain after unloading: the plastic strain; the unloading line in
+    // ln V - ln(p + p_t) has slope -kappa / (1 + e0).
+    EXPECT_NEAR(unloading.back().first, -e_pl_peak, 1e-12);
+    EXPECT_NEAR(unloading.back().second, std::log(pt), 1e-8);
+    const auto& [x0, y0] = unloading.front();
+    const auto& [x1, y1] = unloading[90];
+    EXPECT_NEAR(-(x1 - x0) / (y1 - y0) * (1 + p->porous->e0), p->porous->kappa, 1e-8);
+  }
+}
+
+TEST(CamClay, PorousElasticityDerivesFromItsPotential) {
+  // tau is the gradient of the stored energy (central differences), and the shear modulus
+  // is G, or c p_t exp(-e_v / kappa_hat) / kappa_hat at constant nu.
+  const Vec3 e(-0.031, -0.026, -0.020);
+  for (const double G : {0.0, 3e6}) {
+    auto p = porous_params(G);
+    const Vec3 tau = p->elastic(e).tau;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 ep = e, em = e;
+      ep[a] += 1e-7;
+      em[a] -= 1e-7;
+      const double d = (p->elastic_energy(ep) - p->elastic_energy(em)) / 2e-7;
+      EXPECT_NEAR(d, tau[a], 1e-6 * tau.norm()) << "G " << G << " a " << a;
+    }
+    const double kh = p->porous->kappa_hat();
+    const double expect = G > 0 ? G : 1.5 * (1 - 2 * 0.3) / 1.3 * 2e3 * std::exp(-e.sum() / kh) / kh;
+    EXPECT_NEAR((tau[0] - tau[2]) / (2 * (e[0] - e[2])), expect, 1e-9 * expect) << "G " << G;
   }
 }
 
@@ -350,6 +471,8 @@ TEST(CamClay, InvalidParametersAreRefused) {
   refuses([](CamClayParams& q) { q.beta = -1; }, "beta = -1");
   refuses([](CamClayParams& q) { q.nu = 0.5; }, "nu = 0.5");
   refuses([](CamClayParams& q) { q.tensile_strength = -1; }, "tensile_strength = -1 Pa");
+  refuses([](CamClayParams& q) { q.porous = PorousElasticity{0.02, 0.8, 0, 0}; }, "tensile_limit = 0 Pa");
+  refuses([](CamClayParams& q) { q.porous = PorousElasticity{0, 0.8, 1e3, 0}; }, "kappa = 0");
   EXPECT_THROW(HardeningTable({0.01, 0.02}, {1, 2}, "t"), Error);
   EXPECT_THROW(HardeningTable({0.0, 0.02, 0.02}, {1, 2, 3}, "t"), Error);
   EXPECT_THROW(HardeningTable({0.0, 0.02}, {1, -2}, "t"), Error);
