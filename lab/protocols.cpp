@@ -126,8 +126,100 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
   return j;
 }
 
+PorousFit fit_porous_unloading(const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = x.size();
+  FE2DEM_CHECK(n >= 4 && y.size() == n,
+               "porous elasticity needs at least 4 rows of an unloading branch, got " << n);
+  const double yp = y.front();
+  FE2DEM_CHECK(yp > 0 && y.back() < yp,
+               "porous elasticity needs an unloading branch whose pressure falls from a positive "
+               "peak (peak " << yp << " Pa, last " << y.back() << " Pa)");
+  // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v.
+  const auto fit = [&](double pt, double& kh) {
+    double uv = 0, vv = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = x[i] - x.front(), v = std::log((y[i] + pt) / (yp + pt));
+      uv += u * v;
+      vv += v * v;
+    }
+    kh = vv > 0 ? -uv / vv : 0;
+    double sse = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = x[i] - x.front() + kh * std::log((y[i] + pt) / (yp + pt));
+      sse += r * r;
+    }
+    return sse;
+  };
+  // p_t > -min(p) keeps every logarithm defined (an adhesive branch goes below zero).
+  const double lo = std::log(std::max(1e-6 * yp, -*std::min_element(y.begin(), y.end()) + 1e-9 * yp));
+  // Up to 1e3 p_peak: there the law is linear over the branch (K = p_t / kappa_hat).
+  const double hi = std::log(1e3 * yp);
+  const int grid = 120;
+  int best = 0;
+  double best_sse = 1e300, kh = 0;
+  for (int k = 0; k <= grid; ++k) {
+    const double sse = fit(std::exp(lo + (hi - lo) * k / grid), kh);
+    if (sse < best_sse) {
+      best_sse = sse;
+      best = k;
+    }
+  }
+  double a = lo + (hi - lo) * std::max(best - 1, 0) / grid, b = lo + (hi - lo) * std::min(best + 1, grid) / grid;
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  for (int it = 0; it < 100; ++it) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (fit(std::exp(c), kh) < fit(std::exp(d), kh)) b = d; else a = c;
+  }
+  PorousFit f;
+  f.tensile_limit = std::exp(0.5 * (a + b));
+  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit, f.kappa_hat) / double(n));
+  f.rows = n;
+  f.at_bound = best == 0 || best == grid;
+  return f;
+}
+
+namespace {
+
+/// `points` rows of a hardening table equally spaced in plastic strain up to epl[peak]:
+/// the first loading row reaching each target, interpolated (epl non-decreasing), and for
+/// the first point the last row without plastic strain (the elastic limit). Written
+/// to `csv` (point, eps_vol_pl, p_c_Pa, eps_vol) and returned as JSON rows.
+nlohmann::json write_hardening_table(const std::vector<double>& epl, const std::vector<double>& pc,
+                                     const std::vector<double>& eps, std::size_t peak, int points,
+                                     const std::filesystem::path& csv) {
+  nlohmann::json table = nlohmann::json::array();
+  CsvWriter out(csv, {"point", "eps_vol_pl", "p_c_Pa", "eps_vol"});
+  const double top = epl[peak];
+  FE2DEM_CHECK(top > 0, "the hydrostatic stage produced no plastic volumetric strain (largest "
+                        "volumetric strain " << eps[peak] << "); compress further");
+  double last_e = -1;
+  int k = 1;
+  for (int q = 0; q < points; ++q) {
+    const double target = top * q / (points - 1);
+    std::size_t i = 0;
+    while (i < peak && epl[i] < target) ++i;
+    if (q == 0)  // round-off aside
+      while (i < peak && epl[i + 1] <= 1e-9 * top) ++i;
+    double value = pc[i], total = eps[i];
+    if (q > 0 && i > 0 && epl[i] > epl[i - 1]) {
+      const double w = (target - epl[i - 1]) / (epl[i] - epl[i - 1]);
+      value = pc[i - 1] + w * (pc[i] - pc[i - 1]);
+      total = eps[i - 1] + w * (eps[i] - eps[i - 1]);
+    }
+    if (q > 0 && !(target > last_e)) continue;
+    out.row({double(k), target, value, total});
+    table.push_back({{"point", k}, {"eps_vol_pl", target}, {"p_c_Pa", value}, {"eps_vol", total}});
+    last_e = target;
+    ++k;
+  }
+  return table;
+}
+
+}  // namespace
+
 nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::filesystem::path& csv,
-                                   const std::filesystem::path& hardening_csv) {
+                                   const std::filesystem::path& hardening_csv,
+                                   const std::filesystem::path& porous_hardening_csv) {
   require_rows(r, 4, "the hydrostatic");
   const auto eps = r.column("stage_volumetric_strain");
   const auto p = r.column("mean_wall_stress_Pa");
@@ -158,33 +250,45 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
     for (std::size_t i = 0; i < n; ++i)
       out.row({eps[i], p[i], i <= peak ? epl[i] : kNaN, i > peak ? 1.0 : 0.0});
   }
-  nlohmann::json table = nlohmann::json::array();
-  {
-    CsvWriter out(hardening_csv, {"point", "eps_vol_pl", "p_c_Pa", "eps_vol"});
-    const double top = epl[peak];
-    FE2DEM_CHECK(top > 0, "the hydrostatic stage produced no plastic volumetric strain (largest "
-                          "volumetric strain " << eps[peak] << "); compress further");
-    double last_e = -1;
-    int k = 1;
-    for (int q = 0; q < points; ++q) {
-      const double target = top * q / (points - 1);
-      // The first loading row reaching the target plastic strain, interpolated.
-      std::size_t i = 0;
-      while (i < peak && epl[i] < target) ++i;
-      double value = pc[i], total = eps[i];
-      if (i > 0 && epl[i] > epl[i - 1]) {
-        const double w = (target - epl[i - 1]) / (epl[i] - epl[i - 1]);
-        value = pc[i - 1] + w * (pc[i] - pc[i - 1]);
-        total = eps[i - 1] + w * (eps[i] - eps[i - 1]);
-      }
-      if (q > 0 && !(target > last_e)) continue;
-      out.row({double(k), target, value, total});
-      table.push_back({{"point", k}, {"eps_vol_pl", target}, {"p_c_Pa", value}, {"eps_vol", total}});
-      last_e = target;
-      ++k;
-    }
-  }
   nlohmann::json j;
+  j["hardening_table"] = write_hardening_table(epl, pc, eps, peak, points, hardening_csv);
+
+  // Porous elasticity on the unloading branch in the model's measures (ln V, Kirchhoff
+  // pressure J p), down to 2 % of the peak pressure (below it the walls lose the packing).
+  std::vector<double> lnv, pk;
+  for (std::size_t i = peak; i < n && p[i] >= 0.02 * p[peak]; ++i) {
+    lnv.push_back(std::log(1 - eps[i]));
+    pk.push_back((1 - eps[i]) * p[i]);
+  }
+  if (lnv.size() >= 4 && pk.back() < pk.front()) {
+    const PorousFit f = fit_porous_unloading(lnv, pk);
+    nlohmann::json pj = {{"kappa_hat", f.kappa_hat},
+                         {"tensile_limit_Pa", f.tensile_limit},
+                         {"tensile_limit_at_search_bound", f.at_bound},
+                         {"rms_ln_volume", f.rms_ln_volume},
+                         {"unloading_rows", f.rows}};
+    const auto& cols = r.columns();
+    if (std::find(cols.begin(), cols.end(), "volume_fraction") != cols.end()) {
+      const double e0 = 1 / r.column("volume_fraction").front() - 1;
+      pj["e0"] = e0;
+      pj["kappa"] = f.kappa_hat * (1 + e0);
+    }
+    if (!porous_hardening_csv.empty()) {
+      // Log compaction less the porous elastic part, relative to the stage's start.
+      const double pt = f.tensile_limit, pk0 = p0;
+      std::vector<double> lepl(peak + 1), lpc(peak + 1), leps(peak + 1);
+      for (std::size_t i = 0; i <= peak; ++i) {
+        const double J = 1 - eps[i], tau = J * p[i];
+        leps[i] = -std::log(J);
+        const double e = leps[i] - f.kappa_hat * std::log(std::max(tau + pt, 1e-300) / (pk0 + pt));
+        lepl[i] = std::max(i ? lepl[i - 1] : 0.0, std::max(e, 0.0));
+        lpc[i] = std::max(i ? lpc[i - 1] : pk0, tau);
+      }
+      pj["hardening_table"] = write_hardening_table(lepl, lpc, leps, peak, points, porous_hardening_csv);
+      pj["hardening_measures"] = "log_kirchhoff";
+    }
+    j["porous_elasticity"] = pj;
+  }
   j["volumetric_strain_max"] = eps[peak];
   j["pressure_start_Pa"] = p0;
   j["pressure_max_Pa"] = p[peak];
@@ -192,7 +296,6 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
   j["plastic_strain_from"] = elastic_known ? "eps_vol - (p - p0)/K_unloading" : "eps_vol (no unloading branch)";
   j["plastic_volumetric_strain_max"] = epl[peak];
   j["residual_volumetric_strain"] = eps.back();
-  j["hardening_table"] = table;
   return j;
 }
 
@@ -269,7 +372,8 @@ StageAnalyses thesis_analyses() {
            }},
           {"hydrostatic",
            [](const StageSpec& st, const StageRecord& r, const File& file) {
-             return analyse_hydrostatic(r, st.hardening_points, file("hydrostatic"), file("hardening"));
+             return analyse_hydrostatic(r, st.hardening_points, file("hydrostatic"), file("hardening"),
+                                        file("hardening_porous"));
            }},
           {"triaxial", [](const StageSpec&, const StageRecord& r, const File& file) {
              return analyse_triaxial(r, file("triaxial"));

@@ -23,9 +23,31 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
 
 /// Hydrostatic compression by the six walls. Writes `csv` (p vs eps_vol and the plastic
 /// part) and `hardening_csv` (Table 7 form: point, eps_vol_pl, p_c_Pa, plus eps_vol) with
-/// `points` rows equally spaced in plastic volumetric strain on the loading branch.
+/// `points` rows equally spaced in plastic volumetric strain on the loading branch. With an
+/// unloading branch it also fits porous elasticity to it (fit_porous_unloading) and, when
+/// `porous_hardening_csv` is given, writes the hardening table that goes with it: in the
+/// model's measures (log strain, Kirchhoff pressure: Cam Clay's `measures: log_kirchhoff`),
+/// the plastic strain being the log compaction less the porous elastic part
+/// kappa_hat ln((p + p_t)/(p_0 + p_t)).
 nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::filesystem::path& csv,
-                                   const std::filesystem::path& hardening_csv);
+                                   const std::filesystem::path& hardening_csv,
+                                   const std::filesystem::path& porous_hardening_csv = {});
+
+/// Porous elasticity fitted to an elastic unloading branch (docs/macro.md): the log
+/// volume ln V and Kirchhoff pressure p from the peak on, in the model's law
+///     ln V - ln V_peak = -kappa_hat ln((p + p_t) / (p_peak + p_t)).
+/// kappa_hat by linear least squares in ln V for each p_t, p_t by a search over
+/// [1e-6, 1e3] p_peak (log grid, then golden section); `at_bound` when the best p_t is at
+/// an end of that range: at the upper end the branch is linear (no pressure dependence of
+/// the stiffness to identify), at the lower one it does not reach low enough pressures.
+struct PorousFit {
+  double kappa_hat = 0, tensile_limit = 0;
+  double rms_ln_volume = 0;  ///< RMS misfit of ln V
+  std::size_t rows = 0;
+  bool at_bound = false;
+};
+/// Throws fe2dem::Error with fewer than 4 rows or a branch whose pressure does not fall.
+PorousFit fit_porous_unloading(const std::vector<double>& ln_volume, const std::vector<double>& pressure);
 
 /// Triaxial test: sides servo-held, bottom fixed, top strain-controlled. Writes `csv`
 /// and returns M = q/p averaged over the last quarter of the axial strain (the critical

@@ -10,6 +10,7 @@
 #include "base/error.h"
 #include "base/output.h"
 #include "lab/protocols.h"
+#include "macro/material/cam_clay.h"
 #include "lab/sweep.h"
 #include "micro/measurements.h"
 
@@ -74,6 +75,59 @@ TEST(Protocols, HydrostaticRecoversBulkModulusAndHardening) {
     EXPECT_NEAR(t[k][2], p0 + H * t[k][1], 1e-6 * p_max) << k;
     if (k) EXPECT_GT(t[k][1], t[k - 1][1]);
   }
+}
+
+// The hydrostatic analysis given a Cam Clay "measurement": one porous-elastic Cam Clay
+// point (kappa = 0.02, e0 = 0.8, p_t = 2 kPa, Table 7's hardening) loaded isotropically to
+// a log compaction of 0.25 and unloaded to 1 % of the peak pressure, recorded as the DEM
+// test's walls record it (engineering strain 1 - J, Cauchy pressure, volume fraction). The
+// analysis must return the model's kappa, p_t and e0, and a porous hardening table on the
+// model's p_c(eps_pl).
+TEST(Protocols, HydrostaticCalibrationRecoversAPorousCamClay) {
+  const std::vector<double> eng = {0.000, 0.007, 0.028, 0.061, 0.100, 0.143, 0.184, 0.220, 0.248, 0.265, 0.271};
+  const std::vector<double> pcs = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161e6, 4.586e6,
+                                   8.934e6, 1.411e7, 1.907e7, 2.278e7, 2.418e7};
+  auto c = std::make_shared<CamClayParams>();
+  c->nu = 0.3;
+  c->M = 0.6;
+  c->porous = PorousElasticity{0.02, 0.8, 2e3, 0};
+  c->hardening = HardeningTable::from_engineering_cauchy(eng, pcs, "table 7");
+  c->validate("test");
+  HenckyCamClay m(c);
+  StageRecord r({"stage_volumetric_strain", "mean_wall_stress_Pa", "volume_fraction"});
+  const double nu0 = 1 / 1.8;
+  const auto record = [&](double ec) {
+    const Mat3 F = std::exp(-ec / 3) * Mat3::Identity();
+    const MaterialResponse res = m.trial(F, 1);
+    m.commit();
+    const double J = std::exp(-ec);
+    r.add({1 - J, pressure(res.P * F.transpose()) / J, nu0 / J});
+    return res;
+  };
+  for (int i = 0; i <= 500; ++i) record(0.25 * i / 500);  // from the unstressed start
+  const double e_pl = m.plastic_volumetric_strain();
+  const double kh = 0.02 / 1.8, p_peak = c->hardening.p_c(e_pl);
+  // Unload to 1 % of the peak Kirchhoff pressure: -ln J = e_pl + kh ln((p + p_t)/p_t).
+  const double ec_end = e_pl + kh * std::log((0.01 * p_peak + 2e3) / 2e3);
+  for (int i = 1; i <= 200; ++i) record(0.25 - (0.25 - ec_end) * i / 200);
+  const nlohmann::json j = analyse_hydrostatic(r, 11, scratch("hydro_cc.csv"), scratch("hardening_cc.csv"),
+                                               scratch("hardening_porous_cc.csv"));
+  const nlohmann::json& pe = j["porous_elasticity"];
+  EXPECT_NEAR(pe["kappa_hat"].get<double>(), kh, 1e-6 * kh);
+  EXPECT_NEAR(pe["kappa"].get<double>(), 0.02, 1e-6 * 0.02);
+  EXPECT_NEAR(pe["e0"].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(pe["tensile_limit_Pa"].get<double>(), 2e3, 1e-3 * 2e3);
+  EXPECT_FALSE(pe["tensile_limit_at_search_bound"].get<bool>());
+  const auto t = read_csv(scratch("hardening_porous_cc.csv"));
+  ASSERT_EQ(t.size(), 11u);
+  EXPECT_NEAR(t.back()[1], e_pl, 1e-9);
+  // The first point is the elastic limit p_c(0), found to within a row (0.0005 of strain).
+  EXPECT_NEAR(t[0][2], 5084, (5084 + 2e3) / kh * 0.0005);
+  for (std::size_t k = 1; k < t.size(); ++k)
+    EXPECT_NEAR(t[k][2], c->hardening.p_c(t[k][1]), 2e-3 * c->hardening.p_c(t[k][1])) << "point " << k + 1;
+  // The linear-elastic correction (the secant from the peak to half of it) counts most of
+  // the elastic strain, recovered at low pressure, as plastic: 0.209 against 1 - J_pl = 0.151.
+  EXPECT_GT(j["plastic_volumetric_strain_max"].get<double>() - (1 - std::exp(-e_pl)), 0.05);
 }
 
 // Compaction: loading to eps 0.2 with sigma = A eps^2, unloading at slope S until the top
