@@ -1,10 +1,11 @@
 # The thesis's laboratory: mix design, mold check, units check, the analyses of its tests
-# (compaction, hydrostatic, triaxial) and sweeps.
+# (compaction, hydrostatic, triaxial), Cam Clay calibration from them, and sweeps.
 add_library(fe2dem_lab
   mix_design.cpp
   mold_check.cpp
   units_check.cpp
   protocols.cpp
+  calibration.cpp
   sweep.cpp
 )
 fe2dem_include_root(fe2dem_lab lab)

@@ -328,7 +328,8 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
   }
   // Critical state: the last quarter of the axial strain.
   const double ea_max = *std::max_element(ea.begin(), ea.end());
-  double sum = 0, sum2 = 0, s3sum = 0, s3sum2 = 0, psum = 0, lwsum = 0, topsum = 0, botsum = 0;
+  double sum = 0, sum2 = 0, s3sum = 0, s3sum2 = 0, psum = 0, qsum = 0, lwsum = 0, topsum = 0, botsum = 0;
+  double plsum = 0, qlsum = 0;
   int m = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (ea[i] >= 0.75 * ea_max && std::isfinite(ratio[i])) {
@@ -337,7 +338,10 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
       s3sum += s3[i];
       s3sum2 += s3[i] * s3[i];
       psum += p[i];
+      qsum += q[i];
       lwsum += ratio_lw[i];
+      plsum += -(lxx[i] + lyy[i] + lzz[i]) / 3.0;
+      qlsum += -lzz[i] + 0.5 * (lxx[i] + lyy[i]);
       topsum += st[i];
       botsum += sb[i];
       ++m;
@@ -357,6 +361,9 @@ nlohmann::json analyse_triaxial(const StageRecord& r, const std::filesystem::pat
   j["q_over_p_peak"] = number(ratio[ipk]);
   j["axial_strain_at_peak"] = ea[ipk];
   j["p_critical_state_Pa"] = psum / m;
+  j["q_critical_state_Pa"] = qsum / m;
+  j["p_critical_state_love_weber_Pa"] = plsum / m;
+  j["q_critical_state_love_weber_Pa"] = qlsum / m;
   j["sigma_3_start_Pa"] = s3.front();
   j["sigma_3_critical_state_Pa"] = s3mean;
   j["sigma_3_critical_state_relative_std"] = s3mean > 0 ? s3sd / s3mean : kNaN;

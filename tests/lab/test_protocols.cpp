@@ -10,7 +10,7 @@
 #include "base/error.h"
 #include "base/output.h"
 #include "lab/protocols.h"
-#include "macro/material/cam_clay.h"
+#include "tests/lab/camclay_measurements.h"
 #include "lab/sweep.h"
 #include "micro/measurements.h"
 
@@ -84,32 +84,13 @@ TEST(Protocols, HydrostaticRecoversBulkModulusAndHardening) {
 // analysis must return the model's kappa, p_t and e0, and a porous hardening table on the
 // model's p_c(eps_pl).
 TEST(Protocols, HydrostaticCalibrationRecoversAPorousCamClay) {
-  const std::vector<double> eng = {0.000, 0.007, 0.028, 0.061, 0.100, 0.143, 0.184, 0.220, 0.248, 0.265, 0.271};
-  const std::vector<double> pcs = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161e6, 4.586e6,
-                                   8.934e6, 1.411e7, 1.907e7, 2.278e7, 2.418e7};
-  auto c = std::make_shared<CamClayParams>();
-  c->nu = 0.3;
-  c->M = 0.6;
-  c->porous = PorousElasticity{0.02, 0.8, 2e3, 0};
-  c->hardening = HardeningTable::from_engineering_cauchy(eng, pcs, "table 7");
-  c->validate("test");
-  HenckyCamClay m(c);
-  StageRecord r({"stage_volumetric_strain", "mean_wall_stress_Pa", "volume_fraction"});
-  const double nu0 = 1 / 1.8;
-  const auto record = [&](double ec) {
-    const Mat3 F = std::exp(-ec / 3) * Mat3::Identity();
-    const MaterialResponse res = m.trial(F, 1);
-    m.commit();
-    const double J = std::exp(-ec);
-    r.add({1 - J, pressure(res.P * F.transpose()) / J, nu0 / J});
-    return res;
-  };
-  for (int i = 0; i <= 500; ++i) record(0.25 * i / 500);  // from the unstressed start
-  const double e_pl = m.plastic_volumetric_strain();
-  const double kh = 0.02 / 1.8, p_peak = c->hardening.p_c(e_pl);
-  // Unload to 1 % of the peak Kirchhoff pressure: -ln J = e_pl + kh ln((p + p_t)/p_t).
-  const double ec_end = e_pl + kh * std::log((0.01 * p_peak + 2e3) / 2e3);
-  for (int i = 1; i <= 200; ++i) record(0.25 - (0.25 - ec_end) * i / 200);
+  const auto c = test::porous_cam_clay(0.02, 0.6);
+  const StageRecord r = test::camclay_hydrostatic(c, 0.25);
+  const double kh = 0.02 / 1.8;
+  HenckyCamClay at_peak(c);  // the model's own plastic strain at the peak
+  at_peak.trial(std::exp(-0.25 / 3) * Mat3::Identity(), 1);
+  at_peak.commit();
+  const double e_pl = at_peak.plastic_volumetric_strain();
   const nlohmann::json j = analyse_hydrostatic(r, 11, scratch("hydro_cc.csv"), scratch("hardening_cc.csv"),
                                                scratch("hardening_porous_cc.csv"));
   const nlohmann::json& pe = j["porous_elasticity"];

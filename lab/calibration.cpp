@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+#include "lab/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/error.h"
+
+namespace fe2dem {
+
+namespace {
+
+double get(const nlohmann::json& j, const char* key, const std::string& what) {
+  FE2DEM_CHECK(j.contains(key) && j[key].is_number(),
+               what << " has no '" << key << "' (the analysis found no value for it)");
+  return j[key].get<double>();
+}
+
+/// A table's p_c at plastic strain e, linear between its rows (rows: {eps_vol_pl, p_c_Pa}).
+double table_at(const nlohmann::json& rows, double e) {
+  const std::size_t n = rows.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    const double a = rows[i - 1]["eps_vol_pl"].get<double>(), b = rows[i]["eps_vol_pl"].get<double>();
+    if (e <= b || i + 1 == n) {
+      const double w = b > a ? std::clamp((e - a) / (b - a), 0.0, 1.0) : 1.0;
+      return rows[i - 1]["p_c_Pa"].get<double>() * (1 - w) + rows[i]["p_c_Pa"].get<double>() * w;
+    }
+  }
+  return rows[0]["p_c_Pa"].get<double>();
+}
+
+/// The seeds' tables on one grid from 0 to the smallest of their last plastic strains.
+nlohmann::json mean_table(const std::vector<nlohmann::json>& tables, int points, const char* measures) {
+  double top = 1e300;
+  for (const auto& t : tables) top = std::min(top, t.back()["eps_vol_pl"].get<double>());
+  nlohmann::json eps = nlohmann::json::array(), mean = nlohmann::json::array(), sd = nlohmann::json::array(),
+                 per = nlohmann::json::array();
+  for (int k = 0; k < points; ++k) {
+    const double e = top * k / (points - 1);
+    std::vector<double> v;
+    for (const auto& t : tables) v.push_back(table_at(t, e));
+    const nlohmann::json s = scatter(v);
+    eps.push_back(e);
+    mean.push_back(s["mean"]);
+    sd.push_back(s["sd"]);
+    per.push_back(v);
+  }
+  return {{"measures", measures}, {"eps_vol_pl", eps}, {"p_c_Pa_mean", mean}, {"p_c_Pa_sd", sd},
+          {"p_c_Pa_per_seed", per}};
+}
+
+}  // namespace
+
+nlohmann::json scatter(const std::vector<double>& v) {
+  const double n = double(v.size());
+  double m = 0;
+  for (double x : v) m += x;
+  m /= n;
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return {{"mean", m}, {"sd", v.size() > 1 ? std::sqrt(s / (n - 1)) : 0.0}, {"values", v}};
+}
+
+nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const CalibrationOptions& opt) {
+  const std::size_t seeds = runs.hydrostatic.size();
+  FE2DEM_CHECK(seeds >= 1, "calibration: no hydrostatic runs");
+  FE2DEM_CHECK(runs.triaxial.size() == runs.pressures.size() && !runs.pressures.empty(),
+               "calibration: one list of triaxial runs per confinement, at least one confinement");
+  nlohmann::json out;
+  out["seeds"] = seeds;
+
+  // Elasticity and hardening from the hydrostatic test of every seed.
+  std::vector<double> kappa, kappa_hat, e0, pt, rms, K;
+  int at_bound = 0;
+  std::vector<nlohmann::json> tables, tables_linear;
+  for (std::size_t s = 0; s < seeds; ++s) {
+    const nlohmann::json& h = runs.hydrostatic[s];
+    const std::string what = "hydrostatic run " + std::to_string(s + 1);
+    FE2DEM_CHECK(h.contains("porous_elasticity"),
+                 what << " has no unloading branch to fit elasticity on (the walls must move out again)");
+    const nlohmann::json& pe = h["porous_elasticity"];
+    kappa_hat.push_back(get(pe, "kappa_hat", what));
+    kappa.push_back(get(pe, "kappa", what));
+    e0.push_back(get(pe, "e0", what));
+    pt.push_back(get(pe, "tensile_limit_Pa", what));
+    rms.push_back(get(pe, "rms_ln_volume", what));
+    at_bound += pe.value("tensile_limit_at_search_bound", false) ? 1 : 0;
+    K.push_back(get(h, "bulk_modulus_unloading_Pa", what));
+    tables.push_back(pe.at("hardening_table"));
+    tables_linear.push_back(h.at("hardening_table"));
+  }
+  out["porous_elasticity"] = {{"kappa", scatter(kappa)},
+                              {"kappa_hat", scatter(kappa_hat)},
+                              {"e0", scatter(e0)},
+                              {"tensile_limit_Pa", scatter(pt)},
+                              {"rms_ln_volume", scatter(rms)},
+                              {"seeds_with_tensile_limit_at_search_bound", at_bound},
+                              {"nu", opt.nu}};
+  std::vector<double> E;
+  for (double k : K) E.push_back(3 * k * (1 - 2 * opt.nu));
+  out["linear_elasticity"] = {{"bulk_modulus_unloading_Pa", scatter(K)}, {"E_Pa", scatter(E)}, {"nu", opt.nu}};
+  out["hardening"] = mean_table(tables, opt.points, "log_kirchhoff");
+  out["hardening_linear"] = mean_table(tables_linear, opt.points, "engineering_cauchy");
+
+  // The critical state line per seed.
+  const std::size_t np = runs.pressures.size();
+  nlohmann::json per = nlohmann::json::array();
+  std::vector<std::vector<double>> pcs(seeds), qcs(seeds);
+  std::vector<double> M_peak_all;
+  for (std::size_t i = 0; i < np; ++i) {
+    FE2DEM_CHECK(runs.triaxial[i].size() == seeds,
+                 "calibration: " << runs.triaxial[i].size() << " triaxial runs at " << runs.pressures[i]
+                                 << " Pa, expected one per seed (" << seeds << ")");
+    std::vector<double> Mw, Mlw, peak, p, q;
+    for (std::size_t s = 0; s < seeds; ++s) {
+      const nlohmann::json& t = runs.triaxial[i][s];
+      const std::string what = "triaxial run at " + std::to_string(runs.pressures[i]) + " Pa, seed " + std::to_string(s + 1);
+      Mw.push_back(get(t, "M_critical_state", what));
+      Mlw.push_back(get(t, "M_critical_state_love_weber", what));
+      peak.push_back(get(t, "q_over_p_peak", what));
+      p.push_back(get(t, "p_critical_state_love_weber_Pa", what));
+      q.push_back(get(t, "q_critical_state_love_weber_Pa", what));
+      pcs[s].push_back(p.back());
+      qcs[s].push_back(q.back());
+    }
+    M_peak_all.insert(M_peak_all.end(), peak.begin(), peak.end());
+    per.push_back({{"confinement_Pa", runs.pressures[i]},
+                   {"M_walls", scatter(Mw)},
+                   {"M_love_weber", scatter(Mlw)},
+                   {"q_over_p_peak_walls", scatter(peak)},
+                   {"p_love_weber_Pa", scatter(p)},
+                   {"q_love_weber_Pa", scatter(q)}});
+  }
+  std::vector<double> M, c;
+  for (std::size_t s = 0; s < seeds; ++s) {
+    if (np == 1) {
+      M.push_back(qcs[s][0] / pcs[s][0]);
+      c.push_back(0);
+      continue;
+    }
+    // Weighted least squares of q = M p + c with weights 1/p^2: relative residuals, so
+    // that every decade of confinement counts alike.
+    double sw = 0, sp = 0, sq = 0, spp = 0, spq = 0;
+    for (std::size_t i = 0; i < np; ++i) {
+      const double w = 1 / (pcs[s][i] * pcs[s][i]);
+      sw += w;
+      sp += w * pcs[s][i];
+      sq += w * qcs[s][i];
+      spp += w * pcs[s][i] * pcs[s][i];
+      spq += w * pcs[s][i] * qcs[s][i];
+    }
+    const double det = sw * spp - sp * sp;
+    M.push_back((sw * spq - sp * sq) / det);
+    c.push_back((spp * sq - sp * spq) / det);
+  }
+  const nlohmann::json Ms = scatter(M), cs = scatter(c);
+  const double M_mean = Ms["mean"].get<double>(), c_mean = cs["mean"].get<double>();
+  const double X = M_mean > 0 ? std::max(0.0, c_mean / M_mean) : 0.0;
+  out["critical_state"] = {
+      {"per_confinement", per},
+      {"M", Ms},
+      {"cohesion_Pa", cs},
+      {"tensile_strength_Pa", X},
+      {"M_peak_walls", scatter(M_peak_all)},
+      {"fit", np > 1 ? "q = M p + c per seed over the confinements (Love-Weber p, q; weights 1/p^2)"
+                     : "q / p at the one confinement (Love-Weber)"}};
+  out["not_identified"] = {
+      "beta (the wet side's shape: needs yield points beyond the critical state, e.g. probe paths)",
+      "K (the deviatoric section: needs triaxial extension)",
+      "nu (stated, not measured)"};
+
+  // The material: means of the above.
+  const nlohmann::json& hard = out["hardening"];
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t k = 0; k < hard["eps_vol_pl"].size(); ++k)
+    points.push_back({hard["eps_vol_pl"][k], hard["p_c_Pa_mean"][k]});
+  FE2DEM_CHECK(M_mean > 0, "calibration: the critical state line has slope M = " << M_mean << ", expected > 0");
+  // A constant shear modulus: nu's G at the geometric mean of the table's pressures.
+  const double kh = out["porous_elasticity"]["kappa_hat"]["mean"].get<double>();
+  const double pt_mean = out["porous_elasticity"]["tensile_limit_Pa"]["mean"].get<double>();
+  const double p_mid = std::sqrt(points.front()[1].get<double>() * points.back()[1].get<double>());
+  const double G = 1.5 * (1 - 2 * opt.nu) / (1 + opt.nu) * (p_mid + pt_mean) / kh;
+  out["porous_elasticity"]["shear_modulus_Pa"] = G;
+  out["porous_elasticity"]["shear_modulus_from"] =
+      "nu's 3 (1 - 2 nu) / (2 (1 + nu)) K at the geometric mean of the hardening table's pressures";
+  out["material"] = {
+      {"model", "cam_clay"},
+      {"elasticity",
+       {{"model", "porous"},
+        {"kappa", out["porous_elasticity"]["kappa"]["mean"]},
+        {"e0", out["porous_elasticity"]["e0"]["mean"]},
+        {"tensile_limit", pt_mean},
+        {"shear_modulus", G}}},
+      {"M", M_mean},
+      {"beta", 1.0},
+      {"K", 1.0},
+      {"tensile_strength", X},
+      {"hardening", {{"measures", "log_kirchhoff"}, {"points", points}}}};
+  return out;
+}
+
+}  // namespace fe2dem

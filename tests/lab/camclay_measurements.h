@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// A Cam Clay material point run through the DEM laboratory's tests and recorded as the DEM
+// records them (engineering strains from the stage's start, wall stresses compression
+// positive, the Love-Weber stress tension positive, Cauchy stresses): the FE model as the
+// "measurement" that a calibration must return the parameters of.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "base/error.h"
+#include "macro/material/cam_clay.h"
+#include "micro/stage_record.h"
+
+namespace fe2dem::test {
+
+/// Table 7's hardening (engineering strain, Cauchy pressure), porous elasticity with
+/// e0 = 0.8 and the given kappa, p_t and shear modulus G (0: nu = 0.3), M as given.
+/// Drained shear needs the
+/// elastic compliance kappa_hat p / (p + p_t) below the hardening's p_c / (dp_c/deps_pl)
+/// (Cam Clay's lambda > kappa), which Table 7 gives only from a few 1e5 Pa on.
+inline std::shared_ptr<CamClayParams> porous_cam_clay(double kappa, double M, double p_t = 2e3, double G = 0) {
+  const std::vector<double> eng = {0.000, 0.007, 0.028, 0.061, 0.100, 0.143, 0.184, 0.220, 0.248, 0.265, 0.271};
+  const std::vector<double> pcs = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161e6, 4.586e6,
+                                   8.934e6, 1.411e7, 1.907e7, 2.278e7, 2.418e7};
+  auto c = std::make_shared<CamClayParams>();
+  c->nu = 0.3;
+  c->M = M;
+  c->porous = PorousElasticity{kappa, 0.8, p_t, G};
+  c->hardening = HardeningTable::from_engineering_cauchy(eng, pcs, "table 7");
+  c->validate("test");
+  return c;
+}
+
+/// Hydrostatic compression from the unstressed state to a log compaction `peak` in 500
+/// records, then unloading to 1 % of the peak pressure in 200: the walls' record
+/// (stage_volumetric_strain, mean_wall_stress_Pa, volume_fraction at 1/(1 + e0)).
+inline StageRecord camclay_hydrostatic(const std::shared_ptr<CamClayParams>& c, double peak) {
+  HenckyCamClay m(c);
+  StageRecord r({"stage_volumetric_strain", "mean_wall_stress_Pa", "volume_fraction"});
+  const double nu0 = 1 / (1 + c->porous->e0);
+  const auto record = [&](double ec) {
+    const Mat3 F = std::exp(-ec / 3) * Mat3::Identity();
+    const MaterialResponse res = m.trial(F, 1);
+    m.commit();
+    const double J = std::exp(-ec);
+    r.add({1 - J, pressure(res.P * F.transpose()) / J, nu0 / J});
+  };
+  for (int i = 0; i <= 500; ++i) record(peak * i / 500);
+  const double kh = c->porous->kappa_hat(), pt = c->porous->tensile_limit;
+  const double e_pl = m.plastic_volumetric_strain(), p_peak = c->hardening.p_c(e_pl);
+  // -ln J = e_pl + kappa_hat ln((p + p_t)/p_t) on the unloading branch.
+  const double end = e_pl + kh * std::log((0.01 * p_peak + pt) / pt);
+  for (int i = 1; i <= 200; ++i) record(peak - (peak - end) * i / 200);
+  return r;
+}
+
+/// Cauchy stress of a material point at F (trial and commit).
+inline Mat3 cauchy_step(HenckyCamClay& m, const Mat3& F, bool commit) {
+  const MaterialResponse r = m.trial(F, 1);
+  if (commit) m.commit();
+  return r.P * F.transpose() / F.determinant();
+}
+
+/// The root of an increasing f near x (|f| <= tol): a bracket grown from x by steps of
+/// 1e-4 x doubling, then bisection.
+template <class F>
+double root(double x, double tol, F f) {
+  const double fx = f(x);
+  if (std::abs(fx) <= tol) return x;
+  double lo = x, hi = x, step = 1e-4 * x;
+  for (int it = 0; it < 60; ++it, step *= 2) {
+    const double y = fx < 0 ? x + step : x - step;
+    if ((f(y) < 0) == (fx < 0)) {
+      (fx < 0 ? lo : hi) = y;
+      continue;
+    }
+    (fx < 0 ? hi : lo) = y;
+    for (int k = 0; k < 200; ++k) {
+      const double mid = 0.5 * (lo + hi), fm = f(mid);
+      if (std::abs(fm) <= tol || hi - lo < 1e-15 * x) return mid;
+      (fm < 0 ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  FE2DEM_FAIL("Cam Clay test driver: no root near " << x);
+}
+
+/// Drained triaxial compression at a constant lateral Cauchy stress p0 after isotropic
+/// consolidation to p0: axial log strain `axial` in `steps` records, the lateral stretch
+/// found by the secant method at every step. The record of the DEM's triaxial stage.
+inline StageRecord camclay_triaxial(const std::shared_ptr<CamClayParams>& c, double p0, double axial, int steps) {
+  HenckyCamClay m(c);
+  // Isotropic consolidation in 200 increments of the Cauchy pressure.
+  double lam = 1;
+  for (int k = 1; k <= 200; ++k) {
+    const double target = p0 * k / 200;
+    lam = root(lam, 1e-11 * p0, [&](double l) { return target - pressure(cauchy_step(m, l * Mat3::Identity(), false)); });
+    cauchy_step(m, lam * Mat3::Identity(), true);
+  }
+  StageRecord r({"stage_axial_strain", "stage_volumetric_strain", "wall_stress_z_min_Pa", "wall_stress_z_max_Pa",
+                 "wall_stress_x_min_Pa", "wall_stress_x_max_Pa", "wall_stress_y_min_Pa", "wall_stress_y_max_Pa",
+                 "stress_xx_Pa", "stress_yy_Pa", "stress_zz_Pa"});
+  const double lat0 = lam, ax0 = lam;
+  double lat = lam, ax = lam;
+  const auto add = [&](const Mat3& s) {
+    const double J = lat * lat * ax, J0 = lat0 * lat0 * ax0;
+    r.add({1 - ax / ax0, 1 - J / J0, -s(2, 2), -s(2, 2), -s(0, 0), -s(0, 0), -s(1, 1), -s(1, 1), s(0, 0), s(1, 1),
+           s(2, 2)});
+  };
+  add(cauchy_step(m, Vec3(lat, lat, ax).asDiagonal(), false));
+  for (int k = 1; k <= steps; ++k) {
+    ax = ax0 * std::exp(-axial * k / steps);
+    lat = root(lat, 1e-11 * p0, [&](double l) { return cauchy_step(m, Vec3(l, l, ax).asDiagonal(), false)(0, 0) + p0; });
+    add(cauchy_step(m, Vec3(lat, lat, ax).asDiagonal(), true));
+  }
+  return r;
+}
+
+}  // namespace fe2dem::test

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+// Cam Clay calibration (lab/calibration.h) given Cam Clay "measurements": the hydrostatic
+// and triaxial tests of porous-elastic Cam Clay points, recorded as the DEM records them,
+// analysed by the laboratory's analyses and calibrated; the parameters must come back.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "base/error.h"
+#include "lab/calibration.h"
+#include "lab/protocols.h"
+#include "tests/lab/camclay_measurements.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "fe2dem_calibration";
+  fs::create_directories(d);
+  return d / name;
+}
+
+// Two "seeds" that differ in kappa (0.010 and 0.011; p_t = 20 kPa, G = 30 MPa), M = 0.9, triaxials at
+// 3e5, 6e5 and 1e6 Pa: kappa's mean and scatter, p_t, e0, the hardening table, and the
+// critical state line (M, no cohesion) must be those of the models.
+TEST(Calibration, RecoversCamClayFromItsOwnTests) {
+  const double M = 0.9;
+  const std::vector<double> kappas = {0.010, 0.011}, pressures = {3e5, 6e5, 1e6};
+  CalibrationRuns runs;
+  runs.pressures = pressures;
+  runs.triaxial.resize(pressures.size());
+  for (std::size_t s = 0; s < kappas.size(); ++s) {
+    const auto c = test::porous_cam_clay(kappas[s], M, 2e4, 3e7);
+    const std::string tag = std::to_string(s);
+    runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 41,
+                                                   scratch("h" + tag + ".csv"), scratch("t" + tag + ".csv"),
+                                                   scratch("tp" + tag + ".csv")));
+    for (std::size_t i = 0; i < pressures.size(); ++i)
+      runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, pressures[i], 0.6, 300),
+                                                  scratch("x" + tag + std::to_string(i) + ".csv")));
+  }
+  const nlohmann::json j = calibrate_cam_clay(runs, CalibrationOptions{0.3, 11});
+  const nlohmann::json& pe = j["porous_elasticity"];
+  EXPECT_NEAR(pe["kappa"]["mean"].get<double>(), 0.0105, 1e-7);
+  EXPECT_NEAR(pe["kappa"]["sd"].get<double>(), 0.001 / std::sqrt(2.0), 1e-7);
+  EXPECT_NEAR(pe["e0"]["mean"].get<double>(), 0.8, 1e-9);
+  EXPECT_NEAR(pe["tensile_limit_Pa"]["mean"].get<double>(), 2e4, 20);
+  // The critical state line: M within 0.5 %, the cohesion below 0.5 % of the confinements
+  // (the last quarter of 0.6 axial strain is not quite at the critical state).
+  const nlohmann::json& cs = j["critical_state"];
+  EXPECT_NEAR(cs["M"]["mean"].get<double>(), M, 5e-3 * M);
+  EXPECT_LT(std::abs(cs["cohesion_Pa"]["mean"].get<double>()), 5e-3 * pressures[0]);
+  for (const auto& p : cs["per_confinement"]) {
+    EXPECT_NEAR(p["M_love_weber"]["mean"].get<double>(), M, 5e-3 * M) << p["confinement_Pa"];
+    EXPECT_NEAR(p["M_walls"]["mean"].get<double>(), M, 5e-3 * M) << p["confinement_Pa"];
+  }
+  // The material's hardening: the models' p_c at the grid's plastic strains, within what
+  // resampling a seed's 41-row table across Table 7's kinks costs (1.0 % at worst here).
+  const nlohmann::json& mat = j["material"];
+  EXPECT_EQ(mat["elasticity"]["model"], "porous");
+  const auto c = test::porous_cam_clay(0.01, M, 2e4);
+  const nlohmann::json& pts = mat["hardening"]["points"];
+  ASSERT_EQ(pts.size(), 11u);
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const double e = pts[k][0].get<double>(), expect = c->hardening.p_c(e);
+    EXPECT_NEAR(pts[k][1].get<double>(), expect, 1.5e-2 * expect) << "point " << k + 1;
+  }
+  // The material is one that Cam Clay accepts.
+  CamClayParams q;
+  q.porous = PorousElasticity{mat["elasticity"]["kappa"].get<double>(), mat["elasticity"]["e0"].get<double>(),
+                              mat["elasticity"]["tensile_limit"].get<double>(),
+                              mat["elasticity"]["shear_modulus"].get<double>()};
+  q.M = mat["M"].get<double>();
+  std::vector<double> eps, pc;
+  for (const auto& r : pts) {
+    eps.push_back(r[0].get<double>());
+    pc.push_back(r[1].get<double>());
+  }
+  q.hardening = HardeningTable(eps, pc, "calibrated");
+  EXPECT_NO_THROW(q.validate("calibrated"));
+}
+
+// A calibration without an unloading branch says so, naming the run.
+TEST(Calibration, AHydrostaticRunWithoutUnloadingIsNamed) {
+  CalibrationRuns runs;
+  runs.hydrostatic.push_back({{"bulk_modulus_unloading_Pa", nullptr}});
+  runs.pressures = {1e5};
+  runs.triaxial = {{nlohmann::json::object()}};
+  try {
+    (void)calibrate_cam_clay(runs, {});
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("hydrostatic run 1 has no unloading branch"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fe2dem
