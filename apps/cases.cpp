@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#include "apps/cases.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+#include "base/clock.h"
+#include "base/error.h"
+
+extern char** environ;
+
+namespace fe2dem::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string self_executable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  FE2DEM_CHECK(!ec, "cannot find the fe2dem executable (/proc/self/exe): " << ec.message());
+  return p.string();
+}
+
+pid_t spawn(const std::vector<std::string>& argv, const fs::path& log) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  FE2DEM_CHECK(rc == 0, "cannot start '" << argv[0] << "': " << std::strerror(rc));
+  return pid;
+}
+
+}  // namespace
+
+std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::string& command,
+                               const OutputDir& dir, int jobs, const std::string& tag) {
+  fs::create_directories(dir.path("cases"));
+  const std::string exe = self_executable();
+  const std::size_t n = cases.size();
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  std::map<pid_t, std::pair<std::size_t, clock::time_point>> running;
+  std::vector<CaseRun> out(n);
+  std::size_t next = 0, done = 0;
+  while (done < n) {
+    if (next < n && static_cast<int>(running.size()) < jobs) {
+      const SweepCase& c = cases[next];
+      std::vector<std::string> argv = {exe, command, c.deck, "--out", dir.path("cases/" + c.name).string(), "--quiet"};
+      for (const std::string& o : c.overrides) {
+        argv.push_back("--set");
+        argv.push_back(o);
+      }
+      running[spawn(argv, dir.path("cases/" + c.name + ".log"))] = {next, clock::now()};
+      ++next;
+      continue;
+    }
+    int st = 0;
+    const pid_t pid = waitpid(-1, &st, 0);
+    FE2DEM_CHECK(pid > 0, "waiting for the child runs failed");
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const std::size_t k = it->second.first;
+    out[k].seconds = seconds_since(it->second.second);
+    out[k].status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    running.erase(it);
+    ++done;
+    if (!tag.empty()) {
+      const double el = seconds_since(t0);
+      std::printf("[%s] %zu/%zu %s %s (%.1f s)  elapsed %.0f s, ETA %.0f s\n", tag.c_str(), done, n,
+                  out[k].status == 0 ? "done" : "FAILED", cases[k].name.c_str(), out[k].seconds, el,
+                  el / done * (n - done));
+      std::fflush(stdout);
+    }
+  }
+  return out;
+}
+
+}  // namespace fe2dem::cli
