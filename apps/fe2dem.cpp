@@ -46,6 +46,14 @@ const char* kUsage =
     "      with `command: macro` in the sweep file; N at a time,\n"
     "      default all cores) in DIR/cases/NAME; the collected summary values go to\n"
     "      DIR/sweep.csv. --set applies to every case.\n"
+    "  calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      Cam Clay from one DEM material (thesis chapter 6): a hydrostatic test and\n"
+    "      triaxial tests at several confinements, each over several seeds (`dem` runs, N\n"
+    "      at a time, in DIR/cases/NAME) -> porous elasticity, hardening table, critical\n"
+    "      state line with their scatter over the seeds. Writes DIR/camclay.yaml (a macro\n"
+    "      deck's `material: {include: DIR/camclay.yaml}`), DIR/hardening.csv,\n"
+    "      DIR/critical_state.csv, DIR/summary.json. --set changes the calibration file's\n"
+    "      values, e.g. --set 'set=[\"sample.generate.count=216\"]' for every run.\n"
     "  units-check TABLE.csv [--out REPORT.json]\n"
     "      Recomputes every dimensional value of a parameter table (columns property,\n"
     "      symbol,dimensionless,dimensional,si_unit, e.g. the thesis's Table 6) from its\n"
@@ -135,6 +143,7 @@ int main(int argc, char** argv) {
     if (cmd == "units-check") return run_units_check_command(args);
     if (cmd == "mix") return fe2dem::cli::mix(args);
     if (cmd == "sweep") return fe2dem::cli::sweep(args);
+    if (cmd == "calibrate") return fe2dem::cli::calibrate(args);
     if (cmd == "macro") return fe2dem::cli::macro(args, kUsage);
     if (cmd == "probe") return fe2dem::cli::probe(args, kUsage);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);

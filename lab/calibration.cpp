@@ -2,9 +2,12 @@
 #include "lab/calibration.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 
 #include "base/error.h"
+#include "base/input.h"
 
 namespace fe2dem {
 
@@ -49,7 +52,77 @@ nlohmann::json mean_table(const std::vector<nlohmann::json>& tables, int points,
           {"p_c_Pa_per_seed", per}};
 }
 
+std::string folder_safe(std::string s) {
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
+  return s;
+}
+
 }  // namespace
+
+CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  InputMap root = InputMap::load(file, overrides);
+  CalibrationSpec spec;
+  spec.file = file;
+  const fs::path base = fs::path(file).parent_path();
+  const auto deck_of = [&](InputMap& m) {
+    const std::string given = m.string("deck");
+    fs::path p = given;
+    if (p.is_relative()) p = (base / p).lexically_normal();
+    if (!fs::exists(p))
+      FE2DEM_FAIL(m.file() << ": " << m.path() << ".deck = '" << given << "': no such file (" << p.string() << ")");
+    return p.string();
+  };
+  const std::vector<std::string> common = root.has("set") ? root.strings("set") : std::vector<std::string>{};
+  InputMap seeds = root.map("seeds");
+  const std::string seed_key = seeds.string("key");
+  spec.seeds = seeds.strings("values");
+  if (spec.seeds.empty()) FE2DEM_FAIL(file << ": seeds.values: expected at least one seed");
+  seeds.finish();
+
+  InputMap h = root.map("hydrostatic");
+  const std::string hdeck = deck_of(h);
+  const std::vector<std::string> hset = h.has("set") ? h.strings("set") : std::vector<std::string>{};
+  h.finish();
+  InputMap t = root.map("triaxial");
+  const std::string tdeck = deck_of(t);
+  const std::vector<std::string> tset = t.has("set") ? t.strings("set") : std::vector<std::string>{};
+  const std::vector<std::string> keys = t.strings("confinement_keys");
+  spec.confinements = t.strings("confinements");
+  if (keys.empty() || spec.confinements.empty())
+    FE2DEM_FAIL(t.file() << ": triaxial: expected at least one of confinement_keys and of confinements");
+  t.finish();
+  spec.options.nu = root.number("nu", dims::none, Range::open(-1, 0.5), 0.3);
+  spec.options.points = static_cast<int>(root.integer("hardening_points", 2, 1000, 11));
+  spec.jobs = static_cast<int>(root.integer("jobs", 0, 1024, 0));
+  root.finish();
+
+  const auto make = [&](const std::string& name, const std::string& deck, const std::vector<std::string>& own,
+                        const std::string& seed, const std::string& conf) {
+    SweepCase c;
+    c.name = name;
+    c.deck = deck;
+    c.overrides = own;
+    c.overrides.insert(c.overrides.end(), common.begin(), common.end());
+    c.overrides.push_back(seed_key + "=" + seed);
+    c.parameters["seed"] = seed;
+    if (!conf.empty()) {
+      for (const std::string& k : keys) c.overrides.push_back(k + "=" + conf);
+      c.parameters["confinement"] = conf;
+    }
+    return c;
+  };
+  for (const std::string& s : spec.seeds)
+    spec.hydrostatic.push_back(make("hydrostatic_seed" + folder_safe(s), hdeck, hset, s, ""));
+  for (const std::string& c : spec.confinements) {
+    spec.triaxial.emplace_back();
+    for (const std::string& s : spec.seeds)
+      spec.triaxial.back().push_back(
+          make("triaxial_" + folder_safe(c) + "_seed" + folder_safe(s), tdeck, tset, s, c));
+  }
+  return spec;
+}
 
 nlohmann::json scatter(const std::vector<double>& v) {
   const double n = double(v.size());

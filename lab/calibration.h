@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "lab/sweep.h"
+
 namespace fe2dem {
 
 struct CalibrationRuns {
@@ -22,6 +24,25 @@ struct CalibrationOptions {
   double nu = 0.3;  ///< Poisson's ratio: not identified by these tests, stated
   int points = 11;  ///< hardening table rows
 };
+
+/// A calibration study (docs/compare.md): the DEM runs it needs, as sweep cases.
+struct CalibrationSpec {
+  std::string file;
+  std::vector<std::string> seeds;                ///< the seed key's values, as YAML text
+  std::vector<std::string> confinements;         ///< the confinement keys' values, as YAML text
+  std::vector<SweepCase> hydrostatic;            ///< one per seed
+  std::vector<std::vector<SweepCase>> triaxial;  ///< [confinement][seed]
+  CalibrationOptions options;
+  int jobs = 0;  ///< 0: the number of cores
+};
+
+/// Reads a calibration file: `hydrostatic: {deck, set}`, `triaxial: {deck, set,
+/// confinement_keys, confinements}`, `seeds: {key, values}` (at least one), `set` (every
+/// run, after the test's own), `nu`, `hardening_points`, `jobs`; decks relative to the
+/// file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
+/// for a deck. A run's overrides: its test's `set`, the common `set`, then its seed and
+/// confinement. Throws fe2dem::Error naming file, line, key and value.
+CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides = {});
 
 /// Mean, sample standard deviation (0 for one value) and the values.
 nlohmann::json scatter(const std::vector<double>& values);

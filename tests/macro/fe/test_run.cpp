@@ -116,10 +116,47 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
   expect_refused(mesh + "material: {model: elastic, elasticity: {model: porous, kappa: 0.02, e0: 0.8, "
                         "tensile_limit: 1, nu: 0.3, shear_modulus: 1.0e6}}\n" + bc + steps,
                  "{shear_modulus, nu}");
+  // An included material file must exist, and stand alone.
+  expect_refused(mesh + "material: {include: nowhere.yaml}\n" + bc + steps, "material.include");
+
   expect_refused("mesh: {gmsh: {file: nowhere.msh}}\nmaterial: {model: elastic, E: 1, nu: 0}\n" + bc + steps,
                  "nowhere.msh");
   expect_refused(mesh + "material: {model: elastic, E: 1, nu: 0}\nboundary:\n  - {name: b, where: {w: min}, displacement: {z: 0}}\n" + steps,
                  "where");
+}
+
+// `material: {include: FILE}` reads FILE's material map (paths in it relative to FILE); a
+// key beside include is refused, and so is an error inside FILE, naming FILE.
+TEST(MacroRun, AMaterialFileIsIncluded) {
+  const fs::path d = test::scratch("include");
+  fs::create_directories(d / "materials");
+  test::write_file(d / "materials" / "table.csv", "eps_vol_pl,p_c_Pa\n0,1.0e4\n0.1,1.0e6\n");
+  test::write_file(d / "materials" / "cc.yaml",
+                   "# a material file\nmaterial: {model: cam_clay, M: 0.7, elasticity: {model: porous, kappa: 0.02, "
+                   "e0: 0.8, tensile_limit: 2.0e3, shear_modulus: 1.0e6}, hardening: {file: table.csv}}\n");
+  const std::string rest = "mesh: {box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [1, 1, 1]}}\n"
+                           "boundary:\n  - {name: b, where: {z: min}, displacement: {z: 0}}\n"
+                           "steps: {end_time: 1, dt: 0.1}\n";
+  const MacroDeck deck = load_macro_deck(test::write_file(d / "deck.yaml", "material: {include: materials/cc.yaml}\n" + rest));
+  const auto p = test::cam_clay_params(deck);
+  EXPECT_EQ(p->M, 0.7);
+  ASSERT_TRUE(p->porous.has_value());
+  EXPECT_EQ(p->porous->shear_modulus, 1.0e6);
+  EXPECT_EQ(p->hardening.p_c(0.1), 1.0e6);
+  try {
+    (void)load_macro_deck(test::write_file(d / "deck2.yaml", "material: {include: materials/cc.yaml, M: 1}\n" + rest));
+    ADD_FAILURE() << "accepted a key beside include";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("material.M"), std::string::npos) << e.what();
+  }
+  test::write_file(d / "materials" / "bad.yaml", "material: {model: cam_clay, E: 1.0e9, nu: 0.7, M: 1, hardening: {file: table.csv}}\n");
+  try {
+    (void)load_macro_deck(test::write_file(d / "deck3.yaml", "material: {include: materials/bad.yaml}\n" + rest));
+    ADD_FAILURE() << "accepted nu = 0.7";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nu"), std::string::npos) << e.what();
+  }
 }
 
 // A mesh far beyond the node's memory (cells typed in thousands) is refused before PETSc

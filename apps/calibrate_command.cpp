@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: MIT
+// `fe2dem calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`:
+// the thesis's chapter-6 workflow as one command. The DEM virtual tests of one material
+// (a hydrostatic test and triaxial tests at several confinements, each over several
+// seeds) run as child processes (apps/cases.h); their analyses make a Cam Clay material
+// (lab/calibration.h) that a macro deck includes: DIR/camclay.yaml.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "apps/cases.h"
+#include "apps/commands.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/output.h"
+#include "lab/calibration.h"
+#include "micro/io/deck.h"
+
+namespace fe2dem::cli {
+
+namespace {
+
+const char* kCalibrateUsage = "usage: fe2dem calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]";
+
+/// The analysis `name` of the stage that ran it, from a run's summary.json.
+nlohmann::json stage_analysis(const std::filesystem::path& summary, const std::string& name, const std::string& run) {
+  std::ifstream f(summary);
+  FE2DEM_CHECK(f, "calibrate: run " << run << " wrote no " << summary.string());
+  const nlohmann::json s = nlohmann::json::parse(f, nullptr, false);
+  FE2DEM_CHECK(!s.is_discarded(), "calibrate: " << summary.string() << " is not JSON");
+  for (const auto& st : s.value("stages", nlohmann::json::array()))
+    if (st.contains(name)) {
+      nlohmann::json a = st[name];
+      a["n_particles"] = s.value("n_particles", 0);
+      return a;
+    }
+  FE2DEM_FAIL("calibrate: run " << run << " has no stage with `analysis: " << name
+                                << "` (its deck must name that analysis)");
+}
+
+std::string number_text(double x, int digits = 6) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
+
+}  // namespace
+
+int calibrate(const std::vector<std::string>& args) {
+  const JobArgs j = parse_job_args(args, "calibrate", kCalibrateUsage, {"--jobs"});
+  const CalibrationSpec spec = read_calibration(j.input, j.overrides);
+  int jobs = spec.jobs;
+  if (j.options.count("--jobs")) {
+    const std::string v = j.options.at("--jobs").back();
+    char* end = nullptr;
+    jobs = static_cast<int>(std::strtol(v.c_str(), &end, 10));
+    if (*end != '\0' || jobs < 1) FE2DEM_FAIL("calibrate: --jobs '" << v << "': expected a count >= 1");
+  }
+  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<SweepCase> all = spec.hydrostatic;
+  for (const auto& row : spec.triaxial) all.insert(all.end(), row.begin(), row.end());
+  // Every run's deck is validated before anything runs.
+  for (const SweepCase& c : all) {
+    try {
+      (void)load_deck(c.deck, c.overrides);
+    } catch (const Error& e) {
+      FE2DEM_FAIL("calibrate " << j.input << ", run '" << c.name << "': " << e.what());
+    }
+  }
+  OutputDir dir(j.out);
+  if (!j.quiet)
+    std::printf("[calibrate] %s: %zu seeds x (1 hydrostatic + %zu triaxial) = %zu DEM runs, %d at a time -> %s\n",
+                j.input.c_str(), spec.seeds.size(), spec.confinements.size(), all.size(), jobs, j.out.c_str());
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<CaseRun> runs = run_cases(all, "dem", dir, jobs, j.quiet ? "" : "calibrate");
+  std::vector<std::string> failed;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (runs[k].status != 0)
+      failed.push_back(all[k].name + " (exit " + std::to_string(runs[k].status) + ", log " +
+                       dir.path("cases/" + all[k].name + ".log").string() + ")");
+  if (!failed.empty()) {
+    std::ostringstream os;
+    for (const std::string& f : failed) os << "\n  " << f;
+    FE2DEM_FAIL("calibrate " << j.input << ": " << failed.size() << " of " << all.size()
+                             << " DEM runs failed (outputs kept in " << dir.staging().string() << "):" << os.str());
+  }
+
+  CalibrationRuns cr;
+  const auto analysis = [&](const SweepCase& c, const char* name) {
+    return stage_analysis(dir.path("cases/" + c.name + "/summary.json"), name, c.name);
+  };
+  for (const SweepCase& c : spec.hydrostatic) cr.hydrostatic.push_back(analysis(c, "hydrostatic"));
+  for (const auto& row : spec.triaxial) {
+    cr.triaxial.emplace_back();
+    double s3 = 0;
+    for (const SweepCase& c : row) {
+      cr.triaxial.back().push_back(analysis(c, "triaxial"));
+      s3 += cr.triaxial.back().back().value("sigma_3_critical_state_Pa", 0.0);
+    }
+    cr.pressures.push_back(s3 / double(row.size()));  // the confinement the servo held (Pa)
+  }
+  nlohmann::json cal = calibrate_cam_clay(cr, spec.options);
+
+  // Provenance: the runs, their seeds, sizes and overrides.
+  nlohmann::json prov = nlohmann::json::array();
+  for (std::size_t k = 0; k < all.size(); ++k)
+    prov.push_back({{"name", all[k].name}, {"deck", all[k].deck}, {"overrides", all[k].overrides},
+                    {"parameters", all[k].parameters}, {"elapsed_s", runs[k].seconds}});
+  const int n_particles = cr.hydrostatic.front().value("n_particles", 0);
+
+  // The material file: a YAML map (JSON is YAML) with its provenance in comments.
+  {
+    std::ostringstream y;
+    y << "# Cam Clay calibrated by `fe2dem calibrate " << j.input << "` (fe2dem " << FE2DEM_VERSION << ")\n"
+      << "# from " << all.size() << " DEM runs: the hydrostatic test " << spec.hydrostatic.front().deck << " and the\n"
+      << "# triaxial test " << spec.triaxial.front().front().deck << " at " << spec.confinements.size()
+      << " confinements, seeds";
+    for (const std::string& s : spec.seeds) y << " " << s;
+    y << "; " << n_particles << " particles (hydrostatic run 1).\n"
+      << "# kappa = " << number_text(cal["porous_elasticity"]["kappa"]["mean"]) << " +- "
+      << number_text(cal["porous_elasticity"]["kappa"]["sd"]) << ", p_t = "
+      << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["mean"]) << " +- "
+      << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa, M = "
+      << number_text(cal["critical_state"]["M"]["mean"]) << " +- " << number_text(cal["critical_state"]["M"]["sd"])
+      << " (mean +- sd over the seeds); beta and K not identified (1).\n"
+      << "# Details: summary.json beside this file. Use: material: {include: camclay.yaml}\n";
+    const nlohmann::json& m = cal["material"];
+    const nlohmann::json& el = m["elasticity"];
+    const auto num = [](const nlohmann::json& v) { return number_text(v.get<double>(), 10); };
+    y << "material:\n  model: cam_clay\n"
+      << "  elasticity: {model: porous, kappa: " << num(el["kappa"]) << ", e0: " << num(el["e0"])
+      << ", tensile_limit: " << num(el["tensile_limit"]) << ", shear_modulus: " << num(el["shear_modulus"]) << "}\n"
+      << "  M: " << num(m["M"]) << "\n  beta: 1.0\n  K: 1.0\n"
+      << "  tensile_strength: " << num(m["tensile_strength"]) << "\n"
+      << "  hardening:\n    measures: log_kirchhoff\n    points:  # eps_vol_pl, p_c (Pa): the seeds' mean\n";
+    for (const auto& r : m["hardening"]["points"]) y << "      - [" << num(r[0]) << ", " << num(r[1]) << "]\n";
+    write_text_atomically(dir.path("camclay.yaml"), y.str());
+  }
+  {
+    const nlohmann::json& h = cal["hardening"];
+    std::vector<std::string> cols = {"eps_vol_pl", "p_c_Pa_mean", "p_c_Pa_sd"};
+    for (const std::string& s : spec.seeds) cols.push_back("p_c_Pa_seed" + s);
+    CsvWriter out(dir.path("hardening.csv"), cols);
+    for (std::size_t k = 0; k < h["eps_vol_pl"].size(); ++k) {
+      std::vector<double> row = {h["eps_vol_pl"][k], h["p_c_Pa_mean"][k], h["p_c_Pa_sd"][k]};
+      for (const auto& v : h["p_c_Pa_per_seed"][k]) row.push_back(v);
+      out.row(row);
+    }
+  }
+  {
+    CsvWriter out(dir.path("critical_state.csv"),
+                  {"confinement_Pa", "seed", "p_love_weber_Pa", "q_love_weber_Pa", "M_walls", "M_love_weber"});
+    for (std::size_t i = 0; i < cr.triaxial.size(); ++i)
+      for (std::size_t s = 0; s < cr.triaxial[i].size(); ++s) {
+        const nlohmann::json& t = cr.triaxial[i][s];
+        out.row({cr.pressures[i], double(s + 1), t["p_critical_state_love_weber_Pa"], t["q_critical_state_love_weber_Pa"],
+                 t["M_critical_state"], t["M_critical_state_love_weber"]});
+      }
+  }
+  cal["fe2dem_version"] = FE2DEM_VERSION;
+  cal["calibration_file"] = j.input;
+  cal["runs"] = prov;
+  cal["n_particles"] = n_particles;
+  cal["jobs"] = jobs;
+  cal["elapsed_s"] = seconds_since(t0);
+  write_json(dir.path("summary.json"), cal);
+  dir.commit();
+  if (!j.quiet) {
+    const auto pm = [&](const nlohmann::json& s) {
+      return number_text(s["mean"]) + " +- " + number_text(s["sd"]);
+    };
+    std::printf("[calibrate] kappa = %s (e0 %s), p_t = %s Pa, M = %s (cohesion %s Pa), in %.0f s\n",
+                pm(cal["porous_elasticity"]["kappa"]).c_str(), pm(cal["porous_elasticity"]["e0"]).c_str(),
+                pm(cal["porous_elasticity"]["tensile_limit_Pa"]).c_str(), pm(cal["critical_state"]["M"]).c_str(),
+                pm(cal["critical_state"]["cohesion_Pa"]).c_str(), cal["elapsed_s"].get<double>());
+    std::printf("[calibrate] material %s/camclay.yaml; tables hardening.csv, critical_state.csv; summary.json\n",
+                j.out.c_str());
+  }
+  return 0;
+}
+
+}  // namespace fe2dem::cli

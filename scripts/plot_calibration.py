@@ -1,0 +1,83 @@
+#!/usr/bin/python3
+"""Figure of a `fe2dem calibrate` run, DIR/calibration.png: the hardening table (the seeds'
+mean with a +-1 sd band and each seed, log scale), the critical state (the particles' p, q
+at each confinement and seed, with the fitted line q = M p + c), and the hydrostatic tests'
+unloading branches with the fitted porous elasticity.  Usage: plot_calibration.py DIR"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_dem import read  # noqa: E402
+
+
+def main(d):
+    with open(os.path.join(d, "summary.json")) as f:
+        s = json.load(f)
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
+    h = s["hardening"]
+    e, m, sd = h["eps_vol_pl"], h["p_c_Pa_mean"], h["p_c_Pa_sd"]
+    ax[0].fill_between(e, [max(a - b, 1) for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)],
+                       alpha=0.3, label="mean +- 1 sd")
+    for k in range(len(h["p_c_Pa_per_seed"][0])):
+        ax[0].plot(e, [row[k] for row in h["p_c_Pa_per_seed"]], lw=0.8, label=f"seed run {k + 1}")
+    ax[0].plot(e, m, "k", lw=2, label="mean (the material's)")
+    ax[0].set_yscale("log")
+    ax[0].set_xlabel("plastic volumetric log strain")
+    ax[0].set_ylabel("p_c, Kirchhoff (Pa)")
+    ax[0].set_title("hardening (porous elastic part removed)")
+    ax[0].legend(fontsize="small")
+    cs = s["critical_state"]
+    pmax = 0
+    for c in cs["per_confinement"]:
+        p, q = c["p_love_weber_Pa"]["values"], c["q_love_weber_Pa"]["values"]
+        ax[1].plot([v / 1e3 for v in p], [v / 1e3 for v in q], "o",
+                   label=f"confinement {c['confinement_Pa']:.3g} Pa")
+        pmax = max(pmax, max(p))
+    M, c0 = cs["M"]["mean"], cs["cohesion_Pa"]["mean"]
+    xs = [0, 1.1 * pmax]
+    ax[1].plot([x / 1e3 for x in xs], [(M * x + c0) / 1e3 for x in xs], "k-",
+               label=f"q = M p + c: M = {M:.3g} +- {cs['M']['sd']:.2g}, c = {c0:.3g} Pa")
+    ax[1].set_xlabel("p, Love-Weber (kPa)")
+    ax[1].set_ylabel("q, Love-Weber (kPa)")
+    ax[1].set_title("critical state (last quarter of each triaxial)")
+    ax[1].legend(fontsize="small")
+    pe = s["porous_elasticity"]
+    for k, run in enumerate(r for r in s["runs"] if r["name"].startswith("hydrostatic")):
+        rows = read(os.path.join(d, "cases", run["name"], "hydrostatic.csv"))
+        if not rows:
+            continue
+        # The fitted branch: from the peak strain down to 2 % of its pressure.
+        ev, pc = rows["volumetric_strain"], rows["pressure_Pa"]
+        top = max(range(len(ev)), key=lambda i: ev[i])
+        un = []
+        for i in range(top, len(ev)):
+            if pc[i] < 0.02 * pc[top]:
+                break
+            un.append(i)
+        lnv = [math.log(1 - ev[i]) for i in un]
+        pk = [(1 - ev[i]) * pc[i] for i in un]
+        ax[2].plot([v / 1e6 for v in pk], lnv, ".", ms=3, label=f"{run['name']}")
+        kh, pt = pe["kappa_hat"]["values"][k], pe["tensile_limit_Pa"]["values"][k]
+        ax[2].plot([p / 1e6 for p in pk], [lnv[0] - kh * math.log((p + pt) / (pk[0] + pt)) for p in pk],
+                   "k-", lw=0.8)
+    ax[2].set_xlabel("p, Kirchhoff (MPa)")
+    ax[2].set_ylabel("ln V/V0")
+    ax[2].set_title(f"hydrostatic unloading; porous fit kappa = {pe['kappa']['mean']:.3g} +- {pe['kappa']['sd']:.2g}", fontsize=10)
+    ax[2].legend(fontsize="small")
+    fig.tight_layout()
+    out = os.path.join(d, "calibration.png")
+    fig.savefig(out, dpi=120)
+    print(out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
