@@ -7,15 +7,14 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "apps/cases.h"
 #include "apps/commands.h"
 #include "base/clock.h"
 #include "base/error.h"
+#include "base/format.h"
 #include "base/output.h"
 #include "lab/calibration.h"
-#include "micro/io/deck.h"
 
 namespace fe2dem::cli {
 
@@ -39,35 +38,18 @@ nlohmann::json stage_analysis(const std::filesystem::path& summary, const std::s
                                 << "` (its deck must name that analysis)");
 }
 
-std::string number_text(double x, int digits = 6) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
+std::string number_text(double x, int digits = 6) { return format_number(x, digits); }
 
 }  // namespace
 
 int calibrate(const std::vector<std::string>& args) {
   const JobArgs j = parse_job_args(args, "calibrate", kCalibrateUsage, {"--jobs"});
   const CalibrationSpec spec = read_calibration(j.input, j.overrides);
-  int jobs = spec.jobs;
-  if (j.options.count("--jobs")) {
-    const std::string v = j.options.at("--jobs").back();
-    char* end = nullptr;
-    jobs = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-    if (*end != '\0' || jobs < 1) FE2DEM_FAIL("calibrate: --jobs '" << v << "': expected a count >= 1");
-  }
-  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const auto jo = j.options.find("--jobs");
+  const int jobs = job_count(jo == j.options.end() ? nullptr : &jo->second, spec.jobs, "calibrate");
   std::vector<SweepCase> all = spec.hydrostatic;
   for (const auto& row : spec.triaxial) all.insert(all.end(), row.begin(), row.end());
-  // Every run's deck is validated before anything runs.
-  for (const SweepCase& c : all) {
-    try {
-      (void)load_deck(c.deck, c.overrides);
-    } catch (const Error& e) {
-      FE2DEM_FAIL("calibrate " << j.input << ", run '" << c.name << "': " << e.what());
-    }
-  }
+  validate_cases(all, "dem", "calibrate " + j.input);
   OutputDir dir(j.out);
   if (!j.quiet)
     std::printf("[calibrate] %s: %zu seeds x (1 hydrostatic + %zu triaxial) = %zu DEM runs, %d at a time -> %s\n",
@@ -75,17 +57,7 @@ int calibrate(const std::vector<std::string>& args) {
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<CaseRun> runs = run_cases(all, "dem", dir, jobs, j.quiet ? "" : "calibrate");
-  std::vector<std::string> failed;
-  for (std::size_t k = 0; k < all.size(); ++k)
-    if (runs[k].status != 0)
-      failed.push_back(all[k].name + " (exit " + std::to_string(runs[k].status) + ", log " +
-                       dir.path("cases/" + all[k].name + ".log").string() + ")");
-  if (!failed.empty()) {
-    std::ostringstream os;
-    for (const std::string& f : failed) os << "\n  " << f;
-    FE2DEM_FAIL("calibrate " << j.input << ": " << failed.size() << " of " << all.size()
-                             << " DEM runs failed (outputs kept in " << dir.staging().string() << "):" << os.str());
-  }
+  require_success(all, runs, dir, "calibrate " + j.input);
 
   CalibrationRuns cr;
   const auto analysis = [&](const SweepCase& c, const char* name) {
@@ -110,7 +82,7 @@ int calibrate(const std::vector<std::string>& args) {
                     {"parameters", all[k].parameters}, {"elapsed_s", runs[k].seconds}});
   const int n_particles = cr.hydrostatic.front().value("n_particles", 0);
 
-  // The material file: a YAML map (JSON is YAML) with its provenance in comments.
+  // The material file: the material map, its provenance in comments.
   {
     std::ostringstream y;
     y << "# Cam Clay calibrated by `fe2dem calibrate " << j.input << "` (fe2dem " << FE2DEM_VERSION << ")\n"

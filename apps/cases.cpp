@@ -8,12 +8,17 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <sstream>
+#include <thread>
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "macro/fe/deck.h"
+#include "micro/io/deck.h"
 
 extern char** environ;
 
@@ -60,7 +65,8 @@ std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::s
   while (done < n) {
     if (next < n && static_cast<int>(running.size()) < jobs) {
       const SweepCase& c = cases[next];
-      std::vector<std::string> argv = {exe, command, c.deck, "--out", dir.path("cases/" + c.name).string(), "--quiet"};
+      std::vector<std::string> argv = {exe, c.command.empty() ? command : c.command, c.deck, "--out",
+                                       dir.path("cases/" + c.name).string(), "--quiet"};
       for (const std::string& o : c.overrides) {
         argv.push_back("--set");
         argv.push_back(o);
@@ -88,6 +94,47 @@ std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::s
     }
   }
   return out;
+}
+
+void validate_cases(const std::vector<SweepCase>& cases, const std::string& command, const std::string& what) {
+  for (const SweepCase& c : cases) {
+    try {
+      if ((c.command.empty() ? command : c.command) == "macro")
+        (void)load_macro_deck(c.deck, c.overrides);
+      else
+        (void)load_deck(c.deck, c.overrides);
+    } catch (const Error& e) {
+      FE2DEM_FAIL(what << ", run '" << c.name << "': " << e.what());
+    }
+  }
+}
+
+int job_count(const std::vector<std::string>* option, int file_jobs, const std::string& command) {
+  if (option && !option->empty()) {
+    const std::string& v = option->back();
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end != '\0' || n < 1 || n > 4096)
+      FE2DEM_FAIL(command << ": --jobs '" << v << "': expected a count >= 1");
+    return static_cast<int>(n);
+  }
+  if (file_jobs > 0) return file_jobs;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+void require_success(const std::vector<SweepCase>& cases, const std::vector<CaseRun>& runs, const OutputDir& dir,
+                     const std::string& what) {
+  std::ostringstream os;
+  std::size_t failed = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k)
+    if (runs[k].status != 0) {
+      os << "\n  " << cases[k].name << " (exit " << runs[k].status << ", log "
+         << dir.path("cases/" + cases[k].name + ".log").string() << ")";
+      ++failed;
+    }
+  if (failed)
+    FE2DEM_FAIL(what << ": " << failed << " of " << cases.size() << " runs failed (outputs kept in "
+                     << dir.staging().string() << "):" << os.str());
 }
 
 }  // namespace fe2dem::cli

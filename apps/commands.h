@@ -38,6 +38,8 @@ int mix(const std::vector<std::string>& args);
 int sweep(const std::vector<std::string>& args);
 /// `fe2dem calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`
 int calibrate(const std::vector<std::string>& args);
+/// `fe2dem compare STUDY.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`
+int compare(const std::vector<std::string>& args);
 /// `fe2dem macro INPUT.yaml --out DIR [--restart CHECKPOINT.h5] [--set KEY=VALUE]... [--petsc OPTIONS] [--threads N] [--quiet]`
 int macro(const std::vector<std::string>& args, const std::string& usage);
 /// `fe2dem probe INPUT.yaml --out DIR [--set KEY=VALUE]... [--quiet]`

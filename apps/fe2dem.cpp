@@ -54,6 +54,11 @@ const char* kUsage =
     "      deck's `material: {include: DIR/camclay.yaml}`), DIR/hardening.csv,\n"
     "      DIR/critical_state.csv, DIR/summary.json. --set changes the calibration file's\n"
     "      values, e.g. --set 'set=[\"sample.generate.count=216\"]' for every run.\n"
+    "  compare STUDY.yaml --out DIR [--jobs N] [--set KEY.PATH=VALUE]... [--quiet]\n"
+    "      One load path in several models (`dem` and `macro` runs: the DEM, Cam Clay\n"
+    "      variants, FE2), each curve against the reference model's: stress at given\n"
+    "      strains, RMS over the loading branch, residual strain. Writes\n"
+    "      DIR/comparison.csv, DIR/summary.json, DIR/cases/NAME.\n"
     "  units-check TABLE.csv [--out REPORT.json]\n"
     "      Recomputes every dimensional value of a parameter table (columns property,\n"
     "      symbol,dimensionless,dimensional,si_unit, e.g. the thesis's Table 6) from its\n"
@@ -144,6 +149,7 @@ int main(int argc, char** argv) {
     if (cmd == "mix") return fe2dem::cli::mix(args);
     if (cmd == "sweep") return fe2dem::cli::sweep(args);
     if (cmd == "calibrate") return fe2dem::cli::calibrate(args);
+    if (cmd == "compare") return fe2dem::cli::compare(args);
     if (cmd == "macro") return fe2dem::cli::macro(args, kUsage);
     if (cmd == "probe") return fe2dem::cli::probe(args, kUsage);
     if (cmd == "mold-check") return fe2dem::cli::mold_check(args);

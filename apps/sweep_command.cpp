@@ -4,18 +4,14 @@
 // and the table of the collected summary values.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "apps/cases.h"
 #include "apps/commands.h"
-#include "macro/fe/deck.h"
 #include "base/clock.h"
 #include "base/error.h"
-#include "micro/io/deck.h"
 #include "base/output.h"
 #include "lab/sweep.h"
 
@@ -39,8 +35,7 @@ std::string csv_field(const nlohmann::json& v) {
 
 int sweep(const std::vector<std::string>& args) {
   std::string file, out;
-  std::vector<std::string> sets;
-  int jobs = -1;
+  std::vector<std::string> sets, jobs_option;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const auto value = [&]() {
@@ -51,10 +46,7 @@ int sweep(const std::vector<std::string>& args) {
     } else if (args[i] == "--set") {
       sets.push_back(value());
     } else if (args[i] == "--jobs") {
-      const std::string v = value();
-      char* end = nullptr;
-      jobs = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-      if (*end != '\0' || jobs < 1) FE2DEM_FAIL("sweep: --jobs '" << v << "': expected a count >= 1");
+      jobs_option.push_back(value());
     } else if (args[i] == "--quiet") {
       quiet = true;
     } else if (!args[i].empty() && args[i][0] != '-' && file.empty()) {
@@ -66,18 +58,8 @@ int sweep(const std::vector<std::string>& args) {
   }
   if (file.empty() || out.empty()) FE2DEM_FAIL("sweep needs SWEEP.yaml and --out DIR");
   const SweepSpec spec = read_sweep(file, sets);
-  // Every case's deck is validated before anything runs.
-  for (const SweepCase& c : spec.cases) {
-    try {
-      if (spec.command == "macro")
-        (void)load_macro_deck(c.deck, c.overrides);
-      else
-        (void)load_deck(c.deck, c.overrides);
-    } catch (const Error& e) {
-      FE2DEM_FAIL("sweep " << file << ", case '" << c.name << "': " << e.what());
-    }
-  }
-  if (jobs < 0) jobs = spec.jobs > 0 ? spec.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  validate_cases(spec.cases, spec.command, "sweep " + file);
+  const int jobs = job_count(&jobs_option, spec.jobs, "sweep");
 
   OutputDir dir(out);
   const std::size_t n = spec.cases.size();

@@ -6,6 +6,7 @@ add_library(fe2dem_lab
   units_check.cpp
   protocols.cpp
   calibration.cpp
+  compare.cpp
   sweep.cpp
 )
 fe2dem_include_root(fe2dem_lab lab)

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+// `fe2dem compare STUDY.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`: one load
+// path in several models (dem or macro runs as child processes, apps/cases.h), their
+// curves compared with a reference model's (lab/compare.h): DIR/comparison.csv and
+// DIR/summary.json.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "apps/cases.h"
+#include "apps/commands.h"
+#include "base/clock.h"
+#include "base/error.h"
+#include "base/format.h"
+#include "base/output.h"
+#include "lab/compare.h"
+
+namespace fe2dem::cli {
+
+namespace {
+
+const char* kCompareUsage = "usage: fe2dem compare STUDY.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]";
+
+std::string cell(const nlohmann::json& v, double scale = 1) {
+  return v.is_number() ? format_number(v.get<double>() * scale, 6) : "";
+}
+
+}  // namespace
+
+int compare(const std::vector<std::string>& args) {
+  const JobArgs j = parse_job_args(args, "compare", kCompareUsage, {"--jobs"});
+  const ComparisonSpec spec = read_comparison(j.input, j.overrides);
+  const auto jo = j.options.find("--jobs");
+  const int jobs = job_count(jo == j.options.end() ? nullptr : &jo->second, spec.jobs, "compare");
+  std::vector<SweepCase> runs;
+  for (const ComparisonModel& m : spec.models) runs.push_back(m.run);
+  validate_cases(runs, "macro", "compare " + j.input);
+  OutputDir dir(j.out);
+  if (!j.quiet)
+    std::printf("[compare] %s: %s, %zu models, %d at a time -> %s\n", j.input.c_str(), spec.title.c_str(),
+                runs.size(), jobs, j.out.c_str());
+  std::fflush(stdout);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<CaseRun> done = run_cases(runs, "macro", dir, jobs, j.quiet ? "" : "compare");
+  require_success(runs, done, dir, "compare " + j.input);
+  std::vector<std::string> names;
+  std::vector<Curve> curves;
+  nlohmann::json models = nlohmann::json::array();
+  for (std::size_t k = 0; k < spec.models.size(); ++k) {
+    const ComparisonModel& m = spec.models[k];
+    names.push_back(m.name);
+    curves.push_back(read_curve(dir.path("cases/" + runs[k].name + "/" + m.curve.file), m.curve));
+    models.push_back({{"name", m.name}, {"command", m.run.command}, {"deck", m.run.deck},
+                      {"overrides", m.run.overrides}, {"folder", "cases/" + runs[k].name},
+                      {"curve", {{"file", m.curve.file}, {"strain", m.curve.strain}, {"stress", m.curve.stress},
+                                 {"scale", m.curve.scale}}},
+                      {"elapsed_s", done[k].seconds}});
+  }
+  const nlohmann::json table = compare_curves(names, curves, spec.reference, spec.strains);
+  {
+    std::ofstream csv(dir.path("comparison.csv"));
+    csv << "model";
+    for (double e : spec.strains) csv << ",stress_at_" << e << "_MPa";
+    csv << ",stress_peak_MPa,residual_strain,rms_over_reference_peak,rms_log_ratio\n";
+    for (const auto& r : table) {
+      csv << r["name"].get<std::string>();
+      for (const auto& v : r["stress_at_strains_Pa"]) csv << "," << cell(v, 1e-6);
+      csv << "," << cell(r["stress_peak_Pa"], 1e-6) << "," << cell(r["residual_strain"]) << ","
+          << cell(r["rms_over_reference_peak"]) << "," << cell(r["rms_log_ratio"]) << "\n";
+    }
+  }
+  write_json(dir.path("summary.json"),
+             {{"fe2dem_version", FE2DEM_VERSION}, {"study_file", j.input}, {"title", spec.title},
+              {"reference", spec.models[spec.reference].name}, {"strains", spec.strains}, {"models", models},
+              {"table", table}, {"jobs", jobs}, {"elapsed_s", seconds_since(t0)}});
+  dir.commit();
+  if (!j.quiet) {
+    std::printf("[compare] %s; reference %s\n%-34s", spec.title.c_str(), spec.models[spec.reference].name.c_str(),
+                "model");
+    for (double e : spec.strains) std::printf(" %9s", ("e=" + cell(e)).c_str());
+    std::printf(" %9s %9s %9s %9s\n", "peak", "residual", "rms/peak", "rms log");
+    for (const auto& r : table) {
+      std::printf("%-34s", r["name"].get<std::string>().c_str());
+      for (const auto& v : r["stress_at_strains_Pa"]) std::printf(" %9s", cell(v, 1e-6).c_str());
+      std::printf(" %9s %9s %9s %9s\n", cell(r["stress_peak_Pa"], 1e-6).c_str(), cell(r["residual_strain"]).c_str(),
+                  cell(r["rms_over_reference_peak"]).c_str(), cell(r["rms_log_ratio"]).c_str());
+    }
+    std::printf("[compare] stresses in MPa; table %s/comparison.csv, summary.json (%.0f s)\n", j.out.c_str(),
+                seconds_since(t0));
+  }
+  return 0;
+}
+
+}  // namespace fe2dem::cli

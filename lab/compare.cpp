@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+#include "lab/compare.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "base/csv_table.h"
+#include "base/error.h"
+#include "base/input.h"
+
+namespace fe2dem {
+
+namespace {
+
+std::size_t peak_index(const Curve& c) {
+  return static_cast<std::size_t>(std::max_element(c.strain.begin(), c.strain.end()) - c.strain.begin());
+}
+
+/// The stress at strain e on the loading branch (rows 0..peak), NaN outside it.
+double loading_stress(const Curve& c, std::size_t peak, double e) {
+  for (std::size_t i = 1; i <= peak; ++i) {
+    const double a = c.strain[i - 1], b = c.strain[i];
+    if (a <= e && e <= b) return b > a ? c.stress[i - 1] + (c.stress[i] - c.stress[i - 1]) * (e - a) / (b - a) : c.stress[i];
+  }
+  return c.strain.empty() || e != c.strain[0] ? NAN : c.stress[0];
+}
+
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+}  // namespace
+
+Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec) {
+  const CsvTable t = CsvTable::read(csv.string());
+  const int ce = t.column(spec.strain);
+  std::vector<int> cs;
+  for (const std::string& s : spec.stress) cs.push_back(t.column(s));
+  Curve c;
+  for (const auto& r : t.rows()) {
+    const double e = std::strtod(t.cell(r, ce).c_str(), nullptr);
+    double s = 0;
+    for (int k : cs) s += std::strtod(t.cell(r, k).c_str(), nullptr);
+    s *= spec.scale / double(cs.size());
+    if (!std::isfinite(e) || !std::isfinite(s)) continue;
+    c.strain.push_back(e);
+    c.stress.push_back(s);
+  }
+  FE2DEM_CHECK(c.strain.size() >= 2, csv.string() << ": fewer than 2 rows with a finite " << spec.strain << " and stress");
+  return c;
+}
+
+nlohmann::json compare_curves(const std::vector<std::string>& names, const std::vector<Curve>& curves,
+                              std::size_t reference, const std::vector<double>& strains) {
+  FE2DEM_CHECK(reference < curves.size() && names.size() == curves.size(), "compare: no reference model");
+  const Curve& ref = curves[reference];
+  const std::size_t rpk = peak_index(ref);
+  const double ref_peak_stress = *std::max_element(ref.stress.begin(), ref.stress.begin() + rpk + 1);
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t m = 0; m < curves.size(); ++m) {
+    const Curve& c = curves[m];
+    const std::size_t pk = peak_index(c);
+    const double peak = *std::max_element(c.stress.begin(), c.stress.begin() + pk + 1);
+    nlohmann::json j = {{"name", names[m]}, {"strain_max", c.strain[pk]}, {"stress_peak_Pa", peak}};
+    nlohmann::json at = nlohmann::json::array(), rel = nlohmann::json::array();
+    for (double e : strains) {
+      const double s = loading_stress(c, pk, e), r = loading_stress(ref, rpk, e);
+      at.push_back(number(s));
+      rel.push_back(number(s / r - 1));
+    }
+    j["stress_at_strains_Pa"] = at;
+    j["relative_to_reference_at_strains"] = rel;
+    // Residual strain: the first unloading record at or below 1e-3 of the peak stress.
+    double residual = NAN;
+    for (std::size_t i = pk + 1; i < c.strain.size(); ++i)
+      if (c.stress[i] <= 1e-3 * peak) {
+        const double a = c.stress[i - 1], b = c.stress[i], t = 1e-3 * peak;
+        residual = a > b ? c.strain[i - 1] + (c.strain[i] - c.strain[i - 1]) * (a - t) / (a - b) : c.strain[i];
+        break;
+      }
+    j["residual_strain"] = number(residual);
+    // Against the reference at its loading records.
+    double s2 = 0, l2 = 0;
+    int n = 0, nl = 0;
+    for (std::size_t i = 0; i <= rpk; ++i) {
+      const double s = loading_stress(c, pk, ref.strain[i]);
+      if (!std::isfinite(s)) continue;
+      s2 += (s - ref.stress[i]) * (s - ref.stress[i]);
+      ++n;
+      if (s > 1e-3 * peak && ref.stress[i] > 1e-3 * ref_peak_stress) {
+        const double l = std::log(s / ref.stress[i]);
+        l2 += l * l;
+        ++nl;
+      }
+    }
+    j["rms_over_reference_peak"] = number(n ? std::sqrt(s2 / n) / ref_peak_stress : NAN);
+    j["rms_log_ratio"] = number(nl ? std::sqrt(l2 / nl) : NAN);
+    j["records_compared"] = n;
+    out.push_back(j);
+  }
+  return out;
+}
+
+ComparisonSpec read_comparison(const std::string& file, const std::vector<std::string>& overrides) {
+  namespace fs = std::filesystem;
+  InputMap root = InputMap::load(file, overrides);
+  ComparisonSpec spec;
+  spec.file = file;
+  spec.title = root.string("title");
+  const std::string reference = root.string("reference");
+  if (root.has("strains"))
+    for (const std::string& t : root.strings("strains")) {
+      char* end = nullptr;
+      const double e = std::strtod(t.c_str(), &end);
+      if (end == t.c_str() || *end != '\0' || !std::isfinite(e)) root.fail("strains", "a list of strains (numbers)");
+      spec.strains.push_back(e);
+    }
+  const std::vector<std::string> common = root.has("set") ? root.strings("set") : std::vector<std::string>{};
+  spec.jobs = static_cast<int>(root.integer("jobs", 0, 1024, 0));
+  const fs::path base = fs::path(file).parent_path();
+  bool found = false;
+  for (InputMap& m : root.map_list("models")) {
+    ComparisonModel cm;
+    cm.name = m.string("name");
+    if (cm.name.empty() || cm.name.find(',') != std::string::npos)
+      m.fail("name", "a non-empty name without commas (it labels the rows of comparison.csv)");
+    for (const ComparisonModel& o : spec.models)
+      if (o.name == cm.name) m.fail("name", "a name no other model has ('" + cm.name + "' is used twice)");
+    cm.run.command = m.choice("command", {"dem", "macro"}, "macro");
+    const std::string given = m.string("deck");
+    fs::path p = given;
+    if (p.is_relative()) p = (base / p).lexically_normal();
+    if (!fs::exists(p)) m.fail("deck", "a deck file (" + p.string() + " does not exist)");
+    cm.run.deck = p.string();
+    cm.run.overrides = m.has("set") ? m.strings("set") : std::vector<std::string>{};
+    cm.run.overrides.insert(cm.run.overrides.end(), common.begin(), common.end());
+    std::string folder;
+    for (char ch : cm.name) folder += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    cm.run.name = std::to_string(spec.models.size() + 1) + "_" + folder;
+    cm.run.parameters["model"] = cm.name;
+    InputMap c = m.map("curve");
+    cm.curve.file = c.string("file");
+    cm.curve.strain = c.string("strain");
+    cm.curve.stress = c.is_scalar("stress") ? std::vector<std::string>{c.string("stress")} : c.strings("stress");
+    cm.curve.scale = c.number("scale", dims::none, Range::any(), 1.0);
+    c.finish();
+    m.finish();
+    if (cm.name == reference) {
+      spec.reference = spec.models.size();
+      found = true;
+    }
+    spec.models.push_back(cm);
+  }
+  if (!found) root.fail("reference", "the name of one of the models");
+  root.finish();
+  return spec;
+}
+
+}  // namespace fe2dem

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The same load path in several models (the DEM, Cam Clay variants, FE²): each model's
+// stress-strain curve read from its run's CSV, compared with a reference model's on the
+// loading branch (stress at given strains, RMS over the branch, relative and in log) and
+// on the unloading branch (the residual strain where the stress has gone). The runs are
+// made by the caller (`fe2dem compare`); this is the arithmetic, checked on any curves.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "lab/sweep.h"
+
+namespace fe2dem {
+
+/// A stress-strain curve, compression positive, in the order of the run: loading up to the
+/// largest strain, unloading after it.
+struct Curve {
+  std::vector<double> strain, stress;
+};
+
+/// Which columns of which CSV make a model's curve: stress = scale x the mean of the
+/// `stress` columns.
+struct CurveSpec {
+  std::string file;
+  std::string strain;
+  std::vector<std::string> stress;
+  double scale = 1;
+};
+
+/// Reads a curve; throws fe2dem::Error naming the file and a missing column.
+Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec);
+
+/// Per model: the peak stress and strain, the stress at `strains` on the loading branch
+/// (null outside it), the residual strain (unloading: where the stress first falls to
+/// 1e-3 of the peak, interpolated; null if it never does), and against the reference
+/// (models[reference]) at the reference's loading records within both branches: the RMS
+/// of the stress difference over the reference's peak, the RMS of ln(stress ratio) where
+/// both exceed 1e-3 of their peaks, and the relative difference at `strains`.
+nlohmann::json compare_curves(const std::vector<std::string>& names, const std::vector<Curve>& curves,
+                              std::size_t reference, const std::vector<double>& strains);
+
+struct ComparisonModel {
+  std::string name;
+  SweepCase run;  ///< its run (command dem or macro, deck, overrides)
+  CurveSpec curve;
+};
+
+struct ComparisonSpec {
+  std::string file, title;
+  std::vector<ComparisonModel> models;
+  std::size_t reference = 0;
+  std::vector<double> strains;
+  int jobs = 0;
+};
+
+/// Reads a comparison file (docs/compare.md): `title`, `reference` (a model's name),
+/// `strains`, `models: [{name, command: dem | macro, deck, set, curve: {file, strain,
+/// stress, scale}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
+/// change the file's own values. Throws fe2dem::Error naming file, line, key and value.
+ComparisonSpec read_comparison(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace fe2dem

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+// Curve comparison (lab/compare.h) on curves with known answers: loading sigma = A e^2 to
+// e = 0.2, linear unloading at slope S; a model 10 % stiffer on loading, on another grid,
+// unloading at 2 S; and the comparison file's errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "base/error.h"
+#include "lab/compare.h"
+
+namespace fe2dem {
+namespace {
+
+Curve curve(double A, double S, double h) {
+  Curve c;
+  const int n = static_cast<int>(std::lround(0.2 / h));
+  for (int i = 0; i <= n; ++i) {
+    const double e = 0.2 * i / n;
+    c.strain.push_back(e);
+    c.stress.push_back(A * e * e);
+  }
+  const double top = A * 0.04;
+  for (double e = 0.2 - h; e > 0.2 - top / S - 0.02; e -= h) {
+    c.strain.push_back(e);
+    c.stress.push_back(top - S * (0.2 - e));  // on through zero, as an adhesive sample pulls
+  }
+  return c;
+}
+
+TEST(Compare, StressesRmsAndResidualStrainsOfKnownCurves) {
+  const double A = 2.5e8, S = 2e8;
+  const std::vector<Curve> curves = {curve(A, S, 1e-3), curve(1.1 * A, 2 * S, 7e-4)};
+  const std::vector<double> strains = {0.05, 0.1, 0.15, 0.2};
+  const nlohmann::json t = compare_curves({"reference", "model"}, curves, 0, strains);
+  ASSERT_EQ(t.size(), 2u);
+  const nlohmann::json& r = t[0];
+  const nlohmann::json& m = t[1];
+  for (std::size_t k = 0; k < strains.size(); ++k) {
+    const double e = strains[k];
+    EXPECT_NEAR(r["stress_at_strains_Pa"][k].get<double>(), A * e * e, 1e-9 * A * e * e);
+    // Linear interpolation of c e^2 on a grid of 7e-4: at most c h^2 / 4 off.
+    EXPECT_NEAR(m["stress_at_strains_Pa"][k].get<double>(), 1.1 * A * e * e, 1.1 * A * 7e-4 * 7e-4 / 4);
+    EXPECT_NEAR(m["relative_to_reference_at_strains"][k].get<double>(), 0.1, 1e-4);
+  }
+  EXPECT_NEAR(r["rms_over_reference_peak"].get<double>(), 0.0, 1e-12);
+  // RMS of 0.1 A e_i^2 over the reference's loading records e_i = 0, 0.001, ..., 0.2.
+  double s2 = 0;
+  for (int i = 0; i <= 200; ++i) s2 += std::pow(0.1 * A * std::pow(0.001 * i, 2), 2);
+  EXPECT_NEAR(m["rms_over_reference_peak"].get<double>(), std::sqrt(s2 / 201) / (A * 0.04), 1e-4);
+  EXPECT_NEAR(m["rms_log_ratio"].get<double>(), std::log(1.1), 1e-3);
+  // Residual strain: where the unloading line reaches 1e-3 of the peak.
+  EXPECT_NEAR(r["residual_strain"].get<double>(), 0.2 - 0.999 * A * 0.04 / S, 1e-12);
+  EXPECT_NEAR(m["residual_strain"].get<double>(), 0.2 - 0.999 * 1.1 * A * 0.04 / (2 * S), 1e-12);
+  EXPECT_NEAR(m["stress_peak_Pa"].get<double>(), 1.1 * A * 0.04, 1e-6);
+}
+
+TEST(Compare, AStudyFileIsValidated) {
+  const auto dir = std::filesystem::temp_directory_path() / "fe2dem_compare_study";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "deck.yaml") << "# a deck\n";
+  const auto refused = [&](const std::string& text, const std::string& needle) {
+    std::ofstream(dir / "study.yaml") << text;
+    try {
+      (void)read_comparison((dir / "study.yaml").string());
+      ADD_FAILURE() << "accepted " << needle;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("study.yaml"), std::string::npos) << e.what();
+    }
+  };
+  const std::string model = "  - {name: a, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n";
+  refused("title: t\nreference: b\nmodels:\n" + model, "reference");
+  refused("title: t\nreference: a\nmodels:\n" + model + model, "used twice");
+  refused("title: t\nreference: a\nmodels:\n  - {name: a, deck: none.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
+          "none.yaml");
+  refused("title: t\nreference: a\nmodels:\n  - {name: a, command: probe, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
+          "command");
+  refused("title: t\nreference: a\nstrains: [0.1, x]\nmodels:\n" + model, "strains");
+  refused("title: t\nreference: a, b\nmodels:\n  - {name: 'a, b', deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
+          "without commas");
+}
+
+}  // namespace
+}  // namespace fe2dem
