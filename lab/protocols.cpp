@@ -260,7 +260,7 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
     lnv.push_back(std::log(1 - eps[i]));
     pk.push_back((1 - eps[i]) * p[i]);
   }
-  if (lnv.size() >= 4 && pk.back() < pk.front()) {
+  if (lnv.size() >= 4 && pk.front() > 0 && pk.back() < pk.front()) {
     const PorousFit f = fit_porous_unloading(lnv, pk);
     nlohmann::json pj = {{"kappa_hat", f.kappa_hat},
                          {"tensile_limit_Pa", f.tensile_limit},
