@@ -2,7 +2,6 @@
 #include "lab/calibration.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -52,12 +51,6 @@ nlohmann::json mean_table(const std::vector<nlohmann::json>& tables, int points,
           {"p_c_Pa_per_seed", per}};
 }
 
-std::string folder_safe(std::string s) {
-  for (char& c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
-  return s;
-}
-
 }  // namespace
 
 CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides) {
@@ -66,14 +59,6 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
   CalibrationSpec spec;
   spec.file = file;
   const fs::path base = fs::path(file).parent_path();
-  const auto deck_of = [&](InputMap& m) {
-    const std::string given = m.string("deck");
-    fs::path p = given;
-    if (p.is_relative()) p = (base / p).lexically_normal();
-    if (!fs::exists(p))
-      FE2DEM_FAIL(m.file() << ": " << m.path() << ".deck = '" << given << "': no such file (" << p.string() << ")");
-    return p.string();
-  };
   const std::vector<std::string> common = root.has("set") ? root.strings("set") : std::vector<std::string>{};
   InputMap seeds = root.map("seeds");
   const std::string seed_key = seeds.string("key");
@@ -82,11 +67,11 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
   seeds.finish();
 
   InputMap h = root.map("hydrostatic");
-  const std::string hdeck = deck_of(h);
+  const std::string hdeck = deck_path(h, base);
   const std::vector<std::string> hset = h.has("set") ? h.strings("set") : std::vector<std::string>{};
   h.finish();
   InputMap t = root.map("triaxial");
-  const std::string tdeck = deck_of(t);
+  const std::string tdeck = deck_path(t, base);
   const std::vector<std::string> tset = t.has("set") ? t.strings("set") : std::vector<std::string>{};
   const std::vector<std::string> keys = t.strings("confinement_keys");
   spec.confinements = t.strings("confinements");

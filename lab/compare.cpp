@@ -2,7 +2,6 @@
 #include "lab/compare.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -127,16 +126,10 @@ ComparisonSpec read_comparison(const std::string& file, const std::vector<std::s
     for (const ComparisonModel& o : spec.models)
       if (o.name == cm.name) m.fail("name", "a name no other model has ('" + cm.name + "' is used twice)");
     cm.run.command = m.choice("command", {"dem", "macro"}, "macro");
-    const std::string given = m.string("deck");
-    fs::path p = given;
-    if (p.is_relative()) p = (base / p).lexically_normal();
-    if (!fs::exists(p)) m.fail("deck", "a deck file (" + p.string() + " does not exist)");
-    cm.run.deck = p.string();
+    cm.run.deck = deck_path(m, base);
     cm.run.overrides = m.has("set") ? m.strings("set") : std::vector<std::string>{};
     cm.run.overrides.insert(cm.run.overrides.end(), common.begin(), common.end());
-    std::string folder;
-    for (char ch : cm.name) folder += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-    cm.run.name = std::to_string(spec.models.size() + 1) + "_" + folder;
+    cm.run.name = std::to_string(spec.models.size() + 1) + "_" + folder_safe(cm.name);
     cm.run.parameters["model"] = cm.name;
     InputMap c = m.map("curve");
     cm.curve.file = c.string("file");

@@ -180,6 +180,12 @@ PorousFit fit_porous_unloading(const std::vector<double>& x, const std::vector<d
 
 namespace {
 
+/// The running maxima of v, starting from `from`: a branch made monotone.
+std::vector<double> running_max(std::vector<double> v, double from) {
+  for (double& x : v) x = from = std::max(from, x);
+  return v;
+}
+
 /// `points` rows of a hardening table equally spaced in plastic strain up to epl[peak]:
 /// the first loading row reaching each target, interpolated (epl non-decreasing), and for
 /// the first point the last row without plastic strain (the elastic limit). Written
@@ -239,12 +245,10 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
 
   // Plastic volumetric strain on the loading branch, made monotone (running maxima) so
   // the hardening table is strictly increasing, as Cam Clay requires.
-  std::vector<double> epl(peak + 1), pc(peak + 1);
-  for (std::size_t i = 0; i <= peak; ++i) {
-    const double e = elastic_known ? eps[i] - (p[i] - p0) / k_unload : eps[i];
-    epl[i] = std::max(i ? epl[i - 1] : 0.0, std::max(e, 0.0));
-    pc[i] = std::max(i ? pc[i - 1] : p0, p[i]);
-  }
+  std::vector<double> epl(peak + 1);
+  for (std::size_t i = 0; i <= peak; ++i) epl[i] = elastic_known ? eps[i] - (p[i] - p0) / k_unload : eps[i];
+  epl = running_max(epl, 0.0);
+  const std::vector<double> pc = running_max({p.begin(), p.begin() + std::ptrdiff_t(peak) + 1}, p0);
   {
     CsvWriter out(csv, {"volumetric_strain", "pressure_Pa", "plastic_volumetric_strain", "unloading"});
     for (std::size_t i = 0; i < n; ++i)
@@ -275,16 +279,16 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
     }
     if (!porous_hardening_csv.empty()) {
       // Log compaction less the porous elastic part, relative to the stage's start.
-      const double pt = f.tensile_limit, pk0 = p0;
-      std::vector<double> lepl(peak + 1), lpc(peak + 1), leps(peak + 1);
+      const double pt = f.tensile_limit;
+      std::vector<double> lepl(peak + 1), tau(peak + 1), leps(peak + 1);
       for (std::size_t i = 0; i <= peak; ++i) {
-        const double J = 1 - eps[i], tau = J * p[i];
+        const double J = 1 - eps[i];
+        tau[i] = J * p[i];
         leps[i] = -std::log(J);
-        const double e = leps[i] - f.kappa_hat * std::log(std::max(tau + pt, 1e-300) / (pk0 + pt));
-        lepl[i] = std::max(i ? lepl[i - 1] : 0.0, std::max(e, 0.0));
-        lpc[i] = std::max(i ? lpc[i - 1] : pk0, tau);
+        lepl[i] = leps[i] - f.kappa_hat * std::log(std::max(tau[i] + pt, 1e-300) / (p0 + pt));
       }
-      pj["hardening_table"] = write_hardening_table(lepl, lpc, leps, peak, points, porous_hardening_csv);
+      pj["hardening_table"] = write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak,
+                                                    points, porous_hardening_csv);
       pj["hardening_measures"] = "log_kirchhoff";
     }
     j["porous_elasticity"] = pj;

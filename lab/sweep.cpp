@@ -37,13 +37,21 @@ std::string label_of(const std::string& keys) {
   return br == std::string::npos ? leaf : leaf.substr(0, br);
 }
 
+}  // namespace
+
 std::string folder_safe(std::string s) {
   for (char& c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_' || c == '=')) c = '_';
   return s;
 }
 
-}  // namespace
+std::string deck_path(InputMap& m, const std::filesystem::path& base) {
+  const std::string given = m.string("deck");
+  fs::path p = given;
+  if (p.is_relative()) p = (base / p).lexically_normal();
+  if (!fs::exists(p)) m.fail("deck", "a deck file (" + p.string() + " does not exist)");
+  return p.string();
+}
 
 SweepSpec read_sweep(const std::string& file, const std::vector<std::string>& extra) {
   YAML::Node root;

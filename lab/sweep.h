@@ -5,6 +5,7 @@
 // collected into one table. The runner (apps/) executes the cases as separate processes,
 // several at a time; every case is a sequential run, so the results do not depend on how
 // many run at once.
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,6 +34,15 @@ struct SweepSpec {
 /// the same grid value (e.g. a stage's duration and its wall period). `extra` overrides are added to every case after
 /// the file's own (e.g. the sizes a test uses). Throws fe2dem::Error naming file, line, key.
 SweepSpec read_sweep(const std::string& file, const std::vector<std::string>& extra = {});
+
+/// A run's folder name from free text: characters other than letters, digits and . - _ =
+/// become '_'.
+std::string folder_safe(std::string s);
+
+class InputMap;
+/// The deck named by key `deck` of `m`, relative to `base` (the folder of the file that
+/// names it); throws fe2dem::Error naming the file, key and value when it does not exist.
+std::string deck_path(InputMap& m, const std::filesystem::path& base);
 
 /// A value of a run summary by path: "final.volume_fraction", "stages[-1].solid.solid",
 /// "stages[compaction].compaction.stress_bottom_max_Pa" (a stage by index or by name).
