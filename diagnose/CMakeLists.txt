@@ -4,6 +4,7 @@ add_library(fe2dem_diagnose
   forward_model.cpp
   mechanisms.cpp
   fit.cpp
+  model_noise.cpp
   structure.cpp
   diagnose.cpp
   outputs.cpp

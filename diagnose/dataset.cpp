@@ -217,11 +217,14 @@ DiagnosisSettings read_diagnosis_settings(InputMap& m, const std::string& base) 
   s.box = m.number("box", dims::length, Range::positive(), s.box);
   s.particles_per_box = static_cast<int>(m.integer("particles_per_box", 8, 1000000, s.particles_per_box));
   s.loading_time = m.number("loading_time", dims::none, Range::positive(), s.loading_time);
+  if (m.has("seed")) s.seed = static_cast<std::uint64_t>(m.integer("seed", 0, (1LL << 62)));
+  s.initial_state = m.choice("initial_state", {"auto", "volume_fraction", "stamp_pressure"}, s.initial_state);
   s.stress_floor = m.number("stress_floor", dims::none, Range{0, 1, false, true}, s.stress_floor);
   s.max_evaluations = static_cast<int>(m.integer("max_evaluations", 4, 100000, s.max_evaluations));
   if (m.has("candidates")) s.candidates = m.strings("candidates");
   s.heldout_fraction = m.number("heldout_fraction", dims::none, Range{0.05, 0.5}, s.heldout_fraction);
   s.threads = static_cast<int>(m.integer("threads", 0, 256, 0));
+  s.noise_replicates = static_cast<int>(m.integer("noise_replicates", 0, 64, s.noise_replicates));
   m.finish();
   return s;
 }
@@ -291,16 +294,33 @@ void check_consistency(const MeasuredTest& t, std::vector<Finding>& out) {
         "strain rate " + fmt(t.strain_rate) + " 1/s, press speed / l0 = " + fmt(from_v) + " 1/s");
   }
   if (t.has_time) {
+    // A constant-speed press has one strain rate, which must be the stated one; a press
+    // whose speed varies (a sinusoidal or servo press) has a range, which must hold it.
     std::vector<double> rates;
-    for (std::size_t k = 1; k < t.points.size(); ++k) {
-      const MeasuredPoint &p = t.points[k], &q = t.points[k - 1];
-      if (p.branch == 0 && q.branch == 0 && p.time > q.time) rates.push_back((p.strain - q.strain) / (p.time - q.time));
+    double t_first = NAN, t_peak = NAN, e_first = 0, e_peak = 0;
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      const MeasuredPoint& p = t.points[k];
+      if (p.branch != 0) break;
+      if (k == 0) t_first = p.time, e_first = p.strain;
+      t_peak = p.time, e_peak = p.strain;
+      const MeasuredPoint& q = t.points[k ? k - 1 : 0];
+      if (k > 0 && p.time > q.time) rates.push_back((p.strain - q.strain) / (p.time - q.time));
     }
-    if (!rates.empty()) {
-      std::nth_element(rates.begin(), rates.begin() + rates.size() / 2, rates.end());
-      const double med = rates[rates.size() / 2];
-      add("time_vs_rate", std::abs(med / t.strain_rate - 1) <= 0.1,
-          "median d(strain)/dt on loading " + fmt(med) + " 1/s vs the stated " + fmt(t.strain_rate) + " 1/s");
+    if (rates.size() >= 3 && t_peak > t_first) {
+      std::sort(rates.begin(), rates.end());
+      const auto quantile = [&](double f) { return rates[static_cast<std::size_t>(f * (rates.size() - 1))]; };
+      const double med = quantile(0.5), lo = quantile(0.1), hi = quantile(0.9);
+      const double mean = (e_peak - e_first) / (t_peak - t_first);
+      if (lo > 0 && hi / lo <= 1.3) {
+        add("time_vs_rate", std::abs(med / t.strain_rate - 1) <= 0.1,
+            "median d(strain)/dt on loading " + fmt(med) + " 1/s vs the stated " + fmt(t.strain_rate) + " 1/s");
+      } else {
+        const bool within = t.strain_rate >= 0.9 * std::min(mean, std::max(lo, 0.0)) && t.strain_rate <= 1.1 * hi;
+        add("time_vs_rate", within,
+            "the press speed varies along the loading (d(strain)/dt from " + fmt(lo) + " to " + fmt(hi) +
+                " 1/s, 10th to 90th percentile; mean " + fmt(mean) + " 1/s); the stated " + fmt(t.strain_rate) +
+                " 1/s lies " + (within ? "within" : "outside") + " that range. The model follows the time column");
+      }
     }
   }
   // The stop: the press's force limit.

@@ -11,6 +11,7 @@
 // conservation nu l in a rigid mold, strain from heights vs printed strain, printed
 // compaction, strain rate vs press speed / l0, the stop at the press's force limit) are
 // collected as findings, never silently fixed.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,13 +70,20 @@ struct Finding {
 struct DiagnosisSettings {
   std::string model;           ///< DEM deck (preparation stage) of the forward model
   double box = 0.05;           ///< model box cross-section side, m
-  int particles_per_box = 216; ///< particles in a cube of side `box` (count ~ height)
+  int particles_per_box = 100; ///< particles in a cube of side `box` (count ~ height)
+  /// How each test's model sample starts: "auto" (swelled to the stated nu0 when that
+  /// carries no more than twice the stamp pressure, else at the stamp pressure),
+  /// "volume_fraction" (always swelled to nu0) or "stamp_pressure" (the model deck's stage).
+  std::string initial_state = "auto";
+  std::optional<std::uint64_t> seed;  ///< packing seed of the model samples (unset: the model deck's)
+  std::string key = "diagnosis";      ///< the block these settings come from, for messages
   double loading_time = 1.0;   ///< duration of the model's loading, in the model deck's time unit
   double stress_floor = 0.02;  ///< c / peak: residuals ln((model + c)/(measured + c)) are relative above c
   int max_evaluations = 60;    ///< forward-model evaluations per candidate fit
   std::vector<std::string> candidates;  ///< mechanisms to try (empty: every registered one)
   double heldout_fraction = 0.2;  ///< share of each curve held out (whole strain blocks)
   int threads = 0;             ///< forward runs at once (0: one per core)
+  int noise_replicates = 4;    ///< further packings the fitted baseline runs on, for the model's own scatter (0: none)
 };
 
 struct Dataset {

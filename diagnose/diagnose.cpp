@@ -7,8 +7,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <ostream>
+#include <array>
 #include <set>
 #include <sstream>
 
@@ -16,6 +18,7 @@
 #include "diagnose/fit.h"
 #include "diagnose/forward_model.h"
 #include "diagnose/mechanisms.h"
+#include "diagnose/model_noise.h"
 #include "diagnose/outputs.h"
 #include "diagnose/structure.h"
 #include "base/clock.h"
@@ -44,7 +47,33 @@ std::string separating_design(const std::string& c) {
   return "a test varying " + c;
 }
 
-std::string separating_test(const Mechanism& a, const Mechanism& b) {
+// Whether the dataset already has the test separating_design(c) asks for: the force on
+// both platens, an unloading branch, or two tests that differ in c alone (strain rate,
+// l0/D or temperature, the other two equal).
+bool varied_in(const std::string& c, const Dataset& d) {
+  const auto key = [](const MeasuredTest& t) {
+    return std::array<long, 3>{std::lround(100 * std::log(t.strain_rate)), std::lround(100 * std::log(t.slenderness())),
+                               std::lround(10 * t.temperature)};
+  };
+  const int which = c == covariate::rate ? 0 : c == covariate::slenderness ? 1 : c == covariate::temperature ? 2 : -1;
+  for (std::size_t i = 0; i < d.tests.size(); ++i) {
+    const MeasuredTest& a = d.tests[i];
+    if (a.points.empty()) continue;
+    if (c == covariate::platen && a.has_other_platen) return true;
+    if (c == covariate::branch && a.has_unloading) return true;
+    if (which < 0) continue;
+    for (std::size_t j = i + 1; j < d.tests.size(); ++j) {
+      if (d.tests[j].points.empty()) continue;
+      const auto ka = key(a), kb = key(d.tests[j]);
+      bool alone = ka[which] != kb[which];
+      for (int k = 0; k < 3; ++k) alone = alone && (k == which || ka[k] == kb[k]);
+      if (alone) return true;
+    }
+  }
+  return false;
+}
+
+std::string separating_test(const Mechanism& a, const Mechanism& b, const Dataset& d) {
   const auto ca = a.covariates(), cb = b.covariates();
   std::vector<std::string> only_a, only_b;
   for (const auto& c : ca)
@@ -53,11 +82,21 @@ std::string separating_test(const Mechanism& a, const Mechanism& b) {
     if (std::find(ca.begin(), ca.end(), c) == ca.end()) only_b.push_back(c);
   std::ostringstream os;
   os << "to separate " << a.name() << " from " << b.name() << ": ";
-  std::vector<std::string> ways;
-  for (const auto& c : only_a) ways.push_back(separating_design(c) + " (only " + a.name() + " responds to it)");
-  for (const auto& c : only_b) ways.push_back(separating_design(c) + " (only " + b.name() + " responds to it)");
-  if (ways.empty()) return os.str() + "no covariate tells them apart; compare their fitted parameters with independent measurements";
+  std::vector<std::string> ways, present;
+  const auto add = [&](const std::string& c, const Mechanism& m) {
+    (varied_in(c, d) ? present : ways).push_back(separating_design(c) + " (only " + m.name() + " responds to it)");
+  };
+  for (const auto& c : only_a) add(c, a);
+  for (const auto& c : only_b) add(c, b);
+  if (ways.empty() && present.empty())
+    return os.str() + "no covariate tells them apart; compare their fitted parameters with independent measurements";
   for (std::size_t k = 0; k < ways.size(); ++k) os << (k ? "; or " : "") << ways[k];
+  if (!present.empty()) {
+    os << (ways.empty() ? "" : ". ") << "The data already have ";
+    for (std::size_t k = 0; k < present.size(); ++k) os << (k ? "; and " : "") << present[k];
+    os << ", and it does not tell them apart at this noise and model size: a larger model (diagnosis.particles_per_box)"
+          " or replicate tests would";
+  }
   return os.str();
 }
 
@@ -93,9 +132,29 @@ class DiagnosisJob {
   void fit_candidates();
   void continue_nested_fits();
   void refit_baseline();
+  void restart_from_final_baseline();
+  void estimate_noise();
   void select();
   double gain(const Fit& f) const { return 1.0 - f.best.heldout_rmse_rel / base_.best.heldout_rmse_rel; }
-  bool significant(const Fit& f) const { return base_.bic - f.bic >= kSignificantBic && gain(f) >= kSignificantGain; }
+  // Beats the baseline on the diagnosis's own packing (BIC and held-out gain) ...
+  bool screened(const Fit& f) const { return base_.bic - f.bic >= kSignificantBic && gain(f) >= kSignificantGain; }
+  // ... and, where the model's noise was estimated, on the further packings too.
+  bool significant(const Fit& f) const {
+    if (!screened(f)) return false;
+    const auto it = replicated_.find(&f);
+    return it == replicated_.end() ||
+           (it->second.mean >= kSignificantGain && it->second.mean - 2 * it->second.std_error > 0);
+  }
+  void replicate_candidates();
+  nlohmann::json replicated_json(const Fit& f) const;
+  // The size rule: particles per box that bring the packing scatter to kSizeScatter
+  // (it falls as 1/sqrt(N)); the current count when it is there already.
+  int recommended_particles_per_box() const {
+    const int now = d_.settings.particles_per_box;
+    return noise_.scatter_rms <= kSizeScatter
+               ? now
+               : static_cast<int>(std::ceil(now * std::pow(noise_.scatter_rms / kSizeScatter, 2)));
+  }
   void write_candidates_csv() const;
   void summarize_fits();
   void summarize_model();
@@ -122,6 +181,9 @@ class DiagnosisJob {
   nlohmann::json skipped_ = nlohmann::json::object();
   ResidualStructure structure_;
   Selection sel_;
+  ModelNoise noise_;
+  double sigma_e_ = NAN;                   ///< the measurement's scatter the baseline's likelihood fits
+  std::map<const Fit*, ReplicatedGain> replicated_;  ///< screened candidates on the further packings
   nlohmann::json particles_ = nlohmann::json::object();  ///< per test with a curve
 };
 
@@ -239,6 +301,62 @@ void DiagnosisJob::refit_baseline() {
   }
 }
 
+// A candidate contains the baseline (its mechanism at its neutral values), so it can do no
+// worse than the final baseline: one that ends worse started from an earlier baseline
+// optimum and is searched again from the final one.
+void DiagnosisJob::restart_from_final_baseline() {
+  const std::size_t nb = base_c_.params.size();
+  for (Fit& f : fits_) {
+    if (f.best.sse <= base_.best.sse) continue;
+    std::vector<double> full(base_.best.values.begin(), base_.best.values.end());
+    bool neutral = true;
+    for (std::size_t i = nb; i < f.candidate.params.size(); ++i) {
+      neutral = neutral && std::isfinite(f.candidate.params[i].neutral);
+      full.push_back(f.candidate.params[i].neutral);
+    }
+    if (!neutral) continue;
+    if (log_) *log_ << "[diagnose] " << f.candidate.name << " again from the final baseline" << std::endl;
+    Fit again = fit_candidate(*ev_, f.candidate, base_.best.values, std::max(8, d_.settings.max_evaluations / 2), log_,
+                              {full}, false);
+    again.evaluations += f.evaluations;
+    if (again.best.sse < f.best.sse) f = std::move(again);
+    else f.evaluations = again.evaluations;
+  }
+}
+
+// The model's own scatter at the fitted baseline (other packings), then every fit's BIC
+// with the model's variance added to the measurement's.
+void DiagnosisJob::estimate_noise() {
+  const int k = d_.settings.noise_replicates;
+  if (k == 0) return;
+  noise_ = estimate_model_noise(*fm_, base_c_, base_.best, k, log_);
+  base_.bic = noisy_bic(base_.best, noise_.variance, base_.n_params, &sigma_e_);
+  for (Fit& f : fits_) f.bic = noisy_bic(f.best, noise_.variance, f.n_params);
+  const auto n = static_cast<double>(base_.best.n_fit);
+  base_.aic = base_.bic + base_.n_params * (2 - std::log(n));
+  for (Fit& f : fits_) f.aic = f.bic + f.n_params * (2 - std::log(n));
+  if (log_)
+    *log_ << "[diagnose] model noise over " << noise_.seeds.size() << " packings: residual scatter "
+          << pct(noise_.scatter_rms) << " RMS, held-out error scatter " << pct(noise_.heldout_scatter) << std::endl;
+}
+
+// Every candidate that beats the baseline on the diagnosis's own packing is run at its
+// optimum on the further packings: its gain must replicate there.
+void DiagnosisJob::replicate_candidates() {
+  if (!noise_.estimated()) return;
+  for (const Fit& f : fits_) {
+    if (!screened(f)) continue;
+    if (log_) *log_ << "[diagnose] " << f.candidate.name << " on the further packings" << std::endl;
+    replicated_[&f] = replicate_gain(noise_, f.candidate, f.best, gain(f));
+  }
+}
+
+nlohmann::json DiagnosisJob::replicated_json(const Fit& f) const {
+  const auto it = replicated_.find(&f);
+  if (it == replicated_.end()) return nullptr;
+  return {{"per_packing", it->second.per_packing}, {"mean", it->second.mean}, {"std_error", it->second.std_error}};
+}
+
 void DiagnosisJob::select() {
   sel_.order.resize(fits_.size());
   for (std::size_t k = 0; k < sel_.order.size(); ++k) sel_.order[k] = k;
@@ -255,7 +373,7 @@ void DiagnosisJob::select() {
     }
   if (sel_.winner && sel_.runner && sel_.runner->bic < base_.bic && sel_.runner->bic - sel_.winner->bic < kSeparableBic) {
     sel_.separable = false;
-    sel_.separating = separating_test(*sel_.winner->candidate.mechanism, *sel_.runner->candidate.mechanism);
+    sel_.separating = separating_test(*sel_.winner->candidate.mechanism, *sel_.runner->candidate.mechanism, d_);
   }
 }
 
@@ -282,7 +400,8 @@ void DiagnosisJob::summarize_fits() {
   for (const Fit& x : fits_)
     cands.push_back({{"name", x.candidate.name}, {"bic", x.bic}, {"delta_bic", base_.bic - x.bic}, {"aic", x.aic},
                      {"heldout_rmse_relative", x.best.heldout_rmse_rel}, {"heldout_rmse_Pa", x.best.heldout_rmse_pa},
-                     {"heldout_gain", gain(x)}, {"significant", significant(x)}, {"parameters", params_json(x)},
+                     {"heldout_gain", gain(x)}, {"replicated_gain", replicated_json(x)},
+                     {"significant", significant(x)}, {"parameters", params_json(x)},
                      {"scale", x.best.scale}, {"evaluations", x.evaluations}});
   summary_["baseline"] = {{"parameters", params_json(base_)}, {"scale", base_.best.scale}, {"bic", base_.bic},
                           {"rms_relative_fit", std::sqrt(base_.best.sse / base_.best.n_fit)}, {"evaluations", base_.evaluations}};
@@ -320,12 +439,37 @@ void DiagnosisJob::summarize_model() {
   summary_["residual_structure"] = {{"statement", structure_.statement}, {"runs_z_worst", structure_.runs_z_worst},
                                     {"collinear", structure_.collinear}};
   summary_["thresholds"] = {{"significant_delta_bic", kSignificantBic}, {"significant_heldout_gain", kSignificantGain},
-                            {"separable_bic_margin", kSeparableBic}};
+                            {"separable_bic_margin", kSeparableBic}, {"size_residual_scatter", kSizeScatter}};
+  if (noise_.estimated()) {
+    summary_["model_noise"] = {{"packing_seeds", noise_.seeds},
+                               {"heldout_rmse_relative", noise_.heldout_rmse_rel},
+                               {"heldout_scatter_relative", noise_.heldout_scatter},
+                               {"residual_scatter_rms", noise_.scatter_rms},
+                               {"measurement_sigma", sigma_e_},
+                               {"size_ok", noise_.scatter_rms <= kSizeScatter},
+                               {"recommended_particles_per_box", recommended_particles_per_box()}};
+  } else {
+    summary_["model_noise"] = nullptr;
+  }
   summary_["model"] = {{"deck", st.model}, {"box_m", st.box}, {"particles_per_box", st.particles_per_box},
                        {"loading_time", st.loading_time}};
   for (std::size_t i = 0; i < d_.tests.size(); ++i)
     if (!d_.tests[i].points.empty()) particles_[d_.tests[i].name] = fm_->particles(static_cast<int>(i));
   summary_["model"]["particles"] = particles_;
+  summary_["model"]["initial_state_setting"] = st.initial_state;
+  nlohmann::json init = nlohmann::json::object();
+  for (std::size_t i = 0; i < d_.tests.size(); ++i) {
+    if (d_.tests[i].points.empty()) continue;
+    const InitialState& in = fm_->initial_state(static_cast<int>(i));
+    init[d_.tests[i].name] = {{"method", in.method}, {"stated_volume_fraction", in.stated},
+                              {"volume_fraction", in.fraction}, {"pressure_Pa", in.pressure},
+                              {"press", d_.tests[i].has_time ? "time column" : "constant speed"},
+                              {"physical_loading_time_s", fm_->physical_loading_time(static_cast<int>(i))}};
+  }
+  summary_["model"]["initial_state"] = init;
+  nlohmann::json f = nlohmann::json::array();
+  for (const Finding& x : fm_->initial_state_findings()) f.push_back(finding_json(x));
+  summary_["model"]["initial_state_findings"] = f;
   summary_["evaluations"] = ev_->count();
 }
 
@@ -334,9 +478,41 @@ void DiagnosisJob::report_model() {
   rep_ << "\n## Model\n\nDEM uniaxial compaction (deck `" << st.model << "`), reduced to a box of " << num(st.box)
        << " m side at the mold's cross-section area and each test's l0/D; particles per test:";
   for (auto it = particles_.begin(); it != particles_.end(); ++it) rep_ << " " << it.key() << " " << it.value();
-  rep_ << ". Loading over " << num(st.loading_time) << " model time units. Residuals r = ln((model + c)/(measured + c)), c = "
+  rep_ << ".\n\n| test | stated nu0 | model nu0 | model p0 (Pa) | initial state | press history | loading time (s) |\n"
+          "|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < d_.tests.size(); ++i) {
+    if (d_.tests[i].points.empty()) continue;
+    const InitialState& in = fm_->initial_state(static_cast<int>(i));
+    rep_ << "| " << d_.tests[i].name << " | " << num(in.stated, 3) << " | " << num(in.fraction, 3) << " | "
+         << num(in.pressure, 3) << " | " << (in.method == "volume_fraction" ? "swelled to nu0" : "stamp pressure") << " | "
+         << (d_.tests[i].has_time ? "time column" : "constant speed") << " | "
+         << num(fm_->physical_loading_time(static_cast<int>(i)), 3) << " |\n";
+  }
+  rep_ << "\n";
+  for (const Finding& x : fm_->initial_state_findings())
+    if (x.severity != "ok") rep_ << "- **Initial state not matched** " << x.test << ": " << x.message << ".\n";
+  rep_ << "\nLoading over " << num(st.loading_time) << " model time units. Residuals r = ln((model + c)/(measured + c)), c = "
        << pct(st.stress_floor) << " of each test's peak (relative errors above c); " << pct(st.heldout_fraction)
        << " of each curve (whole blocks of consecutive points) held out of every fit.\n";
+  if (noise_.estimated()) {
+    rep_ << "\n**Model noise.** The fitted baseline run on " << noise_.seeds.size() - 1
+         << " further packings of the same samples (seeds";
+    for (std::size_t k = 1; k < noise_.seeds.size(); ++k) rep_ << " " << noise_.seeds[k];
+    rep_ << "): held-out error";
+    for (double h : noise_.heldout_rmse_rel) rep_ << " " << pct(h);
+    rep_ << " (the diagnosis's own packing first), a scatter of " << pct(noise_.heldout_scatter)
+         << " from one packing to the next; the residuals move by " << pct(noise_.scatter_rms)
+         << " RMS between packings, against a measurement scatter of " << pct(sigma_e_)
+         << " that the likelihood fits beside it. The BICs below add the model's variance to the measurement's, and a"
+            " candidate's held-out gain must replicate on the further packings (their mean at least "
+         << pct(kSignificantGain) << " and more than twice its standard error).";
+    if (noise_.scatter_rms > kSizeScatter)
+      rep_ << " **Too few particles per box for effects of a few percent**: the packing scatter falls as 1/sqrt(N),"
+              " so about " << recommended_particles_per_box() << " particles per box (now " << st.particles_per_box
+           << ") bring it to " << pct(kSizeScatter) << ", in a box large enough for the model deck's initial lattice"
+              " (the thesis's radii take about 100 particles per 0.05 m, 1331 per 0.1 m).";
+    rep_ << "\n";
+  }
   rep_ << "\n## 1. Baseline calibration\n\n" << params_text(base_) << "; stress scale s = " << num(base_.best.scale)
        << " (physical k1 = s k1_model = " << num(base_.best.scale * base_.best.values[0] * fm_->units().to_si(dims::stiffness))
        << " N/m). " << base_.evaluations << " model evaluations.\n\n";
@@ -355,12 +531,18 @@ void DiagnosisJob::report_model() {
 
 void DiagnosisJob::report_candidates() {
   rep_ << "\n![residuals](residuals.png)\n\n## 3. Candidate mechanisms\n\n";
-  rep_ << "| candidate | parameters | ΔBIC vs baseline | held-out RMSE | held-out gain | significant |\n|---|---|---|---|---|---|\n";
-  rep_ << "| baseline | " << params_text(base_) << " | 0 | " << pct(base_.best.heldout_rmse_rel) << " | - | - |\n";
+  rep_ << "| candidate | parameters | ΔBIC vs baseline | held-out RMSE | held-out gain | gain over packings (mean ± SE) | significant |\n"
+          "|---|---|---|---|---|---|---|\n";
+  rep_ << "| baseline | " << params_text(base_) << " | 0 | " << pct(base_.best.heldout_rmse_rel) << " | - | - | - |\n";
   for (std::size_t k : sel_.order) {
     const Fit& x = fits_[k];
     rep_ << "| " << x.candidate.name << " | " << params_text(x) << " | " << num(base_.bic - x.bic, 4) << " | "
-         << pct(x.best.heldout_rmse_rel) << " | " << pct(gain(x)) << " | " << (significant(x) ? "yes" : "no") << " |\n";
+         << pct(x.best.heldout_rmse_rel) << " | " << pct(gain(x)) << " | ";
+    if (const auto it = replicated_.find(&x); it != replicated_.end())
+      rep_ << pct(it->second.mean) << " ± " << pct(it->second.std_error);
+    else
+      rep_ << "-";
+    rep_ << " | " << (significant(x) ? "yes" : "no") << " |\n";
   }
   for (auto it = skipped_.begin(); it != skipped_.end(); ++it)
     rep_ << "\nNot tried: " << it.key() << " (" << it.value().get<std::string>() << ").";
@@ -376,14 +558,25 @@ void DiagnosisJob::report_selection() {
     if (runner)
       rep_ << "Runner-up: " << runner->candidate.name << " (ΔBIC " << num(base_.bic - runner->bic, 4) << ", margin "
            << num(runner->bic - winner->bic, 4) << " in BIC). ";
-    rep_ << (sel_.separable ? "The data separate the winner from the runner-up."
-                            : "**The data cannot separate " + winner->candidate.name + " from " + runner->candidate.name +
-                                  "** (BIC margin below " + num(kSeparableBic) + "; both improve on the baseline). To s" +
-                                  sel_.separating.substr(4) + ".")
-         << "\n";
+    if (sel_.separable) {
+      rep_ << "The data separate the winner from the runner-up.\n";
+    } else {
+      const double margin = runner->bic - winner->bic;
+      rep_ << "**The data cannot separate " << winner->candidate.name << " from " << runner->candidate.name << "**: ";
+      if (margin >= 0)
+        rep_ << "both improve on the baseline and their BICs differ by " << num(margin, 3) << ", less than "
+             << num(kSeparableBic) << ". ";
+      else
+        rep_ << runner->candidate.name << " has the lower BIC (by " << num(-margin, 3)
+             << ") but is not significant (held-out gain " << pct(gain(*runner)) << " against " << pct(gain(*winner))
+             << (replicated_.count(runner) ? ", or its gain does not replicate on the further packings" : "")
+             << "), so the criteria disagree. ";
+      rep_ << "T" << sel_.separating.substr(1) << ".\n";
+    }
   } else {
     rep_ << "**No significant discrepancy**: no candidate lowers the BIC by " << num(kSignificantBic)
-         << " and the held-out error by " << pct(kSignificantGain) << ".";
+         << " and the held-out error by " << pct(kSignificantGain)
+         << (noise_.estimated() ? " on the diagnosis's packing and on average over the further ones." : ".");
     if (runner)
       rep_ << " Best candidate: " << runner->candidate.name << " (ΔBIC " << num(base_.bic - runner->bic, 4)
            << ", held-out gain " << pct(gain(*runner)) << ").";
@@ -437,6 +630,9 @@ nlohmann::json DiagnosisJob::run() {
   fit_candidates();
   continue_nested_fits();
   refit_baseline();
+  restart_from_final_baseline();
+  estimate_noise();
+  replicate_candidates();
   structure_ = analyse_residuals(base_.best, d_);
   // 3. Selection; 4. outputs.
   select();

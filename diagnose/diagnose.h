@@ -27,6 +27,9 @@ namespace fe2dem {
 inline constexpr double kSignificantBic = 10.0;
 inline constexpr double kSignificantGain = 0.10;
 inline constexpr double kSeparableBic = 10.0;
+/// The model's residual scatter between packings (RMS) above which the diagnosis says its
+/// particles per box are too few for effects of a few percent.
+inline constexpr double kSizeScatter = 0.05;
 
 struct DiagnoseOptions {
   std::filesystem::path out;

@@ -230,7 +230,7 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
 }
 
 Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
-                  std::ostream* log, const std::vector<std::vector<double>>& starts) {
+                  std::ostream* log, const std::vector<std::vector<double>>& starts, bool scan) {
   const std::size_t nb = baseline_params(e.model()).size();
   const std::size_t n = c.params.size();
   Fit fit;
@@ -286,10 +286,10 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     std::vector<double> deck = u0;
     for (std::size_t i = 0; i < nb; ++i) deck[i] = to_u(c.params[i], c.params[i].initial);
     if (deck != u0) base_starts.push_back(deck);
-    double best = objective(u0);
+    double best = starts.empty() || scan ? objective(u0) : std::numeric_limits<double>::infinity();
     std::vector<double> ubest = u0;
     for (const std::vector<double>& s0 : base_starts)
-      for (int g = 0; g < total; ++g) {
+      for (int g = 0; scan && g < total; ++g) {
         std::vector<double> u = s0;
         int rest = g;
         for (std::size_t j = 0; j < m; ++j) {
@@ -313,6 +313,43 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
   const int used = e.count() - first;
   const int budget = std::max(max_evaluations - used, 10 * static_cast<int>(n - nb) + static_cast<int>(n) + 2);
   nelder_mead(objective, u0, step, lo, hi, budget);
+  // A parameter that ends at a bound has not been estimated: that side is widened (by the
+  // range's width, up to the parameter's hard limit) and the search goes on from there.
+  const auto near = [&](std::size_t i, double u, double b) { return std::abs(u - b) <= 0.01 * (hi[i] - lo[i]); };
+  for (int round = 0; round < 2; ++round) {
+    std::vector<double> ub(n);
+    bool widened = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const ParamSpec& p = c.params[i];
+      ub[i] = to_u(p, fit.best.values[i]);
+      const double width = hi[i] - lo[i];
+      if (near(i, ub[i], lo[i]) && std::isfinite(p.hard_lo) && p.hard_lo < from_u(p, lo[i])) {
+        lo[i] = std::max(lo[i] - width, to_u(p, p.hard_lo));
+        widened = true;
+      } else if (near(i, ub[i], hi[i]) && std::isfinite(p.hard_hi) && p.hard_hi > from_u(p, hi[i])) {
+        hi[i] = std::min(hi[i] + width, to_u(p, p.hard_hi));
+        widened = true;
+      }
+    }
+    if (!widened) break;
+    if (log) *log << "[diagnose] " << c.name << ": a parameter ended at its bound; the search widens it" << std::endl;
+    nelder_mead(objective, ub, step, lo, hi, std::max(10, max_evaluations / 3));
+  }
+  // A simplex as coarse as the first one stops where the DEM objective's roughness hides
+  // the slope; a second, finer one from the best point polishes it.
+  {
+    std::vector<double> ub(n), fine(n);
+    for (std::size_t i = 0; i < n; ++i) ub[i] = to_u(c.params[i], fit.best.values[i]), fine[i] = 0.25 * step[i];
+    nelder_mead(objective, ub, fine, lo, hi, std::max(8, max_evaluations / 4));
+  }
+  fit.at_bound.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    ParamSpec& p = fit.candidate.params[i];
+    p.lo = from_u(p, lo[i]);
+    p.hi = from_u(p, hi[i]);
+    const double u = to_u(p, fit.best.values[i]);
+    fit.at_bound[i] = near(i, u, lo[i]) ? -1 : near(i, u, hi[i]) ? 1 : 0;
+  }
   fit.evaluations = e.count() - first;
   FE2DEM_CHECK(std::isfinite(fit.best.sse), c.name << ": every one of " << fit.evaluations
                                                    << " model evaluations failed (see the log)");

@@ -55,6 +55,9 @@ struct Fit {
   double bic = 0, aic = 0;
   int n_params = 0;                 ///< fitted parameters, the scale included
   std::vector<double> std_error;    ///< per parameter, in its own unit (NaN: not estimable)
+  /// Per parameter: -1 at its lower bound, +1 at its upper one (after any widening): the
+  /// value is a bound, not an estimate; 0 inside.
+  std::vector<int> at_bound;
 };
 
 class Evaluator {
@@ -73,9 +76,11 @@ class Evaluator {
 };
 
 /// Fits the candidate, starting the baseline part at `start` (empty: its initial values);
-/// `starts` are further complete starting points (all parameters, values).
+/// `starts` are further complete starting points (all parameters, values); `scan`: begin
+/// with a coarse scan of the mechanism's parameters (else the search starts at the best
+/// of `start` and `starts`).
 Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
-                  std::ostream* log, const std::vector<std::vector<double>>& starts = {});
+                  std::ostream* log, const std::vector<std::vector<double>>& starts = {}, bool scan = true);
 
 /// Bounded Nelder-Mead minimisation of f over the box [lo, hi] from x0 (initial steps
 /// `step`); at most max_evaluations calls of f. Returns the best point found.

@@ -58,12 +58,20 @@ void run_branch(System& s, const CrushingParams& crush, std::int64_t steps, std:
   }
 }
 
+// Mean normal stress on the six walls, Pa (compression positive).
+double wall_pressure(const System& s) {
+  double p = 0;
+  for (int w = 0; w < WallBox::n_walls; ++w) p += s.walls->normal_stress(w);
+  return p / WallBox::n_walls;
+}
+
 }  // namespace
 
 ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   const DiagnosisSettings& st = d.settings;
   threads_ = st.threads > 0 ? st.threads : std::max(1u, std::thread::hardware_concurrency());
   prepared_.resize(d.tests.size());
+  initial_.resize(d.tests.size());
   bool first = true;
   for (std::size_t i = 0; i < d.tests.size(); ++i) {
     const MeasuredTest& t = d.tests[i];
@@ -75,7 +83,17 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
     DeckSettings size;
     size.wall_box = Vec3(st.box, st.box, height);
     size.sample_count = count;
-    Deck deck = load_deck(st.model, {}, size);
+    size.sample_seed = st.seed;
+    const auto load = [&] {
+      try {
+        return load_deck(st.model, {}, size);
+      } catch (const Error& e) {
+        FE2DEM_FAIL(d.file << ": key '" << st.key << ".particles_per_box' (" << st.particles_per_box << ") gives test '"
+                           << t.name << "' " << count << " particles in " << st.box << " x " << st.box << " x "
+                           << height << " m, which the model deck refuses: " << e.what());
+      }
+    };
+    Deck deck = load();
     FE2DEM_CHECK(deck.system.walls.has_value(),
                  st.model << ": the diagnosis model deck needs a wall box (boundary.walls)");
     FE2DEM_CHECK(!deck.stages.empty(), st.model << ": the model deck needs its preparation stage");
@@ -84,6 +102,7 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
       particle_law_ = deck.system.particle_law;
       wall_law_ = deck.system.wall_law;
       loading_time_ = st.loading_time * deck.units.to_si(dims::time);
+      packing_seed_ = deck.seed;
       first = false;
     }
     if (log)
@@ -91,8 +110,38 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
            << " particles in " << st.box << " x " << st.box << " x " << height << " m" << std::endl;
     RunOptions opt;
     opt.write_outputs = false;  // the prepared sample stays in memory
-    run_dem(deck, opt);
-    prepared_[i] = std::move(deck.system);
+    InitialState& in = initial_[i];
+    in.stated = t.nu0;
+    in.stamp_pressure = deck.stages.front().relaxed_pressure.value_or(0.0);
+    // The sample swelled to the stated volume fraction (swelling 1, thesis 4.2.1), the
+    // preparation stage's rate and duration, relaxed for the rest of the stage.
+    std::optional<System> at_nu0;
+    if (st.initial_state != "stamp_pressure") {
+      Deck v = deck;
+      StageSpec& prep = v.stages.front();
+      FE2DEM_CHECK(prep.growth.rate > 0, st.model << ": the preparation stage grows no particles (growth.rate), "
+                                                     "so it cannot reach the stated volume fraction");
+      prep.growth.until_volume_fraction = t.nu0;
+      prep.relaxed_pressure.reset();
+      run_dem(v, opt);
+      in.swelled_pressure = wall_pressure(v.system);
+      in.swelled_fraction = v.system.volume_fraction();
+      at_nu0 = std::move(v.system);
+    }
+    const bool reachable = at_nu0 && std::abs(in.swelled_fraction - t.nu0) <= 0.005 && in.swelled_pressure <= in.allowed();
+    if (st.initial_state == "volume_fraction" || (st.initial_state == "auto" && reachable)) {
+      in.method = "volume_fraction";
+      prepared_[i] = std::move(*at_nu0);
+    } else {
+      in.method = "stamp_pressure";
+      run_dem(deck, opt);
+      prepared_[i] = std::move(deck.system);
+    }
+    in.fraction = prepared_[i].volume_fraction();
+    in.pressure = wall_pressure(prepared_[i]);
+    if (log)
+      *log << "[diagnose]   initial state: " << in.method << ", nu = " << in.fraction << " (stated " << t.nu0
+           << "), p0 = " << in.pressure << " Pa" << std::endl;
   }
   double sum = 0;
   std::size_t n = 0;
@@ -101,9 +150,96 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   mean_radius_ = n ? sum / n : 0;
 }
 
+std::vector<Finding> ForwardModel::initial_state_findings() const {
+  std::vector<Finding> out;
+  for (std::size_t i = 0; i < d_.tests.size(); ++i) {
+    const MeasuredTest& t = d_.tests[i];
+    const InitialState& in = initial_[i];
+    if (t.points.empty()) continue;
+    std::ostringstream os;
+    os.precision(4);
+    const bool ok = std::abs(in.fraction - in.stated) <= 0.005 && in.pressure <= in.allowed();
+    if (in.method == "volume_fraction") {
+      os << "the model sample is swelled to the stated nu0 = " << in.stated << " (reached " << in.fraction
+         << ") and relaxed; it carries p0 = " << in.pressure << " Pa";
+      if (!ok)
+        os << ", above " << in.allowed() << " Pa (twice the stamp pressure): the model starts prestressed (a loose "
+           << "sample at nu0 is not reachable with these laws at " << particles(static_cast<int>(i)) << " particles)";
+    } else if (std::isnan(in.swelled_fraction)) {
+      os << "the model sample is prepared at the stamp pressure (initial_state: stamp_pressure): nu = " << in.fraction
+         << " against the stated nu0 = " << in.stated;
+    } else {
+      os << "nu0 = " << in.stated << " is not reachable at this size without prestress: swelled to nu0 the model "
+         << "sample carries p0 = " << in.swelled_pressure << " Pa, above " << in.allowed()
+         << " Pa (twice the stamp pressure); the model starts from the stamp pressure's"
+         << " sample instead, at nu = " << in.fraction << " (p0 = " << in.pressure << " Pa). The walls' loose layer"
+         << " weighs more in a small box: a larger " << d_.settings.key << ".particles_per_box (now " << d_.settings.particles_per_box
+         << ") packs denser at the stamp pressure";
+    }
+    out.push_back({t.name, "initial_state", ok ? "ok" : "warning", os.str()});
+  }
+  return out;
+}
+
 double ForwardModel::physical_loading_time(int test) const {
   const MeasuredTest& t = d_.tests[test];
+  if (t.has_time) {
+    const LoadingSchedule s = schedule(t);
+    if (s.loading_end > 0) return s.loading_end;
+  }
   return t.max_strain() / t.strain_rate;
+}
+
+LoadingSchedule ForwardModel::schedule(const MeasuredTest& t) {
+  LoadingSchedule s;
+  const double peak = t.max_strain();
+  double lowest = peak;
+  for (const MeasuredPoint& p : t.points)
+    if (p.branch == 1) lowest = std::min(lowest, p.strain);
+  const auto add = [&](double time, double strain, int branch) {
+    if (!s.time.empty() && time <= s.time.back()) {
+      s.strain.back() = strain;  // no time between two points: the later strain stands
+      return;
+    }
+    s.time.push_back(time);
+    s.strain.push_back(strain);
+    s.branch.push_back(branch);
+  };
+  if (!t.has_time) {
+    // Constant press speed: all the data say.
+    add(0, 0, 0);
+    add(peak / t.strain_rate, peak, 0);
+    s.loading_end = s.time.back();
+    if (t.has_unloading) add(s.loading_end + (peak - lowest) / t.strain_rate, lowest, 1);
+  } else {
+    // The press as the time column has it, from the point of zero strain (extrapolated
+    // back from the first two points when the record starts later).
+    const MeasuredPoint& p0 = t.points.front();
+    double t_zero = p0.time;
+    if (p0.strain > 0) {
+      const MeasuredPoint& p1 = t.points[1];
+      const double rate = p1.time > p0.time && p1.strain > p0.strain ? (p1.strain - p0.strain) / (p1.time - p0.time)
+                                                                     : t.strain_rate;
+      t_zero = p0.time - p0.strain / rate;
+    }
+    add(0, 0, 0);
+    for (const MeasuredPoint& p : t.points) {
+      if (p.branch == 1 && s.loading_end == 0) s.loading_end = s.time.back();
+      add(p.time - t_zero, p.strain, p.branch);
+    }
+    if (s.loading_end == 0) s.loading_end = s.time.back();
+  }
+  // A little beyond the last point (so that it is interpolated, not extrapolated), at the
+  // last segment's speed: beyond the peak when the test does not unload, below the lowest
+  // unloading strain when it does.
+  const std::size_t n = s.time.size();
+  const double rate = std::abs(s.strain[n - 1] - s.strain[n - 2]) / (s.time[n - 1] - s.time[n - 2]);
+  const double extra = t.has_unloading ? 0.02 * (peak - lowest) + 1e-3 : 0.01 * peak + 1e-3;
+  const double speed = rate > 0 ? rate : t.strain_rate;
+  s.time.push_back(s.time.back() + extra / speed);
+  s.strain.push_back(s.strain.back() + (t.has_unloading ? -extra : extra));
+  s.branch.push_back(t.has_unloading ? 1 : 0);
+  return s;
 }
 
 ModelCurve ForwardModel::run_test(int test, const CompactionSetup& setup) const {
@@ -111,34 +247,26 @@ ModelCurve ForwardModel::run_test(int test, const CompactionSetup& setup) const 
   System s = prepared_[test];
   s.particle_law = setup.particle_law;
   s.wall_law = setup.wall_law;
-  const WallBox& w0 = *s.walls;
-  const double h0 = w0.wall(5).position - w0.wall(4).position;
-  double peak = t.max_strain();
-  double lowest = peak;
-  for (const MeasuredPoint& p : t.points)
-    if (p.branch == 1) lowest = std::min(lowest, p.strain);
-  // Load a little beyond the last point unless the test unloads from its peak.
-  const double target = t.has_unloading ? peak : 1.01 * peak + 1e-3;
-  const double speed = target * h0 / loading_time_;
-  const std::int64_t steps = std::max<std::int64_t>(1, std::llround(loading_time_ / s.dt));
-  const std::int64_t stride = std::max<std::int64_t>(1, steps / 400);
+  const double h0 = s.walls->wall(5).position - s.walls->wall(4).position;
+  // The test's press history on the model's clock: its loading takes loading_time_.
+  const LoadingSchedule sch = schedule(t);
+  const double clock = loading_time_ / sch.loading_end;
+  const std::int64_t loading_steps = std::max<std::int64_t>(1, std::llround(loading_time_ / s.dt));
+  const std::int64_t stride = std::max<std::int64_t>(1, loading_steps / 400);
   std::array<WallMotion, WallBox::n_walls> motion{};
   motion[5].kind = WallMotion::Kind::Velocity;
-  motion[5].speed = speed;
   s.begin_stage(Growth{}, &motion, nullptr);
-  Branch load;
-  run_branch(s, setup.crushing, steps, stride, h0, load);
-  Branch unload;
-  if (t.has_unloading) {
-    const double range = 1.02 * (peak - lowest) + 1e-3;
-    motion[5].speed = -speed;
-    s.begin_stage(Growth{}, &motion, nullptr);
-    const std::int64_t back = std::max<std::int64_t>(2, std::llround(range * h0 / speed / s.dt));
-    run_branch(s, setup.crushing, back, stride, h0, unload);
+  Branch branch[2];
+  for (std::size_t k = 0; k + 1 < sch.time.size(); ++k) {
+    const std::int64_t steps = std::max<std::int64_t>(1, std::llround((sch.time[k + 1] - sch.time[k]) * clock / s.dt));
+    // Inward speed towards the next point's strain from where the wall is (no drift).
+    const double moved = h0 - (s.walls->wall(5).position - s.walls->wall(4).position);
+    s.walls->wall(5).motion.speed = (sch.strain[k + 1] * h0 - moved) / (steps * s.dt);
+    run_branch(s, setup.crushing, steps, stride, h0, branch[sch.branch[k + 1]]);
   }
   ModelCurve c;
   for (const MeasuredPoint& p : t.points) {
-    const Branch& b = p.branch == 0 ? load : unload;
+    const Branch& b = branch[p.branch];
     c.top.push_back(interpolate(b.strain, b.top, p.strain));
     c.bottom.push_back(interpolate(b.strain, b.bottom, p.strain));
   }

@@ -3,15 +3,19 @@
 // The forward model of a diagnosis: each measured test becomes a DEM uniaxial compaction
 // in a box of the mold's cross-section area and the test's slenderness l0/D, scaled down
 // to `settings.box` (a reduced DEM size; docs/diagnose.md). The sample is prepared once
-// per test by the model deck's preparation stage (swelling to the stamp pressure) and kept
-// in memory; every evaluation copies it and compacts it with the top wall at constant
-// speed to the test's largest strain over `loading_time` model time units (then unloads
-// it over the test's unloading range when the test has one), with the contact laws a
-// CompactionSetup gives. The DEM runs of one evaluation go on several threads; they share
+// per test and kept in memory: swelled to the test's stated initial volume fraction when
+// that carries no more than twice the stamp pressure, else by the model deck's preparation stage
+// (swelling to the stamp pressure), and the report says which (`initial_state`). Every
+// evaluation copies it and drives the top wall through the test's own press history -
+// its time column when it has one, constant speed otherwise - with the loading taking
+// `loading_time` model time units, and the contact laws a CompactionSetup gives. The DEM runs of one evaluation go on several threads; they share
 // nothing, so the numbers do not depend on the thread count.
 #include <filesystem>
 #include <functional>
+#include <cmath>
+#include <cstdint>
 #include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "diagnose/dataset.h"
@@ -36,6 +40,26 @@ struct ModelCurve {
   std::vector<double> other(const MeasuredTest& t) const { return t.measured_at == Platen::Top ? bottom : top; }
 };
 
+/// A test's press history, s from zero strain: knots of (time, strain, branch), the
+/// strain piecewise linear between them, ending a little beyond the last measured point.
+struct LoadingSchedule {
+  std::vector<double> time, strain;
+  std::vector<int> branch;  ///< of the segment that ends at this knot
+  double loading_end = 0;   ///< time of the peak (end of loading), s
+};
+
+/// How a test's model sample starts.
+struct InitialState {
+  std::string method;               ///< "volume_fraction" (swelled to nu0) or "stamp_pressure"
+  double stated = 0;                ///< the test's nu0
+  double fraction = 0, pressure = 0;  ///< the model sample's nu and mean wall pressure (Pa)
+  double swelled_fraction = NAN, swelled_pressure = NAN;  ///< the sample swelled to nu0 (NaN: not tried)
+  double stamp_pressure = 0;        ///< the deck's preparation target, Pa (0: none)
+  /// The pressure a sample at nu0 may carry and still count as the test's loose start:
+  /// twice the stamp pressure (1 kPa when the deck has none).
+  double allowed() const { return stamp_pressure > 0 ? 2 * stamp_pressure : 1e3; }
+};
+
 class ForwardModel {
  public:
   /// Prepares one sample per test with a curve (in memory); progress to `log`.
@@ -50,7 +74,14 @@ class ForwardModel {
   /// their ratio maps physical times (a relaxation time) onto the model's clock.
   double model_loading_time() const { return loading_time_; }
   double physical_loading_time(int test) const;
+  /// The press history of a test (its time column, or constant speed).
+  static LoadingSchedule schedule(const MeasuredTest& t);
+  const InitialState& initial_state(int test) const { return initial_[test]; }
+  /// Per test with a curve: whether its model sample starts at the stated nu0.
+  std::vector<Finding> initial_state_findings() const;
   int particles(int test) const { return static_cast<int>(prepared_[test].particles.size()); }
+  /// The packing seed of the prepared samples (the settings' or the model deck's).
+  std::uint64_t packing_seed() const { return packing_seed_; }
   /// Mean particle radius of the prepared samples, m.
   double mean_radius() const { return mean_radius_; }
 
@@ -64,7 +95,9 @@ class ForwardModel {
   Units units_;
   ContactLaw particle_law_, wall_law_;
   double loading_time_ = 0, mean_radius_ = 0;
+  std::uint64_t packing_seed_ = 0;
   std::vector<System> prepared_;
+  std::vector<InitialState> initial_;
   int threads_ = 1;
 };
 

@@ -46,7 +46,9 @@ class WallFriction : public Mechanism {
            "load, the bottom platen sees less than the top, the more the taller the sample";
   }
   std::vector<ParamSpec> params(const Dataset&, const ForwardModel&) const override {
-    return {{"mu_wall", "-", "particle-wall Coulomb friction coefficient", 0.2, 0.01, 1.0, true}};
+    ParamSpec p{"mu_wall", "-", "particle-wall Coulomb friction coefficient", 0.2, 0.01, 1.0, true};
+    p.neutral = p.lo;  // 0.01: a smooth wall within the fit's resolution
+    return {p};
   }
   std::vector<std::string> covariates() const override {
     return {covariate::slenderness, covariate::platen};
@@ -67,7 +69,9 @@ class RateMastic : public Mechanism {
   }
   std::vector<ParamSpec> params(const Dataset& d, const ForwardModel& m) const override {
     const double t = median_loading_time(d, m);
-    return {{"tau", "s", "relaxation time of the mastic (Maxwell, spring = k1)", 0.1 * t, 1e-3 * t, 1e2 * t, true}};
+    ParamSpec p{"tau", "s", "relaxation time of the mastic (Maxwell, spring = k1)", 0.1 * t, 1e-3 * t, 1e2 * t, true};
+    p.neutral = p.lo;  // relaxes within 1e-3 of the loading: no rate effect left
+    return {p};
   }
   std::vector<std::string> covariates() const override { return {covariate::rate}; }
   // The temperature shift without its temperature dependence (its relaxation time at the
@@ -92,8 +96,11 @@ class TemperatureShift : public Mechanism {
   }
   std::vector<ParamSpec> params(const Dataset& d, const ForwardModel& m) const override {
     const double t = median_loading_time(d, m);
-    return {{"tau_ref", "s", "mastic relaxation time at 20 C", 0.1 * t, 1e-3 * t, 1e2 * t, true},
-            {"activation_energy", "J/mol", "Arrhenius activation energy of the binder", 8e4, 0.0, 3e5, false}};
+    std::vector<ParamSpec> p = {{"tau_ref", "s", "mastic relaxation time at 20 C", 0.1 * t, 1e-3 * t, 1e2 * t, true},
+                                {"activation_energy", "J/mol", "Arrhenius activation energy of the binder", 8e4, 0.0, 3e5, false}};
+    p[0].neutral = p[0].lo;
+    p[1].neutral = 0;
+    return p;
   }
   std::vector<std::string> covariates() const override { return {covariate::temperature, covariate::rate}; }
   std::string not_applicable(const Dataset& d) const override {
@@ -113,30 +120,6 @@ class TemperatureShift : public Mechanism {
   }
 };
 
-// Unloading stiffness: k2* (the elastic stiffness of un- and reloading, Luding's law)
-// fitted instead of the deck's value; it sets the elastic recovery.
-class UnloadingStiffness : public Mechanism {
- public:
-  std::string name() const override { return "unloading_stiffness"; }
-  std::string cause() const override {
-    return "unloading stiffness k2* differs from the model's: the elastic recovery on unloading "
-           "is larger or smaller than the model's";
-  }
-  std::vector<ParamSpec> params(const Dataset&, const ForwardModel& m) const override {
-    const double r = m.deck_particle_law().normal.k2_max / m.deck_particle_law().normal.k1;
-    return {{"k2_over_k1", "-", "k2* / k1", r, 1.5, 50.0, true}};
-  }
-  std::vector<std::string> covariates() const override { return {covariate::branch}; }
-  std::string not_applicable(const Dataset& d) const override {
-    for (const MeasuredTest& t : d.tests)
-      if (t.has_unloading) return "";
-    return "no test has an unloading branch";
-  }
-  void apply(const double* v, int, const ForwardModel&, CompactionSetup& s) const override {
-    for (ContactLaw* law : {&s.particle_law, &s.wall_law}) law->normal.k2_max = v[0] * s.particle_law.normal.k1;
-  }
-};
-
 // Particle crushing: stones split above a Weibull strength (micro/crushing.h).
 class Crushing : public Mechanism {
  public:
@@ -149,6 +132,7 @@ class Crushing : public Mechanism {
     ParamSpec p{"strength", "Pa", "characteristic crushing strength sigma_0 = F/d^2 of a mean-sized stone (model stress)",
                 3e6, 1e5, 1e8, true};
     p.model_stress = true;
+    p.neutral = p.hi;  // the least crushing the fit considers
     return {p};
   }
   std::vector<std::string> covariates() const override { return {covariate::stress}; }
@@ -169,7 +153,6 @@ const std::vector<std::unique_ptr<Mechanism>>& mechanism_registry() {
     v.push_back(std::make_unique<WallFriction>());
     v.push_back(std::make_unique<RateMastic>());
     v.push_back(std::make_unique<TemperatureShift>());
-    v.push_back(std::make_unique<UnloadingStiffness>());
     v.push_back(std::make_unique<Crushing>());
     return v;
   }();
@@ -185,21 +168,43 @@ const Mechanism& find_mechanism(const std::string& name) {
   FE2DEM_FAIL("unknown mechanism '" << name << "' (registered:" << known.str() << ")");
 }
 
+namespace {
+
+bool any_unloading(const Dataset& d) {
+  return std::any_of(d.tests.begin(), d.tests.end(), [](const MeasuredTest& t) { return t.has_unloading; });
+}
+
+}  // namespace
+
 std::vector<ParamSpec> baseline_params(const ForwardModel& m) {
   const LudingNormalParams& n = m.deck_particle_law().normal;
   const double u = stiffness_unit(m);
   const double k1 = n.k1 / u;
   const double mu = std::max(0.02, m.deck_particle_law().sliding.mu_static);
-  return {{"k1", "model stiffness unit", "plastic (loading) stiffness k1 (k2* as in the model deck)", k1,
-           0.25 * k1, std::min(4 * k1, 0.95 * n.k2_max / u), true},
-          {"mu", "-", "particle-particle Coulomb friction during the test", mu, 0.01, 1.0, true}};
+  // Loading only: k1 sets the curve's shape through k1/k2* with k2* the model deck's (so
+  // k1 < k2*); where the data unload, the unloading stiffness is theirs to set - k2*/k1 is
+  // a baseline constant, never a mechanism's stand-in.
+  if (!any_unloading(m.dataset())) {
+    const double cap = 0.95 * n.k2_max / u;
+    return {{"k1", "model stiffness unit", "plastic (loading) stiffness k1 (k2* as in the model deck)", k1, 0.25 * k1,
+             std::min(4 * k1, cap), true, false, k1 / 64, cap},
+            {"mu", "-", "particle-particle Coulomb friction during the test", mu, 0.01, 1.0, true, false, 1e-3, 2.0}};
+  }
+  return {{"k1", "model stiffness unit", "plastic (loading) stiffness k1", k1, 0.25 * k1, 4 * k1, true, false, k1 / 64,
+           64 * k1},
+          {"mu", "-", "particle-particle Coulomb friction during the test", mu, 0.01, 1.0, true, false, 1e-3, 2.0},
+          {"k2_over_k1", "-", "unloading (elastic) stiffness over k1, k2*/k1 (Luding)", n.k2_max / n.k1, 1.2, 50.0, true,
+           false, 1.01, 500.0}};
 }
 
 CompactionSetup baseline_setup(const double* v, const ForwardModel& m) {
   CompactionSetup s{m.deck_particle_law(), m.deck_wall_law(), CrushingParams{}};
   const double k1 = v[0] * stiffness_unit(m);
-  s.particle_law.normal.k1 = k1;
-  s.wall_law.normal.k1 = k1;
+  const bool unloading = any_unloading(m.dataset());
+  for (ContactLaw* law : {&s.particle_law, &s.wall_law}) {
+    law->normal.k1 = k1;
+    if (unloading) law->normal.k2_max = v[2] * k1;  // else the model deck's k2*
+  }
   s.particle_law.sliding.mu_static = s.particle_law.sliding.mu_dynamic = v[1];
   return s;
 }

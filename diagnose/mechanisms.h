@@ -9,6 +9,7 @@
 // one class here, registered in mechanism_registry(). It states the cause in words, the
 // covariates it acts along (used to say which test would separate two mechanisms), and
 // whether a dataset can inform it at all.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,11 @@ struct ParamSpec {
   bool log_scale = true;
   /// A stress of the model: the physical value is the stress scale s times it.
   bool model_stress = false;
+  /// How far the search may widen [lo, hi] when a fit ends at a bound (NaN: not beyond it).
+  double hard_lo = NAN, hard_hi = NAN;
+  /// A mechanism's parameter value at which the mechanism vanishes (its limit that is the
+  /// baseline; NaN: none).
+  double neutral = NAN;
 };
 
 /// The covariates residuals are examined along (and mechanisms act along).

@@ -34,6 +34,9 @@ nlohmann::json params_json(const Fit& f) {
                  {"unit", p.unit}, {"description", p.description},
                  {"interval_2se", std::isfinite(se) ? nlohmann::json::array({std::max(p.lo, v - 2 * se), v + 2 * se}) : nlohmann::json()}};
     if (p.model_stress) j[p.name]["physical_Pa"] = f.best.scale * v;
+    const int b = i < f.at_bound.size() ? f.at_bound[i] : 0;
+    j[p.name]["at_bound"] = b == 0 ? nlohmann::json() : nlohmann::json(b < 0 ? "lower" : "upper");
+    j[p.name]["bounds"] = {p.lo, p.hi};
   }
   return j;
 }
@@ -42,7 +45,11 @@ std::string params_text(const Fit& f, std::size_t from) {
   std::ostringstream os;
   for (std::size_t i = from; i < f.candidate.params.size(); ++i)
     os << (i > from ? ", " : "") << f.candidate.params[i].name << " = " << num(f.best.values[i])
-       << " ± " << num(f.std_error[i], 2) << (f.candidate.params[i].unit == "-" ? "" : " " + f.candidate.params[i].unit);
+       << " ± " << num(f.std_error[i], 2) << (f.candidate.params[i].unit == "-" ? "" : " " + f.candidate.params[i].unit)
+       << (i < f.at_bound.size() && f.at_bound[i]
+               ? std::string(" (**at its ") + (f.at_bound[i] < 0 ? "lower" : "upper") + " bound " +
+                     num(f.at_bound[i] < 0 ? f.candidate.params[i].lo : f.candidate.params[i].hi) + ": a bound, not an estimate**)"
+               : std::string());
   return os.str();
 }
 

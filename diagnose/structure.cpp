@@ -141,7 +141,8 @@ ResidualStructure analyse_residuals(const Evaluation& e, const Dataset& d) {
     ce.between_tests = c == covariate::rate || c == covariate::slenderness || c == covariate::temperature;
     std::vector<double> xs, rs;
     for (const Residual& x : e.residuals) {
-      xs.push_back(c == covariate::stress ? std::log(std::max(x.measured, 1.0)) : covariate_value(c, x, d));
+      if (c == covariate::stress && !(x.measured > 0)) continue;  // no level to speak of at zero stress
+      xs.push_back(c == covariate::stress ? std::log(x.measured) : covariate_value(c, x, d));
       rs.push_back(x.r);
     }
     if (ce.between_tests || c == covariate::branch || c == covariate::platen) {
@@ -225,7 +226,11 @@ ResidualStructure analyse_residuals(const Evaluation& e, const Dataset& d) {
     } else if (top.between_tests) {
       w << "at " << label(top.name) << " = " << num(top.centre[worst]);
     } else {
-      w << "for " << label(top.name) << " from " << num(top.lo[worst]) << " to " << num(top.hi[worst]);
+      const std::string unit = top.name == covariate::stress ? " Pa" : "";
+      if (worst == 0)
+        w << "for " << label(top.name) << " below " << num(top.hi[worst]) << unit;
+      else
+        w << "for " << label(top.name) << " from " << num(top.lo[worst]) << " to " << num(top.hi[worst]) << unit;
     }
     w << " the model " << (m > 0 ? "over" : "under") << "-predicts stress by " << pct(std::abs(m)) << " on average.";
     // The stress-level statement.

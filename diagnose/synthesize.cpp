@@ -50,6 +50,22 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   d.name = root.string("name");
   auto sm = root.map("diagnosis");
   d.settings = read_diagnosis_settings(sm, base);
+  // The generator may differ from the diagnosis's model in form: another deck (damping,
+  // laws), size, packing seed, initial state, and a press whose speed varies.
+  DiagnosisSettings gen = d.settings;
+  std::string press = "constant";
+  if (auto g = root.optional_map("generator")) {
+    gen.key = "generator";
+    if (g->has("model")) {
+      gen.model = (fs::path(base) / g->string("model")).string();
+      if (!fs::exists(gen.model)) g->fail("model", "an existing DEM deck (not found: " + gen.model + ")");
+    }
+    gen.particles_per_box = static_cast<int>(g->integer("particles_per_box", 8, 1000000, gen.particles_per_box));
+    if (g->has("seed")) gen.seed = static_cast<std::uint64_t>(g->integer("seed", 0, (1LL << 62)));
+    gen.initial_state = g->choice("initial_state", {"auto", "volume_fraction", "stamp_pressure"}, gen.initial_state);
+    press = g->choice("press", {"constant", "haversine"}, press);
+    g->finish();
+  }
   std::vector<bool> other;
   for (InputMap& m : root.map_list("tests")) {
     MeasuredTest t;
@@ -66,22 +82,32 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
     auto s = m.map("strain");
     const double emax = s.number("max", dims::none, Range::open(0, 0.6));
     const int n = static_cast<int>(s.integer("points", 5, 100000));
+    // Time at a strain: constant speed, or a haversine press of the same mean speed,
+    // strain = range (1 - cos(pi t / T)) / 2 over each branch.
+    const auto time_at = [&](double from, double range, double strain) {
+      const double T = range / t.strain_rate, f = std::abs(strain - from) / range;
+      return press == "constant" ? f * T : T / M_PI * std::acos(std::clamp(1 - 2 * f, -1.0, 1.0));
+    };
     for (int k = 1; k <= n; ++k) {
       MeasuredPoint p;
       p.strain = emax * k / n;
+      p.time = time_at(0, emax, p.strain);
       t.points.push_back(p);
     }
     if (s.has("unload_to")) {
       const double to = s.number("unload_to", dims::none, Range::open(0, emax));
       const int nu = static_cast<int>(s.integer("unload_points", 2, 100000, 10));
+      const double t_peak = t.points.back().time;
       for (int k = 1; k <= nu; ++k) {
         MeasuredPoint p;
         p.strain = emax - (emax - to) * k / nu;
+        p.time = t_peak + time_at(emax, emax - to, p.strain);
         p.branch = 1;
         t.points.push_back(p);
       }
       t.has_unloading = true;
     }
+    t.has_time = true;
     s.finish();
     m.finish();
     d.tests.push_back(std::move(t));
@@ -93,7 +119,9 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   noise.finish();
 
   OutputDir out(out_dir);
-  ForwardModel fm(d, log);
+  Dataset generated = d;
+  generated.settings = gen;
+  ForwardModel fm(generated, log);
   const Mechanism* mech = nullptr;
   std::string mech_name = "none";
   std::optional<InputMap> mm = truth.optional_map("mechanism");
@@ -134,14 +162,11 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
       << " platen (kPa), time (s)" << (t.has_other_platen ? ", the other platen (kPa)" : "") << ", branch\n";
     f << "strain,stress_kPa,time_s" << (t.has_other_platen ? ",other_kPa" : "") << ",branch\n";
     f.precision(8);
-    double time = 0, last = 0;
     const std::vector<double> meas = curves[ti].measured(t), oth = curves[ti].other(t);
     for (std::size_t k = 0; k < t.points.size(); ++k) {
       const MeasuredPoint& p = t.points[k];
-      time += std::abs(p.strain - last) / t.strain_rate;
-      last = p.strain;
       const double s1 = std::max(0.0, scale * meas[k] * (1 + rel * normal()));
-      f << p.strain << "," << s1 / 1e3 << "," << time;
+      f << p.strain << "," << s1 / 1e3 << "," << p.time;
       if (t.has_other_platen) f << "," << std::max(0.0, scale * oth[k] * (1 + rel * normal())) / 1e3;
       f << "," << (p.branch ? "unloading" : "loading") << "\n";
     }
@@ -158,8 +183,10 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   const DiagnosisSettings& st = d.settings;
   y << "diagnosis:\n  model: " << fs::absolute(st.model).lexically_normal().string() << "\n  box: " << format_number(st.box, 10)
     << "\n  particles_per_box: " << st.particles_per_box << "\n  loading_time: " << format_number(st.loading_time, 10)
+    << "\n  initial_state: " << st.initial_state << (st.seed ? "\n  seed: " + std::to_string(*st.seed) : std::string())
     << "\n  stress_floor: " << format_number(st.stress_floor, 10) << "\n  max_evaluations: " << st.max_evaluations
-    << "\n  heldout_fraction: " << format_number(st.heldout_fraction, 10) << "\n";
+    << "\n  heldout_fraction: " << format_number(st.heldout_fraction, 10)
+    << "\n  noise_replicates: " << st.noise_replicates << "\n";
   if (!st.candidates.empty()) {
     y << "  candidates: [";
     for (std::size_t k = 0; k < st.candidates.size(); ++k) y << (k ? ", " : "") << st.candidates[k];
@@ -167,6 +194,15 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   }
   write_text_atomically(out.path("dataset.yaml"), y.str());
   truth_json["noise_relative"] = rel;
+  truth_json["generator"] = {{"model", fs::absolute(gen.model).lexically_normal().string()},
+                             {"particles_per_box", gen.particles_per_box}, {"press", press},
+                             {"initial_state", gen.initial_state}};
+  if (gen.seed) truth_json["generator"]["seed"] = *gen.seed;
+  for (std::size_t ti = 0; ti < d.tests.size(); ++ti) {
+    const InitialState& in = fm.initial_state(static_cast<int>(ti));
+    truth_json["initial_state"][d.tests[ti].name] = {{"method", in.method}, {"volume_fraction", in.fraction},
+                                                     {"pressure_Pa", in.pressure}};
+  }
   truth_json["noise_seed"] = seed;
   nlohmann::json summary = {{"fe2dem_version", FE2DEM_VERSION}, {"input_file", generator_file},
                             {"dataset", (out_dir / "dataset.yaml").string()}, {"tests", d.tests.size()}};

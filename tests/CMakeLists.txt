@@ -26,6 +26,7 @@ add_executable(fe2dem_tests
   coupling/test_fe2.cpp
   diagnose/test_dataset.cpp
   diagnose/test_diagnose.cpp
+  diagnose/test_model_noise.cpp
   test_inputs.cpp
   register_materials.cpp
 )

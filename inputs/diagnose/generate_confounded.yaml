@@ -8,7 +8,10 @@
 # expect: tests = 3 +- 0
 # then: fe2dem diagnose out/synthetic_confounded/dataset.yaml --out out/diagnose_confounded
 name: synthetic_confounded
-diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30}
+# The data are made on the diagnosis's own packing (no generator block), so the packing
+# scatter is no part of their misfit: noise_replicates 0 (docs/diagnose.md, model noise).
+diagnosis: {model: compaction_model.yaml, box: 0.05, particles_per_box: 64, loading_time: 2, max_evaluations: 30,
+            noise_replicates: 0}
 tests:
   - {name: cold_slow, mold_diameter: 0.1125, l0: 0.065, initial_volume_fraction: 0.62, press_speed: 0.3e-3, temperature_C: 10,
      strain: {max: 0.18, points: 50}}

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "base/error.h"
+#include "diagnose/forward_model.h"
 #include "lab/mold_check.h"
 
 namespace fe2dem {
@@ -122,6 +125,55 @@ TEST_F(DatasetFiles, ConsistencyChecksAreFindingsNotErrors) {
   EXPECT_EQ(sev["strain_vs_height"], "warning");
   EXPECT_EQ(sev["strain_rate"], "warning");
   EXPECT_EQ(sev["final_strain"], "warning");
+}
+
+// A press whose speed varies along the stroke (haversine: strain = e (1 - cos(pi t / T)) / 2)
+// is not a constant-speed press stated wrongly: its stated mean rate lies in its range of
+// rates; a rate five times too high does not.
+TEST_F(DatasetFiles, AVaryingPressSpeedIsCheckedAgainstItsRangeNotItsMedian) {
+  const double e = 18, T = 10;  // percent, s
+  std::ostringstream csv;
+  csv << "eps,s,t\n";
+  for (int k = 1; k <= 40; ++k) {
+    const double t = T * k / 40;
+    csv << e * (1 - std::cos(M_PI * t / T)) / 2 << "," << 10 + 50 * k << "," << t << "\n";
+  }
+  const auto check = [&](double rate) {
+    const Dataset d = read_dataset(dataset(csv.str(), "    strain_rate: " + std::to_string(rate) + "\n",
+                                           ", time: {column: t, unit: s}"));
+    for (const Finding& f : d.findings)
+      if (f.check == "time_vs_rate") return f;
+    return Finding{};
+  };
+  const Finding mean = check(0.01 * e / T);
+  EXPECT_EQ(mean.severity, "ok") << mean.message;
+  EXPECT_NE(mean.message.find("varies"), std::string::npos) << mean.message;
+  EXPECT_EQ(check(5 * 0.01 * e / T).severity, "warning");  // 5 x the mean, 3.2 x the peak rate
+}
+
+// The model follows the test's press: the time column from the point of zero strain, or
+// constant speed when that is all the data say; a little beyond the last point.
+TEST(LoadingSchedule, FollowsTheTimeColumnOrTheStatedSpeed) {
+  MeasuredTest t;
+  t.strain_rate = 0.01;
+  for (int k = 1; k <= 4; ++k) t.points.push_back({0.01 * k, 1e3 * k, NAN, 10.0 + 2.0 * k, NAN, 0, k});
+  t.points.push_back({0.038, 1e3, NAN, 20.0, NAN, 1, 6});
+  t.has_unloading = true;
+  LoadingSchedule s = ForwardModel::schedule(t);
+  // Without a time column: constant speed 0.01 / s, 4 s up to 0.04, 0.2 s down to 0.038.
+  ASSERT_EQ(s.time.size(), 4u);
+  EXPECT_DOUBLE_EQ(s.loading_end, 4.0);
+  EXPECT_NEAR(s.time[2], 4.2, 1e-12);
+  EXPECT_NEAR(s.strain[3], 0.038 - (0.02 * 0.002 + 1e-3), 1e-12);
+  EXPECT_EQ(s.branch[2], 1);
+  // With it: 0.005 / s (2 s per point), zero strain at t = 10 s; the unloading at its own pace.
+  t.has_time = true;
+  s = ForwardModel::schedule(t);
+  ASSERT_EQ(s.time.size(), 7u);
+  EXPECT_NEAR(s.time[1], 2.0, 1e-12);
+  EXPECT_NEAR(s.loading_end, 8.0, 1e-12);
+  EXPECT_NEAR(s.time[5], 10.0, 1e-12);
+  EXPECT_NEAR(s.time[6] - s.time[5], (0.02 * 0.002 + 1e-3) / (0.002 / 2.0), 1e-9);
 }
 
 TEST(ThesisTable1, DatasetFindsTheRowsTheMoldCheckFinds) {
