@@ -21,7 +21,9 @@ def main(work):
             "heldout_gain": s["heldout_gain"], "baseline_rmse_Pa": s["baseline_rmse"],
             "extended_rmse_Pa": s["extended_rmse"], "runner_up": s["runner_up"]["name"] if s["runner_up"] else None,
             "separable": s["separable"], "evaluations": s["evaluations"], "wall_s": float(wall),
-            "particles": s["model"]["particles"]}
+            "particles": s["model"]["particles"],
+            "model_noise": s.get("model_noise"),
+            "cause_intervals": {k: v["interval_2se"] for k, v in s["cause_parameters"].items()}}
         r = out[name]
         print(f"{name:22s} hidden {r['hidden']:18s} cause {r['cause']:26s} gain {100 * r['heldout_gain']:5.1f} %  "
               f"{r['cause_parameters']}  separable {r['separable']}  {r['wall_s']:.0f} s  particles {r['particles']}")
