@@ -146,6 +146,7 @@ class DiagnosisJob {
            (it->second.mean >= kSignificantGain && it->second.mean - 2 * it->second.std_error > 0);
   }
   void replicate_candidates();
+  void refit_winner_on_packings();
   nlohmann::json replicated_json(const Fit& f) const;
   // The size rule: particles per box that bring the packing scatter to kSizeScatter
   // (it falls as 1/sqrt(N)); the current count when it is there already.
@@ -377,6 +378,32 @@ void DiagnosisJob::select() {
   }
 }
 
+// The winner fitted again with each further packing as the model: the spread of its values
+// over the packings is what the model's own packing does to the estimate, which the
+// Gauss-Newton error (one packing, independent residuals) does not know. The standard
+// error reported combines both.
+void DiagnosisJob::refit_winner_on_packings() {
+  if (!sel_.winner || !noise_.estimated()) return;
+  Fit& w = fits_[static_cast<std::size_t>(sel_.winner - fits_.data())];
+  w.packing_values = {w.best.values};
+  const int budget = std::max(12, d_.settings.max_evaluations / 2);
+  for (std::size_t k = 0; k < noise_.models.size(); ++k) {
+    if (log_) *log_ << "[diagnose] " << w.candidate.name << " fitted on packing " << noise_.seeds[k + 1] << std::endl;
+    Evaluator ek(*noise_.models[k]);
+    const Fit fk = fit_candidate(ek, w.candidate, w.best.values, budget, nullptr, {w.best.values}, false);
+    w.packing_values.push_back(fk.best.values);
+  }
+  w.gauss_newton_error = w.std_error;
+  const double m = w.packing_values.size();
+  for (std::size_t i = 0; i < w.std_error.size(); ++i) {
+    double mean = 0, var = 0;
+    for (const auto& v : w.packing_values) mean += v[i] / m;
+    for (const auto& v : w.packing_values) var += (v[i] - mean) * (v[i] - mean) / (m - 1);
+    const double gn = std::isfinite(w.std_error[i]) ? w.std_error[i] : 0.0;
+    w.std_error[i] = std::sqrt(gn * gn + var);
+  }
+}
+
 void DiagnosisJob::write_candidates_csv() const {
   std::ofstream f(out_.path("candidates.csv"));
   f << "candidate,parameters,sse,n_fit,bic,delta_bic,aic,heldout_rmse_rel,heldout_rmse_Pa,heldout_max_Pa,heldout_gain,evaluations,values\n";
@@ -588,8 +615,20 @@ void DiagnosisJob::report_selection() {
   if (winner) {
     rep_ << "| " << winner->candidate.name << " | " << num(winner->best.heldout_rmse_pa) << " | "
          << pct(winner->best.heldout_rmse_rel) << " | " << num(winner->best.heldout_max_pa) << " |\n\n";
-    rep_ << "Fitted mechanism parameters (Gauss-Newton standard errors): " << params_text(*winner, base_c_.params.size())
-         << ".\n";
+    if (winner->packing_values.empty()) {
+      rep_ << "Fitted mechanism parameters (Gauss-Newton standard errors): " << params_text(*winner, base_c_.params.size())
+           << ".\n";
+    } else {
+      rep_ << "Fitted mechanism parameters: " << params_text(*winner, base_c_.params.size())
+           << "; the standard errors combine the Gauss-Newton error with the spread of the estimate when the winner is "
+              "fitted again on each further packing:";
+      for (std::size_t i = base_c_.params.size(); i < winner->candidate.params.size(); ++i) {
+        rep_ << " " << winner->candidate.params[i].name << " =";
+        for (const auto& v : winner->packing_values) rep_ << " " << num(v[i]);
+        rep_ << " (Gauss-Newton ± " << num(winner->gauss_newton_error[i], 2) << ")";
+      }
+      rep_ << ".\n";
+    }
   }
   rep_ << "\n![curves](curves.png)\n";
 }
@@ -636,6 +675,7 @@ nlohmann::json DiagnosisJob::run() {
   structure_ = analyse_residuals(base_.best, d_);
   // 3. Selection; 4. outputs.
   select();
+  refit_winner_on_packings();
   write_csvs(out_, d_, base_.best, (sel_.winner ? *sel_.winner : base_).best);
   write_candidates_csv();
   summarize_fits();

@@ -55,6 +55,10 @@ struct Fit {
   double bic = 0, aic = 0;
   int n_params = 0;                 ///< fitted parameters, the scale included
   std::vector<double> std_error;    ///< per parameter, in its own unit (NaN: not estimable)
+  /// Where the fit was repeated on further packings of the model (its own first): the
+  /// values per packing; std_error then combines the Gauss-Newton error with their spread.
+  std::vector<std::vector<double>> packing_values;
+  std::vector<double> gauss_newton_error;
   /// Per parameter: -1 at its lower bound, +1 at its upper one (after any widening): the
   /// value is a bound, not an estimate; 0 inside.
   std::vector<int> at_bound;

@@ -37,6 +37,12 @@ nlohmann::json params_json(const Fit& f) {
     const int b = i < f.at_bound.size() ? f.at_bound[i] : 0;
     j[p.name]["at_bound"] = b == 0 ? nlohmann::json() : nlohmann::json(b < 0 ? "lower" : "upper");
     j[p.name]["bounds"] = {p.lo, p.hi};
+    if (!f.packing_values.empty()) {
+      std::vector<double> per;
+      for (const auto& v : f.packing_values) per.push_back(v[i]);
+      j[p.name]["packing_values"] = per;
+      j[p.name]["gauss_newton_std_error"] = std::isfinite(f.gauss_newton_error[i]) ? nlohmann::json(f.gauss_newton_error[i]) : nlohmann::json();
+    }
   }
   return j;
 }

@@ -114,6 +114,12 @@ TEST(Diagnose, DataFromAGeneratorOfAnotherFormGiveNoFalseCauseAndTheSizeRuleSpea
   for (const auto& [test, state] : r.summary["model"]["initial_state"].items())
     EXPECT_EQ(state["press"], "time column") << test;
   EXPECT_NE(r.report.find("Too few particles per box"), std::string::npos);
+  // A named cause is refitted on every packing; its error holds that spread too.
+  if (cause == "wall_friction") {
+    const nlohmann::json& mu = r.summary["cause_parameters"]["mu_wall"];
+    ASSERT_EQ(mu["packing_values"].size(), 5u) << mu;
+    EXPECT_GE(mu["std_error"].get<double>(), mu["gauss_newton_std_error"].get<double>()) << mu;
+  }
 }
 
 TEST(Diagnose, ControlWithoutMechanismGivesNoSignificantDiscrepancy) {
