@@ -201,7 +201,8 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   for (std::size_t ti = 0; ti < d.tests.size(); ++ti) {
     const InitialState& in = fm.initial_state(static_cast<int>(ti));
     truth_json["initial_state"][d.tests[ti].name] = {{"method", in.method}, {"volume_fraction", in.fraction},
-                                                     {"pressure_Pa", in.pressure}};
+                                                     {"pressure_Pa", in.pressure},
+                                                     {"particles", fm.particles(static_cast<int>(ti))}};
   }
   truth_json["noise_seed"] = seed;
   nlohmann::json summary = {{"fe2dem_version", FE2DEM_VERSION}, {"input_file", generator_file},

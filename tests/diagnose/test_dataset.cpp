@@ -68,6 +68,27 @@ TEST_F(DatasetFiles, ValidCurveIsReadInSiWithItsMetadata) {
   for (const Finding& f : d.findings) EXPECT_EQ(f.severity, "ok") << f.check << ": " << f.message;
 }
 
+
+// A curve saved on Windows (byte-order mark, CRLF line ends) reads as the Unix file does,
+// its last column included: no '\r' left in a value or in a message.
+TEST_F(DatasetFiles, CurveWithCrlfAndByteOrderMarkReadsAsTheUnixFile) {
+  const std::string unix_csv = "eps,s,branch\n0,10,loading\n5,200,loading\n10,900,loading\n8,400,unloading\n";
+  std::string windows_csv = "\xEF\xBB\xBF";
+  for (char c : unix_csv) windows_csv += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::string branch = ", branch: branch";
+  const Dataset u = read_dataset(dataset(unix_csv, "", branch));
+  const Dataset w = read_dataset(dataset(windows_csv, "", branch));
+  ASSERT_EQ(w.tests[0].points.size(), u.tests[0].points.size());
+  for (std::size_t k = 0; k < u.tests[0].points.size(); ++k) {
+    EXPECT_EQ(w.tests[0].points[k].strain, u.tests[0].points[k].strain);
+    EXPECT_EQ(w.tests[0].points[k].stress, u.tests[0].points[k].stress);
+    EXPECT_EQ(w.tests[0].points[k].branch, u.tests[0].points[k].branch);
+  }
+  EXPECT_TRUE(w.tests[0].has_unloading);
+  const std::string m = error_of(dataset("eps,s\r\n0,10\r\n5,x\r\n"));
+  EXPECT_NE(m.find("'x'"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\r'), std::string::npos) << m;
+}
 TEST_F(DatasetFiles, BadInputNamesFileLineKeyAndWhatWasExpected) {
   // A missing column: the key and the CSV's header.
   std::string e = error_of(dataset("eps,stress\n0,1\n1,2\n2,3\n"));

@@ -122,6 +122,22 @@ TEST(Diagnose, DataFromAGeneratorOfAnotherFormGiveNoFalseCauseAndTheSizeRuleSpea
   }
 }
 
+TEST(Diagnose, AWeakRateEffectInDataOfAnotherFormIsNoFalsePositive) {
+  // The same generator of another form, two press speeds 4x apart and a mastic whose
+  // relaxation time makes the fast test about 6 % stiffer than the slow one: far below the
+  // packing scatter at this size, so the diagnosis reports nothing significant, or rate
+  // with a held-out gain below 10 %; never another cause.
+  const Result r = diagnose_hidden("generate_weak_rate_other_form.yaml",
+                                   {"truth.mechanism.tau=0.12", "noise.seed=34", "generator.seed=9"});
+  const std::string cause = r.summary["cause"];
+  if (cause == "rate_mastic") {
+    EXPECT_LT(r.summary["heldout_gain"].get<double>(), 0.10) << r.summary.dump(1);
+  } else {
+    EXPECT_EQ(cause, "no significant discrepancy") << r.summary.dump(1);
+  }
+  EXPECT_FALSE(r.summary["model_noise"]["size_ok"].get<bool>()) << r.summary["model_noise"];
+}
+
 TEST(Diagnose, ControlWithoutMechanismGivesNoSignificantDiscrepancy) {
   const Result r = diagnose_hidden("generate_rate.yaml", {"truth={k1: 22, mu: 0.12, scale: 2.0}", "noise.seed=16"});
   EXPECT_EQ(r.summary["cause"], "no significant discrepancy") << r.summary.dump(1);
