@@ -2,6 +2,7 @@
 // fe2dem: coupled FEM-DEM multiscale solver for asphalt compaction. One binary, one
 // subcommand per job (docs/design.md).
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -68,11 +69,13 @@ const char* kUsage =
     "      shell and plasticity range phi, stamp pressure p_ref, strain rate; with --table4\n"
     "      checks a printed table of rho_solid and phi and explains mismatches.\n"
     "  diagnose DATASET.yaml --out DIR [--set KEY.PATH=VALUE]... [--quiet]\n"
-    "      Measured compaction curves against the DEM model: consistency of the data,\n"
-    "      baseline calibration (k1, mu, stress scale), residual structure, candidate\n"
-    "      mechanisms (wall friction, rate-dependent mastic, temperature shift, unloading\n"
-    "      stiffness, crushing) compared by BIC and held-out error; the cause, its parameters\n"
-    "      and the gain. Writes DIR/report.md (+ figures), DIR/summary.json, DIR/curves.csv.\n"
+    "      Measured compaction curves against the DEM model started at each test's nu0 and\n"
+    "      driven by its press history: consistency of the data, baseline calibration (k1,\n"
+    "      mu, stress scale; k2*/k1 where the data unload), residual structure, candidate\n"
+    "      mechanisms (wall friction, rate-dependent mastic, temperature shift, crushing)\n"
+    "      compared by BIC and held-out error, with the model's own noise over further\n"
+    "      packings; the cause, its parameters and the gain, or no significant discrepancy.\n"
+    "      Writes DIR/report.md (+ figures), DIR/summary.json, DIR/curves.csv.\n"
     "  synthesize GENERATOR.yaml --out DIR [--set KEY.PATH=VALUE]... [--quiet]\n"
     "      \"Measured\" data from the model with a hidden mechanism and noise:\n"
     "      DIR/dataset.yaml + one CSV per test (the truth in DIR/truth.json).\n"
@@ -162,7 +165,12 @@ int main(int argc, char** argv) {
     std::cerr << "fe2dem: unknown command '" << cmd << "'\n" << kUsage;
     return 2;
   } catch (const fe2dem::Error& e) {
-    std::cerr << "fe2dem: error: " << e.what() << "\n";
+    // The source location of a failed check is for developers (FE2DEM_VERBOSE=1).
+    std::string what = e.what();
+    const auto at = what.rfind(" [check failed: ");
+    const char* verbose = std::getenv("FE2DEM_VERBOSE");
+    if (at != std::string::npos && what.back() == ']' && !(verbose && std::string(verbose) == "1")) what.erase(at);
+    std::cerr << "fe2dem: error: " << what << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "fe2dem: internal error: " << e.what() << "\n";

@@ -20,6 +20,7 @@ class CsvTable {
 
   const std::string& file() const { return file_; }
   const std::vector<std::string>& header() const { return header_; }
+  int header_line() const { return header_line_; }  ///< 1-based
   const std::vector<Row>& rows() const { return rows_; }
 
   /// Index of a column; throws naming the file and the header when it is missing.

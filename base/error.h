@@ -4,7 +4,8 @@
 //   FE2DEM_ASSERT(cond, msg)  debug-only precondition, compiled out with NDEBUG;
 //   FE2DEM_CHECK(cond, msg)   always-on run-time check; throws fe2dem::Error.
 // `msg` is a stream expression: FE2DEM_CHECK(n > 0, "n = " << n).
-// main() catches fe2dem::Error (and std::exception), prints it and exits non-zero.
+// main() catches fe2dem::Error (and std::exception), prints it and exits non-zero; a
+// failed check's " [check failed: ...]" source location is printed with FE2DEM_VERBOSE=1 only.
 #include <sstream>
 #include <stdexcept>
 #include <string>

@@ -196,12 +196,60 @@ bool InputMap::has(const std::string& key) const {
   return node_[key].IsDefined() && !node_[key].IsNull();
 }
 
+namespace {
+
+// Edit distance of two keys (insertions, deletions, substitutions).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// A key of the map (none of `valid`) spelt close to `key` - one holds the other, or a few
+// letters differ: what a user who wrote it meant by `key`. Empty if none.
+std::string near_key(const YAML::Node& map, const std::string& key, const std::vector<std::string>& valid) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string k = it->first.Scalar();
+    if (std::count(valid.begin(), valid.end(), k)) continue;
+    if (k.find(key) != std::string::npos || key.find(k) != std::string::npos) return k;
+  }
+  // A few letters off, for keys long enough that this says something.
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string k = it->first.Scalar();
+    if (std::count(valid.begin(), valid.end(), k) || std::min(k.size(), key.size()) < 3) continue;
+    if (edit_distance(k, key) <= std::max<std::size_t>(1, key.size() / 4)) return k;
+  }
+  return "";
+}
+
+}  // namespace
+
 YAML::Node InputMap::child(const std::string& key) const {
   asked_->insert(key);
   const YAML::Node c = node_[key];
   if (!c.IsDefined() || c.IsNull())
-    FE2DEM_FAIL(where(node_) << ": missing required key '" << key_path(key) << "'");
+    FE2DEM_FAIL(where(node_) << ": missing required key '" << key_path(key) << "'" << misspelling_hint({key}));
   return c;
+}
+
+std::string InputMap::misspelling_hint(const std::vector<std::string>& keys) const {
+  if (!node_.IsMap()) return "";
+  for (const std::string& key : keys) {
+    const std::string near = near_key(node_, key, keys);
+    if (!near.empty()) return "; the map has '" + near + "', which is not a key here: misspelt?";
+  }
+  return "";
 }
 
 void InputMap::fail(const std::string& key, const std::string& expected) const {
@@ -494,7 +542,8 @@ std::string InputMap::one_of(const std::vector<std::string>& keys) {
     }
   }
   if (count != 1)
-    fail_here("expected exactly one of the keys {" + list + "}, found " + std::to_string(count));
+    fail_here("expected exactly one of the keys {" + list + "}, found " + std::to_string(count) +
+              (count == 0 ? misspelling_hint(keys) : std::string()));
   return found;
 }
 

@@ -95,6 +95,9 @@ class InputMap {
   Mat3 matrix(const std::string& key, Dim d);
   /// The name of the only key present among `keys` (error when none or several).
   std::string one_of(const std::vector<std::string>& keys);
+  /// For an error about keys that are missing: "; the map has 'K', which is not a key
+  /// here: misspelt?" where the map holds a key K spelt close to one of `keys`; else "".
+  std::string misspelling_hint(const std::vector<std::string>& keys) const;
 
   /// The values read so far, in input units (defaults filled in).
   const nlohmann::json& echo() const { return *echo_; }

@@ -179,7 +179,7 @@ MeasuredTest read_test(InputMap& m, const fs::path& base) {
   } else if (t.press_speed) {
     t.strain_rate = *t.press_speed / t.l0;
   } else {
-    m.fail_here("give press_speed (m/s) or strain_rate (1/s)");
+    m.fail_here("give press_speed (m/s) or strain_rate (1/s)" + m.misspelling_hint({"press_speed", "strain_rate"}));
   }
   t.temperature = 273.15 + m.number("temperature_C", dims::none, Range{-60, 250}, 20.0);
   t.load_steps = static_cast<int>(m.integer("load_steps", 1, 1000, 1));

@@ -69,14 +69,13 @@ MixRecipe read_recipe(const std::string& file) {
     mc.role = c.choice("role", {"binder", "filler", "aggregate"}, "aggregate");
     mc.mass = c.number("mass", dims::mass, Range::non_negative());
     mc.density = c.number("density", dims::density, Range::positive());
-    if (c.has("sieve")) {
+    const bool sieve = c.has("sieve");
+    if (sieve) {
       if (mc.role != "aggregate") c.fail("sieve", "a sieve class only for role: aggregate");
       const auto s = c.numbers("sieve", 2, dims::length, Range::non_negative());
       if (s[0] > s[1]) c.fail("sieve", "[d_min, d_max] with d_min <= d_max");
       mc.sieve_min = s[0];
       mc.sieve_max = s[1];
-    } else if (mc.role == "aggregate") {
-      c.fail("sieve", "the size class [d_min, d_max] (m) of an aggregate component");
     }
     if (c.has("density_references"))
       for (InputMap& ref : c.map_list("density_references")) {
@@ -84,7 +83,9 @@ MixRecipe read_recipe(const std::string& file) {
             {ref.string("source"), ref.number("density", dims::density, Range::positive())});
         ref.finish();
       }
+    // Unknown keys first: a misspelt role or sieve is named as such, not as a missing sieve.
     c.finish();
+    if (!sieve && mc.role == "aggregate") c.fail("sieve", "the size class [d_min, d_max] (m) of an aggregate component");
     r.components.push_back(std::move(mc));
   }
   root.finish();

@@ -70,6 +70,7 @@ class Parser {
     char* end = nullptr;
     const double v = std::strtod(begin, &end);
     if (end == begin) fail("expected a number at '" + s_.substr(pos_) + "'");
+    if (!std::isfinite(v)) fail("'" + std::string(begin, static_cast<std::size_t>(end - begin)) + "' is not a finite number");
     pos_ += static_cast<std::size_t>(end - begin);
     return v;
   }
@@ -139,27 +140,45 @@ Dim parse_unit(const std::string& u, const std::string& where) {
 
 }  // namespace
 
-double evaluate_expression(const std::string& text) { return Parser(text).parse(); }
+double evaluate_expression(const std::string& text) {
+  const double v = Parser(text).parse();
+  FE2DEM_CHECK(std::isfinite(v), "cannot evaluate '" << text << "': the result is not finite");
+  return v;
+}
 
 UnitsCheck check_units_table(const std::string& file, double tolerance) {
   const CsvTable table = CsvTable::read(file);
   const std::vector<std::string>& h = table.header();
-  FE2DEM_CHECK(h.size() >= 5 && h[0] == "property" && h[2] == "dimensionless" && h[3] == "dimensional" &&
-                   h[4] == "si_unit",
-               file << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
+  if (!(h.size() >= 5 && h[0] == "property" && h[1] == "symbol" && h[2] == "dimensionless" && h[3] == "dimensional" &&
+        h[4] == "si_unit"))
+    FE2DEM_FAIL(file << ":" << table.header_line() << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
   UnitsCheck out;
   out.file = file;
   std::vector<std::pair<int, std::vector<std::string>>> raw;
   for (const CsvTable::Row& r : table.rows()) {
-    FE2DEM_CHECK(r.cells.size() >= 5, file << ":" << r.line << ": expected 5 columns, found " << r.cells.size());
+    if (r.cells.size() < 5) FE2DEM_FAIL(file << ":" << r.line << ": expected 5 columns, found " << r.cells.size());
     raw.emplace_back(r.line, r.cells);
   }
-  // The table's own fundamental units.
+  // The table's own fundamental units (1 m, 1 kg, 1 s where a row is absent): each row's
+  // non-dimensional value is 1 (the unit in itself), its dimensional value the unit in SI,
+  // positive.
+  int units_found = 0;
   for (const auto& [no, c] : raw) {
-    if (c[0] == "time_unit") out.time_unit = evaluate_expression(c[3]);
-    if (c[0] == "length_unit") out.length_unit = evaluate_expression(c[3]);
-    if (c[0] == "mass_unit") out.mass_unit = evaluate_expression(c[3]);
+    double* unit = c[0] == "time_unit" ? &out.time_unit : c[0] == "length_unit" ? &out.length_unit
+                 : c[0] == "mass_unit" ? &out.mass_unit : nullptr;
+    if (!unit) continue;
+    ++units_found;
+    double one = 0;
+    try {
+      one = evaluate_expression(c[2]);
+      *unit = evaluate_expression(c[3]);
+    } catch (const Error& e) {
+      FE2DEM_FAIL(file << ":" << no << ": " << e.what());
+    }
+    if (one != 1) FE2DEM_FAIL(file << ":" << no << ": " << c[0] << " has the non-dimensional value '" << c[2] << "'; a unit is 1 in itself");
+    if (!(*unit > 0)) FE2DEM_FAIL(file << ":" << no << ": " << c[0] << " is '" << c[3] << "'; a unit is positive");
   }
+  if (raw.size() == static_cast<std::size_t>(units_found)) FE2DEM_FAIL(file << ": no parameter rows besides the units");
   Units units;
   units.system = "thesis";
   units.time_unit = out.time_unit;

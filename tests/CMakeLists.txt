@@ -47,6 +47,11 @@ add_test(NAME xdmf_fields_open_in_paraview
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_xdmf.py $<TARGET_FILE:fe2dem>
           ${PROJECT_SOURCE_DIR}/inputs/examples/macro_tilted_platen.yaml macro)
 
+# The malformed-input corpus (tests/corpus/corpus.jsonl, written by make_corpus.py): every
+# case a clean error naming the file and the key or line, no crash, hang or touched output.
+add_test(NAME Corpus.MalformedInputsAreCleanErrors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:fe2dem> --jobs 1)
+
 # Layering (docs/design.md): probe targets that each link one library and include one
 # header, built by the test; those the graph forbids must fail for want of the header.
 set(layering_probes)

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "macro/fe/deck.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 
 #include "base/error.h"
 #include "base/input.h"
@@ -71,7 +73,9 @@ void read_where(InputMap& w, int dim, BoundarySpec& s) {
       if (!key.empty()) w.fail(k, "one of x, y, z, face_set (plus an optional within)");
       key = k;
     }
-  if (key.empty()) w.fail_here("expected one of x, y, z, face_set (plus an optional within)");
+  if (key.empty())
+    w.fail_here("expected one of x, y, z, face_set (plus an optional within)" +
+                w.misspelling_hint({"x", "y", "z", "face_set"}));
   if (key == "face_set") {
     s.face_set = static_cast<int>(w.integer("face_set", 0, 1 << 30));
     if (w.has("within")) w.fail("within", "ranges only with a coordinate plane, not a face set");
@@ -129,7 +133,9 @@ BoundarySpec read_boundary(InputMap& b, int dim) {
     s.component[i] = read_history(c, kAxisNames[i], kind == "displacement" ? dims::length : dims::stress);
     any = true;
   }
-  if (!any) c.fail_here("no component given; expected some of x, y" + std::string(dim == 3 ? ", z" : ""));
+  if (!any)
+    c.fail_here("no component given; expected some of x, y" + std::string(dim == 3 ? ", z" : "") +
+                c.misspelling_hint({"x", "y", "z"}));
   c.finish();
   s.unilateral = b.boolean("unilateral", false);
   if (s.unilateral) {
@@ -291,6 +297,21 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
       ms.cells[i] = static_cast<int>(cells[i]);
       if (cells[i] != std::floor(cells[i])) b.fail("cells", "whole numbers of cells");
       if (!(hi[i] > lo[i])) b.fail("upper", "each coordinate above the lower corner's");
+      if (hi[i] - lo[i] > 1e5)
+        b.fail("upper", "a box at most 1e5 m long in each direction (was a length given in another unit?)");
+    }
+    // Cells far from cubic are degenerate elements: most often one corner in another unit.
+    double h_min = 1e300, h_max = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double h = (hi[i] - lo[i]) / cells[i];
+      h_min = std::min(h_min, h);
+      h_max = std::max(h_max, h);
+    }
+    if (h_max > 1e4 * h_min) {
+      std::ostringstream sizes;
+      for (std::size_t i = 0; i < n; ++i) sizes << (i ? " x " : "") << (hi[i] - lo[i]) / cells[i];
+      b.fail("upper", "cells at most 1e4 times longer in one direction than in another (these are " + sizes.str() +
+                          " m: was a length given in another unit?)");
     }
     if (ms.kind == "layer") ms.grading = b.number("grading", dims::none, Range::positive(), 1.0);
     b.finish();
