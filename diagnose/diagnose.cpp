@@ -148,8 +148,9 @@ class DiagnosisJob {
   void replicate_candidates();
   void refit_winner_on_packings();
   nlohmann::json replicated_json(const Fit& f) const;
-  // The size rule: particles per box that bring the packing scatter to kSizeScatter
-  // (it falls as 1/sqrt(N)); the current count when it is there already.
+  // The size rule: particles per box that would bring the packing scatter to kSizeScatter
+  // if it fell as 1/sqrt(N) - a lower bound, as it falls more slowly on the model deck
+  // (bench/diagnose/noise_size); the current count when it is there already.
   int recommended_particles_per_box() const {
     const int now = d_.settings.particles_per_box;
     return noise_.scatter_rms <= kSizeScatter
@@ -534,10 +535,12 @@ void DiagnosisJob::report_model() {
             " candidate's held-out gain must replicate on the further packings (their mean at least "
          << pct(kSignificantGain) << " and more than twice its standard error).";
     if (noise_.scatter_rms > kSizeScatter)
-      rep_ << " **Too few particles per box for effects of a few percent**: the packing scatter falls as 1/sqrt(N),"
-              " so about " << recommended_particles_per_box() << " particles per box (now " << st.particles_per_box
-           << ") bring it to " << pct(kSizeScatter) << ", in a box large enough for the model deck's initial lattice"
-              " (the thesis's radii take about 100 particles per 0.05 m, 1331 per 0.1 m).";
+      rep_ << " **Too few particles per box for effects of a few percent**: at least " << recommended_particles_per_box()
+           << " particles per box (now " << st.particles_per_box << ") to bring the packing scatter to "
+           << pct(kSizeScatter) << " - that is where it would be if it fell as 1/sqrt(N); measured on the model deck it"
+              " falls more slowly (about N^-0.26 from 53 to 1099 particles a test, docs/diagnose.md) - in a box large"
+              " enough for the model deck's initial lattice (the thesis's radii take about 100 particles per 0.05 m,"
+              " 1331 per 0.12 m).";
     rep_ << "\n";
   }
   rep_ << "\n## 1. Baseline calibration\n\n" << params_text(base_) << "; stress scale s = " << num(base_.best.scale)
