@@ -7,16 +7,20 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <unordered_map>
 
 #include "base/csv_table.h"
 #include "base/error.h"
 #include "base/input.h"
+#include "base/memory.h"
 #include "micro/contact/sublaws.h"
 #include "micro/io/checkpoint.h"
+#include "micro/neighbour_list.h"
 #include "base/output.h"
 
 namespace fe2dem {
@@ -240,6 +244,51 @@ std::filesystem::path readable_file(InputMap& m, const std::string& key, const s
   return path;
 }
 
+// A packing whose particles lie on top of each other (radii or positions in other units,
+// a file written twice over) would make the neighbour list quadratic in their number: the
+// pairs within contact reach are counted from a binning (linear in the particles) and the
+// packing refused, naming the key, when they need more memory than the node has or far
+// more partners a particle than any packing has.
+void check_pair_count(InputMap& sample, const Particles& P, const std::string& file) {
+  const std::size_t n = P.size();
+  double a_max = 0;
+  for (double a : P.radius) a_max = std::max(a_max, a);
+  const double reach = 2.0 * a_max;
+  if (!(reach > 0)) return;
+  std::unordered_map<std::uint64_t, long long> bins;
+  const auto key = [](long long i, long long j, long long k) {
+    return (std::uint64_t(i & 0x1fffff) << 42) | (std::uint64_t(j & 0x1fffff) << 21) | std::uint64_t(k & 0x1fffff);
+  };
+  const auto bin = [&](double x) { return static_cast<long long>(std::clamp(std::floor(x / reach), -1e15, 1e15)); };
+  for (std::size_t i = 0; i < n; ++i) ++bins[key(bin(P.x[i][0]), bin(P.x[i][1]), bin(P.x[i][2]))];
+  // Candidate pairs: each bin against itself and its 26 neighbours, each pair once.
+  double pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const long long bx = bin(P.x[i][0]), by = bin(P.x[i][1]), bz = bin(P.x[i][2]);
+    for (long long ox = -1; ox <= 1; ++ox)
+      for (long long oy = -1; oy <= 1; ++oy)
+        for (long long oz = -1; oz <= 1; ++oz) {
+          const auto it = bins.find(key(bx + ox, by + oy, bz + oz));
+          if (it != bins.end()) pairs += double(it->second);
+        }
+    pairs -= 1;  // itself
+  }
+  pairs /= 2;
+  // The list and its rebuilt copy, with the histories' index.
+  const double need = pairs * 3.0 * sizeof(ParticlePair);
+  const std::optional<double> avail = available_memory_bytes();
+  const double per_particle = 2 * pairs / double(n);
+  if ((avail && need > *avail) || per_particle > 1000) {
+    std::ostringstream o;
+    o << "a packing whose particles do not lie on top of each other: the " << n << " particles of " << file
+      << " (radius up to " << a_max << " m) have about " << std::setprecision(3) << pairs << " pairs within reach ("
+      << per_particle << " a particle; a packing has tens), which need " << need / 1e9 << " GB";
+    if (avail) o << " of the node's " << *avail / 1e9 << " GB available";
+    o << " (radii or positions in other units?)";
+    sample.fail("particles", o.str());
+  }
+}
+
 // A packing from a CSV file with the header x_m,y_m,z_m,radius_m (SI, any extra columns
 // ignored), relative paths taken from the deck's folder. Particles start at rest.
 void read_particles_csv(InputMap& sample, System& s) {
@@ -253,6 +302,7 @@ void read_particles_csv(InputMap& sample, System& s) {
     s.particles.add(Vec3(x, y, z), a, s.density);
   }
   if (s.particles.size() == 0) sample.fail("particles", "a CSV file with at least one particle");
+  check_pair_count(sample, s.particles, path.string());
 }
 
 }  // namespace

@@ -136,6 +136,31 @@ TEST_F(DeckErrors, CrlfAndByteOrderMarkAreRead) {
   EXPECT_EQ(d.run.dt, unix_deck.run.dt);
 }
 
+// A CSV packing of 30000 particles on top of each other (a position column written in
+// km, say) is refused at its key before any list is built: about 4.5e8 pairs within
+// reach, 30000 a particle. The same particles spread on a lattice are read.
+TEST_F(DeckErrors, PackingOnTopOfItselfIsRefusedBeforeTheLists) {
+  std::ostringstream heap, lattice;
+  heap << "x_m,y_m,z_m,radius_m\n";
+  lattice << "x_m,y_m,z_m,radius_m\n";
+  for (int i = 0; i < 30000; ++i) {
+    heap << 0.02 + 1e-9 * (i % 7) << ",0.02,0.02,0.001\n";
+    lattice << 0.001 + 0.0021 * (i % 30) << "," << 0.001 + 0.0021 * (i / 30 % 30) << "," << 0.001 + 0.0021 * (i / 900)
+            << ",0.001\n";
+  }
+  const std::string generate = "generate: {count: 64, radius: {uniform: [0.002, 0.004]}, speed: 0.1, seed: 3}";
+  const std::string deck = replace(replace(test::small_deck(), generate, "particles: packing.csv"),
+                                   "box: [0.04, 0.04, 0.04]", "box: [0.08, 0.08, 0.08]");
+  write("packing.csv", heap.str());
+  const std::string m = error_of(deck);
+  EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+  EXPECT_NE(m.find("packing.csv"), std::string::npos) << m;
+  EXPECT_NE(m.find("'sample.particles'"), std::string::npos) << m;
+  EXPECT_NE(m.find("pairs within reach"), std::string::npos) << m;
+  write("packing.csv", lattice.str());
+  EXPECT_EQ(load_deck(write("lattice.yaml", deck)).system.particles.size(), 30000u);
+}
+
 // A key given twice (a block appended at the end of a deck) is refused with both lines,
 // not silently shadowed by the first.
 TEST_F(DeckErrors, DuplicateKeysAreRefusedWithBothLines) {
