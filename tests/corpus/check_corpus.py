@@ -20,6 +20,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
 TIME_LIMIT_S = 60
 MEMORY_LIMIT = 4 << 30
 TABLE_COMMANDS = ("mold-check", "units-check")
@@ -49,8 +50,8 @@ def run_case(fe2dem, case, scratch):
         open(path, "wb").write(base64.b64decode(case["base64"]))
     else:
         open(path, "w", encoding="utf-8").write(case["text"])
-    for b in case["beside"]:
-        shutil.copy(os.path.join(HERE, "base", b), os.path.join(inputs, b))
+    for name, source in case["beside"].items():
+        shutil.copy(os.path.join(ROOT, source), os.path.join(inputs, name))
     if case["command"] in TABLE_COMMANDS:
         out = os.path.join(work, "report.json")
         open(out, "w").write(SENTINEL)

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Writes the malformed-input corpus: every case is a valid base input (base/) with one
-mutation that no reader may accept - a number that is text, not finite, a list or a map; a
-name that is a map; an unknown or misspelt key; a key given twice; a file that is empty,
-not YAML or not UTF-8; a table cell that is text or not finite, a missing column, a short
-row. The cases go to corpus.jsonl, one a line: the command, the mutated file's text (base64
+"""Writes the malformed-input corpus: every case is a valid base input (base/, or an input
+or table of the repository) with one mutation that no reader may accept - a number that is
+text, not finite, a list or a map; a name that is a map; an unknown or misspelt key; a key
+given twice; a file that is empty, not YAML or not UTF-8; a table cell that is text or not
+finite, a missing column, a short row; a value the physics or the machine rule out. The cases go to corpus.jsonl, one a line: the command, the mutated file's text (base64
 where it is not UTF-8), the base files it needs beside it, and the words its error must
 contain (the file and the key or line). check_corpus.py runs them.
 
@@ -20,17 +20,19 @@ import sys
 import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BASE = os.path.join(HERE, "base")
+ROOT = os.path.dirname(os.path.dirname(HERE))
 
-# command, base file, the files it needs beside it, extra options
+# command, base file (from the repository root), the files it needs beside it (name: from
+# the repository root), extra options
 YAML_INPUTS = [
-    ("dem", "dem.yaml", [], ["--quiet"]),
-    ("macro", "macro.yaml", ["hardening.csv"], ["--quiet"]),
-    ("mix", "mix.yaml", [], []),
-    ("diagnose", "dataset.yaml", [], ["--quiet"]),
-    ("probe", "probe.yaml", ["rve_sample.yaml"], ["--quiet"]),
+    ("dem", "tests/corpus/base/dem.yaml", {}, ["--quiet"]),
+    ("macro", "tests/corpus/base/macro.yaml", {"hardening.csv": "data/thesis/table7_camclay_hardening.csv"}, ["--quiet"]),
+    ("mix", "inputs/mixes/dense_bitumen.yaml", {}, []),
+    ("diagnose", "tests/corpus/base/dataset.yaml", {}, ["--quiet"]),
+    ("probe", "tests/corpus/base/probe.yaml", {"rve_sample.yaml": "tests/corpus/base/rve_sample.yaml"}, ["--quiet"]),
 ]
-TABLE_INPUTS = [("mold-check", "mold.csv"), ("units-check", "units.csv")]
+TABLE_INPUTS = [("mold-check", "data/thesis/table1_lab_compaction.csv"),
+                ("units-check", "data/thesis/table6_dem_parameters.csv")]
 
 
 def leaves(node, path=()):
@@ -190,8 +192,9 @@ def table_mutations(text):
 def main():
     cases = []
 
-    def add(command, what, content, must, name, extra, beside=()):
-        case = {"case": len(cases), "command": command, "what": what, "input": name, "beside": list(beside),
+    def add(command, what, content, must, base, extra, beside=None):
+        name = os.path.basename(base)
+        case = {"case": len(cases), "command": command, "what": what, "input": name, "beside": beside or {},
                 "options": extra, "must_name": [name] + ([must] if must else [])}
         if isinstance(content, bytes):
             case["base64"] = base64.b64encode(content).decode()
@@ -200,11 +203,11 @@ def main():
         cases.append(case)
 
     for command, base, beside, extra in YAML_INPUTS:
-        doc = yaml.safe_load(open(os.path.join(BASE, base)))
+        doc = yaml.safe_load(open(os.path.join(ROOT, base)))
         for what, d, key in yaml_mutations(doc) + limit_mutations(command, doc) + whole_file_mutations(doc):
             add(command, what, d if isinstance(d, (str, bytes)) else dump(d), key, base, extra, beside)
     for command, base in TABLE_INPUTS:
-        for what, content, must in table_mutations(open(os.path.join(BASE, base)).read()):
+        for what, content, must in table_mutations(open(os.path.join(ROOT, base)).read()):
             add(command, what, content, must, base, [])
     with open(os.path.join(HERE, "corpus.jsonl"), "w") as f:
         for c in cases:
