@@ -85,7 +85,8 @@ MixRecipe read_recipe(const std::string& file) {
       }
     // Unknown keys first: a misspelt role or sieve is named as such, not as a missing sieve.
     c.finish();
-    if (!sieve && mc.role == "aggregate") c.fail("sieve", "the size class [d_min, d_max] (m) of an aggregate component");
+    if (!sieve && mc.role == "aggregate")
+      c.fail("sieve", "the size class [d_min, d_max] (m) of an aggregate component");
     r.components.push_back(std::move(mc));
   }
   root.finish();

@@ -70,7 +70,8 @@ class Parser {
     char* end = nullptr;
     const double v = std::strtod(begin, &end);
     if (end == begin) fail("expected a number at '" + s_.substr(pos_) + "'");
-    if (!std::isfinite(v)) fail("'" + std::string(begin, static_cast<std::size_t>(end - begin)) + "' is not a finite number");
+    if (!std::isfinite(v))
+      fail("'" + std::string(begin, static_cast<std::size_t>(end - begin)) + "' is not a finite number");
     pos_ += static_cast<std::size_t>(end - begin);
     return v;
   }
@@ -151,7 +152,8 @@ UnitsCheck check_units_table(const std::string& file, double tolerance) {
   const std::vector<std::string>& h = table.header();
   if (!(h.size() >= 5 && h[0] == "property" && h[1] == "symbol" && h[2] == "dimensionless" && h[3] == "dimensional" &&
         h[4] == "si_unit"))
-    FE2DEM_FAIL(file << ":" << table.header_line() << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
+    FE2DEM_FAIL(file << ":" << table.header_line()
+                     << ": expected the header property,symbol,dimensionless,dimensional,si_unit");
   UnitsCheck out;
   out.file = file;
   std::vector<std::pair<int, std::vector<std::string>>> raw;
@@ -175,7 +177,9 @@ UnitsCheck check_units_table(const std::string& file, double tolerance) {
     } catch (const Error& e) {
       FE2DEM_FAIL(file << ":" << no << ": " << e.what());
     }
-    if (one != 1) FE2DEM_FAIL(file << ":" << no << ": " << c[0] << " has the non-dimensional value '" << c[2] << "'; a unit is 1 in itself");
+    if (one != 1)
+      FE2DEM_FAIL(file << ":" << no << ": " << c[0] << " has the non-dimensional value '" << c[2]
+                       << "'; a unit is 1 in itself");
     if (!(*unit > 0)) FE2DEM_FAIL(file << ":" << no << ": " << c[0] << " is '" << c[3] << "'; a unit is positive");
   }
   if (raw.size() == static_cast<std::size_t>(units_found)) FE2DEM_FAIL(file << ": no parameter rows besides the units");
