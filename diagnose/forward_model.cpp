@@ -158,7 +158,7 @@ std::vector<Finding> ForwardModel::initial_state_findings() const {
     if (t.points.empty()) continue;
     std::ostringstream os;
     os.precision(4);
-    const bool ok = std::abs(in.fraction - in.stated) <= 0.005 && in.pressure <= in.allowed();
+    bool ok = std::abs(in.fraction - in.stated) <= 0.005 && in.pressure <= in.allowed();
     if (in.method == "volume_fraction") {
       os << "the model sample is swelled to the stated nu0 = " << in.stated << " (reached " << in.fraction
          << ") and relaxed; it carries p0 = " << in.pressure << " Pa";
@@ -175,6 +175,15 @@ std::vector<Finding> ForwardModel::initial_state_findings() const {
          << " sample instead, at nu = " << in.fraction << " (p0 = " << in.pressure << " Pa). The walls' loose layer"
          << " weighs more in a small box: a larger " << d_.settings.key << ".particles_per_box (now " << d_.settings.particles_per_box
          << ") packs denser at the stamp pressure";
+    }
+    // A stamp-pressure sample that relaxed after its pressure search is not jammed: where
+    // its curve starts depends on the packing (bench/diagnose/noise_size, docs/diagnose.md).
+    const bool loose = in.method == "stamp_pressure" && in.stamp_pressure > 0 && in.pressure < 0.5 * in.stamp_pressure;
+    if (loose) {
+      os << "; at the end of its preparation it carries only p0 = " << in.pressure << " Pa, under half the stamp pressure ("
+         << in.stamp_pressure << " Pa): it relaxed after the pressure search and is not jammed at "
+         << particles(static_cast<int>(i)) << " particles, so its curve's start depends on the packing";
+      ok = false;
     }
     out.push_back({t.name, "initial_state", ok ? "ok" : "warning", os.str()});
   }
