@@ -217,20 +217,19 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 // A key of the map (none of `valid`) spelt close to `key` - one holds the other, or a few
 // letters differ: what a user who wrote it meant by `key`. Empty if none.
 std::string near_key(const YAML::Node& map, const std::string& key, const std::vector<std::string>& valid) {
+  std::string few_letters_off;
   for (auto it = map.begin(); it != map.end(); ++it) {
     if (!it->first.IsScalar()) continue;
     const std::string k = it->first.Scalar();
     if (std::count(valid.begin(), valid.end(), k)) continue;
     if (k.find(key) != std::string::npos || key.find(k) != std::string::npos) return k;
+    // A few letters off counts only for keys long enough that this says something, and
+    // only where no key holds the other.
+    if (few_letters_off.empty() && std::min(k.size(), key.size()) >= 3 &&
+        edit_distance(k, key) <= std::max<std::size_t>(1, key.size() / 4))
+      few_letters_off = k;
   }
-  // A few letters off, for keys long enough that this says something.
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    if (!it->first.IsScalar()) continue;
-    const std::string k = it->first.Scalar();
-    if (std::count(valid.begin(), valid.end(), k) || std::min(k.size(), key.size()) < 3) continue;
-    if (edit_distance(k, key) <= std::max<std::size_t>(1, key.size() / 4)) return k;
-  }
-  return "";
+  return few_letters_off;
 }
 
 }  // namespace

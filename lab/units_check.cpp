@@ -143,7 +143,7 @@ Dim parse_unit(const std::string& u, const std::string& where) {
 
 double evaluate_expression(const std::string& text) {
   const double v = Parser(text).parse();
-  FE2DEM_CHECK(std::isfinite(v), "cannot evaluate '" << text << "': the result is not finite");
+  if (!std::isfinite(v)) FE2DEM_FAIL("cannot evaluate '" << text << "': the result is not finite");
   return v;
 }
 

@@ -260,11 +260,15 @@ void check_pair_count(InputMap& sample, const Particles& P, const std::string& f
     return (std::uint64_t(i & 0x1fffff) << 42) | (std::uint64_t(j & 0x1fffff) << 21) | std::uint64_t(k & 0x1fffff);
   };
   const auto bin = [&](double x) { return static_cast<long long>(std::clamp(std::floor(x / reach), -1e15, 1e15)); };
-  for (std::size_t i = 0; i < n; ++i) ++bins[key(bin(P.x[i][0]), bin(P.x[i][1]), bin(P.x[i][2]))];
+  std::vector<std::array<long long, 3>> bin_of(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bin_of[i] = {bin(P.x[i][0]), bin(P.x[i][1]), bin(P.x[i][2])};
+    ++bins[key(bin_of[i][0], bin_of[i][1], bin_of[i][2])];
+  }
   // Candidate pairs: each bin against itself and its 26 neighbours, each pair once.
   double pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const long long bx = bin(P.x[i][0]), by = bin(P.x[i][1]), bz = bin(P.x[i][2]);
+    const auto [bx, by, bz] = bin_of[i];
     for (long long ox = -1; ox <= 1; ++ox)
       for (long long oy = -1; oy <= 1; ++oy)
         for (long long oz = -1; oz <= 1; ++oz) {

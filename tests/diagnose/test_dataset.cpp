@@ -68,7 +68,6 @@ TEST_F(DatasetFiles, ValidCurveIsReadInSiWithItsMetadata) {
   for (const Finding& f : d.findings) EXPECT_EQ(f.severity, "ok") << f.check << ": " << f.message;
 }
 
-
 // A curve saved on Windows (byte-order mark, CRLF line ends) reads as the Unix file does,
 // its last column included: no '\r' left in a value or in a message.
 TEST_F(DatasetFiles, CurveWithCrlfAndByteOrderMarkReadsAsTheUnixFile) {
@@ -89,6 +88,7 @@ TEST_F(DatasetFiles, CurveWithCrlfAndByteOrderMarkReadsAsTheUnixFile) {
   EXPECT_NE(m.find("'x'"), std::string::npos) << m;
   EXPECT_EQ(m.find('\r'), std::string::npos) << m;
 }
+
 TEST_F(DatasetFiles, BadInputNamesFileLineKeyAndWhatWasExpected) {
   // A missing column: the key and the CSV's header.
   std::string e = error_of(dataset("eps,stress\n0,1\n1,2\n2,3\n"));
