@@ -15,6 +15,14 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(FE2DEM_TESTS "Build the GoogleTest suite" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test --sanitize): any finding stops
+# the program with a report, so a test that meets one fails.
+option(FE2DEM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(FE2DEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -34,15 +34,20 @@ CsvTable CsvTable::read(const std::string& file) {
   return t;
 }
 
-int CsvTable::column(const std::string& name) const {
+int CsvTable::find_column(const std::string& name) const {
   const auto it = std::find(header_.begin(), header_.end(), name);
-  if (it == header_.end()) {
+  return it == header_.end() ? -1 : static_cast<int>(it - header_.begin());
+}
+
+int CsvTable::column(const std::string& name) const {
+  const int i = find_column(name);
+  if (i < 0) {
     std::string cols;
     for (const std::string& h : header_) cols += (cols.empty() ? "" : ",") + h;
     FE2DEM_FAIL(file_ << ":" << header_line_ << ": expected a column '" << name << "' (the header is '"
                       << cols << "')");
   }
-  return static_cast<int>(it - header_.begin());
+  return i;
 }
 
 const std::string& CsvTable::cell(const Row& r, int column) const {

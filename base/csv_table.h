@@ -25,6 +25,8 @@ class CsvTable {
 
   /// Index of a column; throws naming the file and the header when it is missing.
   int column(const std::string& name) const;
+  /// Index of a column, or -1 when the header has none of that name.
+  int find_column(const std::string& name) const;
   /// The cell of a row (throws when the row is short).
   const std::string& cell(const Row& r, int column) const;
   /// The cell as a number in the open interval (lo, hi); throws naming file:line, column, value.

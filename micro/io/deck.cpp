@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <unordered_map>
@@ -184,6 +185,11 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
   r.finish();
   if (ab[0] > ab[1]) g.fail("radius", "uniform: [a_min, a_max] with a_min <= a_max");
   const double speed = g.number("speed", dims::velocity, Range::non_negative(), 0.0);
+  Vec3 drift = Vec3::Zero();
+  if (g.has("velocity")) {
+    const std::vector<double> v = g.numbers("velocity", 3, dims::velocity);
+    drift = Vec3(v[0], v[1], v[2]);
+  }
   const std::uint64_t seed = static_cast<std::uint64_t>(g.integer("seed", 0, (1LL << 62), 1));
   g.finish();
   seed_out = seed;
@@ -229,7 +235,7 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
     const double cz = 2.0 * uniform01(rng) - 1.0, phi = 2.0 * std::numbers::pi * uniform01(rng);
     const double sz = std::sqrt(std::max(0.0, 1.0 - cz * cz));
     const double mag = speed * uniform01(rng);
-    s.particles.v.back() = mag * Vec3(sz * std::cos(phi), sz * std::sin(phi), cz);
+    s.particles.v.back() = drift + mag * Vec3(sz * std::cos(phi), sz * std::sin(phi), cz);
   }
 }
 
@@ -294,16 +300,36 @@ void check_pair_count(InputMap& sample, const Particles& P, const std::string& f
 }
 
 // A packing from a CSV file with the header x_m,y_m,z_m,radius_m (SI, any extra columns
-// ignored), relative paths taken from the deck's folder. Particles start at rest.
+// ignored), relative paths taken from the deck's folder. Particles start at rest unless the
+// file has the velocity columns vx_m_s,vy_m_s,vz_m_s and/or the angular-velocity columns
+// wx_rad_s,wy_rad_s,wz_rad_s (each triple all or none).
 void read_particles_csv(InputMap& sample, System& s) {
   const std::filesystem::path path = readable_file(sample, "particles", "CSV file");
   const CsvTable t = CsvTable::read(path.string());
   const int ix[4] = {t.column("x_m"), t.column("y_m"), t.column("z_m"), t.column("radius_m")};
+  // An optional triple of columns: the indices, or none when the header has none of them.
+  const auto triple = [&](const char* a, const char* b, const char* c) -> std::optional<std::array<int, 3>> {
+    const std::array<int, 3> i{t.find_column(a), t.find_column(b), t.find_column(c)};
+    const int found = (i[0] >= 0) + (i[1] >= 0) + (i[2] >= 0);
+    if (found == 0) return std::nullopt;
+    if (found < 3)
+      FE2DEM_FAIL(path.string() << ":" << t.header_line() << ": the columns " << a << "," << b << "," << c
+                                << " come together (this header has " << found << " of them)");
+    return i;
+  };
+  const auto iv = triple("vx_m_s", "vy_m_s", "vz_m_s");
+  const auto iw = triple("wx_rad_s", "wy_rad_s", "wz_rad_s");
+  const auto vec = [&](const CsvTable::Row& row, const std::array<int, 3>& i) {
+    return Vec3(t.number(row, i[0], -1e300, 1e300), t.number(row, i[1], -1e300, 1e300),
+                t.number(row, i[2], -1e300, 1e300));
+  };
   s.particles = Particles{};
   for (const CsvTable::Row& row : t.rows()) {
     const double x = t.number(row, ix[0], -1e300, 1e300), y = t.number(row, ix[1], -1e300, 1e300),
                  z = t.number(row, ix[2], -1e300, 1e300), a = t.number(row, ix[3], 0, 1e300);
     s.particles.add(Vec3(x, y, z), a, s.density);
+    if (iv) s.particles.v.back() = vec(row, *iv);
+    if (iw) s.particles.omega.back() = vec(row, *iw);
   }
   if (s.particles.size() == 0) sample.fail("particles", "a CSV file with at least one particle");
   check_pair_count(sample, s.particles, path.string());

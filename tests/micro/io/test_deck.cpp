@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include <regex>
 #include <sstream>
@@ -134,6 +136,53 @@ TEST_F(DeckErrors, CrlfAndByteOrderMarkAreRead) {
   EXPECT_EQ(d.system.particles.radius, unix_deck.system.particles.radius);
   EXPECT_EQ(d.system.particles.x, unix_deck.system.particles.x);
   EXPECT_EQ(d.run.dt, unix_deck.run.dt);
+}
+
+// Initial velocities from the deck: a CSV packing's velocity and angular-velocity columns
+// (SI) start a head-on collision whose restitution is Luding's closed form
+// e = sqrt(k1 / k2(delta_max)), delta_max = v sqrt(m_ij / k1) (no adhesion, no damping); a generated
+// sample's `velocity` (deck units) moves every particle with it; a partial triple of
+// columns is refused naming the file, the line and the columns.
+TEST_F(DeckErrors, InitialVelocitiesFromTheDeck) {
+  const std::string generate = "generate: {count: 64, radius: {uniform: [0.002, 0.004]}, speed: 0.1, seed: 3}";
+  std::string deck = replace(replace(test::small_deck(), generate, "particles: packing.csv"),
+                             "kc: 20, phi: 0.1, gamma: 0.001}", "kc: 0, phi: 0.1, gamma: 0}");
+  deck = replace(deck, "background_damping: {translation: 0.01, rotation: 0.01}\n", "");
+  const double v = 0.05;  // each particle's speed, m/s
+  write("packing.csv", "x_m,y_m,z_m,radius_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n"
+                       "0.014,0.02,0.02,0.003,0.05,0,0,0,0,0\n0.026,0.02,0.02,0.003,-0.05,0,0,0,0,3.5\n");
+  Deck d = load_deck(write("collide.yaml", deck));
+  System& s = d.system;
+  ASSERT_EQ(s.particles.size(), 2u);
+  EXPECT_EQ(s.particles.v[0], Vec3(v, 0, 0));
+  EXPECT_EQ(s.particles.omega[1], Vec3(0, 0, 3.5));
+  const LudingNormalParams& law = s.particle_law.normal;
+  const double mij = 0.5 * s.particles.mass[0];
+  const double dmax = 2 * v * std::sqrt(mij / law.k1);
+  const double dstar = law.delta_star(0.003, 0.003);
+  ASSERT_LT(dmax, dstar);
+  s.dt = std::numbers::pi * std::sqrt(mij / law.k1) / 2000;
+  s.initialize();
+  bool touched = false;
+  for (int step = 0; step < 100000; ++step) {
+    s.advance();
+    bool touching = false;
+    for (const auto& p : s.pairs()) touching = touching || p.touching;
+    if (touched && !touching) break;
+    touched = touched || touching;
+  }
+  const double k2 = law.k1 + (law.k2_max - law.k1) * dmax / dstar;
+  const double e = -(s.particles.v[0][0] - s.particles.v[1][0]) / (2 * v);
+  EXPECT_NEAR(e / std::sqrt(law.k1 / k2), 1.0, 2e-3);
+  EXPECT_LT(e, 0.9) << "a collision in the plastic range, not a near-elastic one";
+
+  // A generated sample given a common velocity, in the deck's units.
+  const Deck g = load_deck(write("drift.yaml", replace(test::small_deck(), "speed: 0.1", "speed: 0, velocity: [0, 0, -0.2]")));
+  for (const Vec3& vi : g.system.particles.v) EXPECT_EQ(vi, Vec3(0, 0, -0.2 * g.units.to_si(dims::velocity)));
+
+  write("packing.csv", "x_m,y_m,z_m,radius_m,vx_m_s,vz_m_s\n0.014,0.02,0.02,0.003,0.05,0\n");
+  const std::string m = error_of(deck);
+  EXPECT_NE(m.find("packing.csv:1: the columns vx_m_s,vy_m_s,vz_m_s come together"), std::string::npos) << m;
 }
 
 // A CSV packing of 30000 particles on top of each other (a position column written in
