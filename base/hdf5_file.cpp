@@ -105,6 +105,22 @@ bool H5Group::has(const std::string& name) const {
   return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0;
 }
 
+std::vector<std::string> H5Group::children() const {
+  std::vector<std::string> names;
+  const auto add = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->push_back(name);
+    return 0;
+  };
+  FE2DEM_CHECK(H5Literate(id_, H5_INDEX_NAME, H5_ITER_INC, nullptr, add, &names) >= 0,
+               where("") << ": cannot list the group");
+  return names;
+}
+
+void H5Group::copy_from(const H5Group& from, const std::string& name) {
+  FE2DEM_CHECK(H5Ocopy(from.id_, name.c_str(), id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) >= 0,
+               from.where(name) << ": cannot copy it to " << where(name));
+}
+
 void H5Group::write(const std::string& name, const std::vector<double>& v, std::size_t cols) {
   write_array(id_, where(name), name, v, cols);
 }

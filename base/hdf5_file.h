@@ -40,6 +40,10 @@ class H5Group {
   H5Group create_group(const std::string& name);
   H5Group open_group(const std::string& name) const;
   bool has(const std::string& name) const;
+  /// The names of the links in this group, in name order.
+  std::vector<std::string> children() const;
+  /// Copies `name` (a group with everything under it, or a dataset) from `from` to here.
+  void copy_from(const H5Group& from, const std::string& name);
 
   /// Writes rows x cols values (cols = 1 for a vector).
   void write(const std::string& name, const std::vector<double>& v, std::size_t cols = 1);

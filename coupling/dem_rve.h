@@ -126,6 +126,13 @@ class DemRve final : public MaterialPoint {
   static long dem_trials() { return dem_trials_; }
   static long long dem_steps() { return dem_steps_; }
   static long linearised_trials() { return linearised_trials_; }
+  /// Adds the counts of the run before a restart.
+  static void resume_counts(long unsettled, long dem, long long steps, long linearised) {
+    unsettled_trials_ += unsettled;
+    dem_trials_ += dem;
+    dem_steps_ += steps;
+    linearised_trials_ += linearised;
+  }
 
  private:
   /// Relaxes a copy of the committed packing at F_new; n_sub > 0 forces the sub-step count.

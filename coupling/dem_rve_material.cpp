@@ -20,11 +20,28 @@ void DemRveMaterial::write_outputs(const Prototypes& p, const std::filesystem::p
                     dynamic_cast<const DemRve&>(*p[k]).committed_system(), RunPosition{});
 }
 
-nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const {
+nlohmann::json DemRveMaterial::counters(MPI_Comm comm) const {
   long counts[3] = {DemRve::unsettled_trials(), DemRve::dem_trials(), DemRve::linearised_trials()};
   long long steps = DemRve::dem_steps();
   MPI_Allreduce(MPI_IN_PLACE, counts, 3, MPI_LONG, MPI_SUM, comm);
   MPI_Allreduce(MPI_IN_PLACE, &steps, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  return {{"unsettled_trials", counts[0]}, {"dem_trials", counts[1]}, {"dem_steps", steps},
+          {"linearised_trials", counts[2]}};
+}
+
+void DemRveMaterial::resume_counters(const nlohmann::json& c, MPI_Comm comm) const {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0)  // the summary sums the ranks: the earlier totals are added once
+    DemRve::resume_counts(c.at("unsettled_trials").get<long>(), c.at("dem_trials").get<long>(),
+                          c.at("dem_steps").get<long long>(), c.at("linearised_trials").get<long>());
+}
+
+nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const {
+  const nlohmann::json c = counters(comm);
+  const long counts[3] = {c["unsettled_trials"].get<long>(), c["dem_trials"].get<long>(),
+                          c["linearised_trials"].get<long>()};
+  const long long steps = c["dem_steps"].get<long long>();
   const QuasiStaticRule& h = spec_.settings->hold;
   return {{"rve",
            {{"particles", dynamic_cast<const DemRve&>(*p[0]).committed_system().particles.size()},

@@ -18,6 +18,8 @@ class DemRveMaterial final : public MaterialModel {
   void write_outputs(const Prototypes& p, const std::filesystem::path& dir) const override;
   /// "rve": particles, variants, tangent and the trials that did not settle (all ranks).
   nlohmann::json summary(const Prototypes& p, MPI_Comm comm) const override;
+  nlohmann::json counters(MPI_Comm comm) const override;
+  void resume_counters(const nlohmann::json& c, MPI_Comm comm) const override;
   /// Adaptive evaluation (docs/fe2.md).
   bool linearises() const override { return true; }
   const RveSpec& spec() const { return spec_; }

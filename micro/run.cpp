@@ -269,6 +269,14 @@ void DemJob::start() {
     for (std::size_t i = 0; i + nc <= series_.size(); i += nc)
       csv_->row({series_.begin() + std::ptrdiff_t(i), series_.begin() + std::ptrdiff_t(i + nc)});
     snaps_ = std::make_unique<SnapshotWriter>(out_->path("particles.h5"), out_->path("particles.xmf"));
+    if (opt_.restart) {
+      // The frames the interrupted run wrote up to its checkpoint, from beside the checkpoint.
+      const std::filesystem::path previous = std::filesystem::path(*opt_.restart).parent_path() / "particles.h5";
+      std::string why;
+      if (snaps_->carry_over(previous, s_.step, why) == 0 && opt_.log)
+        *opt_.log << "[dem] warning: no snapshots before the restart (" << why << "): particles.h5 starts at step "
+                  << s_.step << std::endl;
+    }
   }
   v0_ = opt_.restart ? pos_.reference_volume : s_.volume();
   first_step_ = s_.step;

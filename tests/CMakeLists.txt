@@ -52,6 +52,21 @@ add_test(NAME xdmf_fields_open_in_paraview
 add_test(NAME Corpus.MalformedInputsAreCleanErrors
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:fe2dem> --jobs 1)
 
+# kill -9 at a checkpoint drawn at random (fixed seeds), then --restart into the same folder:
+# every output file equal to an uninterrupted run's (check_kill_restart.py).
+set(kill_restart ${CMAKE_CURRENT_SOURCE_DIR}/check_kill_restart.py $<TARGET_FILE:fe2dem>)
+add_test(NAME KillRestart.DemRunLeavesTheUninterruptedRunsFiles
+  COMMAND /usr/bin/python3 ${kill_restart} dem ${PROJECT_SOURCE_DIR}/inputs/examples/periodic_triaxial.yaml 1
+          --set sample.generate.count=216 --set stages[0].duration=2 --set stages[1].duration=1
+          --set stages[2].duration=1 --set run.checkpoint_every=2000)
+add_test(NAME KillRestart.MacroRunLeavesTheUninterruptedRunsFiles
+  COMMAND /usr/bin/python3 ${kill_restart} macro ${PROJECT_SOURCE_DIR}/inputs/examples/macro_tilted_platen.yaml 2
+          --set mesh.box.cells=[3,3,3] --set steps.checkpoint_every=1)
+add_test(NAME KillRestart.Fe2RunLeavesTheUninterruptedRunsFiles
+  COMMAND /usr/bin/python3 ${kill_restart} macro ${PROJECT_SOURCE_DIR}/inputs/examples/fe2_one_element.yaml 3
+          --set "material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\"]"
+          --set steps.end_time=0.2 --set steps.checkpoint_every=1)
+
 # Layering (docs/design.md): probe targets that each link one library and include one
 # header, built by the test; those the graph forbids must fail for want of the header.
 set(layering_probes)

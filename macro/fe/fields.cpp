@@ -6,6 +6,7 @@
 
 #include "macro/fe/gather.h"
 #include "macro/fe/petsc_check.h"
+#include "base/error.h"
 #include "base/hdf5_file.h"
 #include "base/output.h"
 
@@ -124,6 +125,37 @@ void FieldWriter::write(const Solid& s, double time) {
   file_->flush();
   times_.push_back(time);
   write_xdmf();
+}
+
+int FieldWriter::carry_over(const fs::path& previous, double last_time, std::string& why) {
+  if (rank_ != 0) return 0;
+  if (!fs::exists(previous)) {
+    why = previous.string() + " does not exist";
+    return 0;
+  }
+  std::vector<std::string> names;
+  std::vector<double> times;
+  try {
+    H5File from(previous.string(), H5File::Mode::Read);
+    H5Group src = from.root();
+    FE2DEM_CHECK(src.open_group("mesh").read_doubles("coordinates", 3).size() == std::size_t(3 * nodes_),
+                 previous.string() << ": another mesh");
+    for (const std::string& name : src.children()) {  // step_NNNNN: name order is output order
+      if (name.rfind("step_", 0) != 0) continue;
+      const double t = src.open_group(name).read_double("time");
+      if (t > last_time * (1 + 1e-12)) break;
+      names.push_back(name);
+      times.push_back(t);
+    }
+    for (const std::string& name : names) file_->root().copy_from(src, name);
+  } catch (const Error& e) {
+    why = e.what();
+    return 0;
+  }
+  file_->flush();
+  times_.insert(times_.begin(), times.begin(), times.end());
+  write_xdmf();
+  return static_cast<int>(times.size());
 }
 
 void FieldWriter::write_xdmf() const {

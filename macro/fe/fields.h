@@ -24,6 +24,11 @@ class FieldWriter {
               bool linearised_fraction = false);
   ~FieldWriter();
   void write(const Solid& s, double time);
+  /// A restarted run's field file reads as the uninterrupted run's: rank 0 copies in the
+  /// frames of `previous` (the field file beside the checkpoint) at times up to `last_time`.
+  /// Returns the number copied; a file that cannot be read (a run killed while it wrote)
+  /// copies none and says so in `why`.
+  int carry_over(const std::filesystem::path& previous, double last_time, std::string& why);
 
  private:
   void write_xdmf() const;

@@ -297,6 +297,7 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
 void MacroJob::checkpoint(const std::string& name) {
   std::unique_ptr<H5File> f;
   std::unique_ptr<H5Group> g;
+  const nlohmann::json counters = deck_.material->counters(comm_);
   if (rank_ == 0) {
     f = std::make_unique<H5File>((stage_dir_ / (name + ".tmp")).string(), H5File::Mode::Create);
     g = std::make_unique<H5Group>(f->root().create_group("macro"));
@@ -308,6 +309,7 @@ void MacroJob::checkpoint(const std::string& name) {
     if (deck_.drum) g->write("drum_contact", drum_rows_, kDrumColumns);
     g->write("newton", newton_rows_, kNewtonColumns);
     g->write_string("deck", deck_.echo.dump());
+    if (!counters.is_null()) g->write_string("material_counters", counters.dump());
   }
   if (passes_) passes_->save(g.get());
   solid_->save_state(g.get());
@@ -323,6 +325,7 @@ void MacroJob::restart() {
   std::unique_ptr<H5Group> g;
   std::vector<double> c(11, 0.0), rows;
   std::string refused;  // rank 0's verdict on the deck, for every rank
+  std::string counters;  // the material's counters before the restart (older checkpoints: none)
   if (rank_ == 0) {
     f = std::make_unique<H5File>(opt_.restart.string(), H5File::Mode::Read);
     g = std::make_unique<H5Group>(f->root().open_group("macro"));
@@ -341,12 +344,18 @@ void MacroJob::restart() {
     rows = g->read_doubles("curve", cols_.size());
     if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
     if (g->has("newton")) newton_rows_ = g->read_doubles("newton", kNewtonColumns);  // older checkpoints: none
+    if (g->has("material_counters")) counters = g->read_string("material_counters");
   }
   int len = static_cast<int>(refused.size());
   MPI_Bcast(&len, 1, MPI_INT, 0, comm_);
   refused.resize(static_cast<std::size_t>(len));
   MPI_Bcast(refused.data(), len, MPI_CHAR, 0, comm_);
   if (!refused.empty()) throw Error(refused);
+  len = static_cast<int>(counters.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, comm_);
+  counters.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(counters.data(), len, MPI_CHAR, 0, comm_);
+  if (!counters.empty()) deck_.material->resume_counters(nlohmann::json::parse(counters), comm_);
   solid_->load_state(g.get());
   MPI_Bcast(c.data(), 11, MPI_DOUBLE, 0, comm_);
   t_ = c[0], dt_ = c[1], next_output_ = c[2], peak_compression_ = c[3];
@@ -364,6 +373,11 @@ void MacroJob::restart() {
   replay(newton_.get(), newton_rows_, kNewtonColumns);
   replay(drum_contact_.get(), drum_rows_, kDrumColumns);
   if (passes_) passes_->load(g.get());
+  // The frames the interrupted run wrote up to its checkpoint, from beside the checkpoint.
+  std::string why;
+  if (fields_->carry_over(opt_.restart.parent_path() / "fields.h5", t_, why) == 0 && rank_ == 0 && log_)
+    *log_ << "[macro] warning: no field frames before the restart (" << why << "): fields.h5 starts at t = " << t_
+          << std::endl;
   if (log_)
     *log_ << "[macro] restarted from " << opt_.restart.string() << " at step " << steps_ << ", t = " << t_
           << std::endl;

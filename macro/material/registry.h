@@ -36,6 +36,11 @@ class MaterialModel {
   /// Entries the material adds to the run's summary.json (an object), or null; collective
   /// on `comm`.
   virtual nlohmann::json summary(const Prototypes&, MPI_Comm) const { return nullptr; }
+  /// The run-wide counters behind that summary (an object), or null: a checkpoint keeps
+  /// them and a restart resumes them, so that a restarted run's summary counts the whole
+  /// run. Both collective on `comm`.
+  virtual nlohmann::json counters(MPI_Comm) const { return nullptr; }
+  virtual void resume_counters(const nlohmann::json&, MPI_Comm) const {}
   /// Whether its points may answer a trial by linearisation (MaterialResponse::linearised):
   /// the fields then show each cell's linearised fraction.
   virtual bool linearises() const { return false; }

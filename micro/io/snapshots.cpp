@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "micro/io/snapshots.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
+#include "base/error.h"
 #include "base/hdf5_file.h"
 #include "base/output.h"
 #include "micro/system.h"
@@ -41,6 +43,11 @@ void SnapshotWriter::write(const System& s) {
   g.write("velocity", flat3(P.v), 3);
   g.write("angular_velocity", flat3(P.omega), 3);
   g.write("force", flat3(P.f), 3);
+  // The particle's index: the polyvertex connectivity (without it ParaView's XDMF3 reader
+  // gives the points no cells) and the id that follows a particle from frame to frame.
+  std::vector<std::int64_t> id(P.size());
+  for (std::size_t i = 0; i < id.size(); ++i) id[i] = static_cast<std::int64_t>(i);
+  g.write("id", id, 1);
 
   // Contacts as segments from a centre to the (image) partner centre, or to the wall.
   std::vector<double> points, fn, delta, delta_rel;
@@ -78,6 +85,32 @@ void SnapshotWriter::write(const System& s) {
   write_xdmf();
 }
 
+int SnapshotWriter::carry_over(const fs::path& previous, std::int64_t last_step, std::string& why) {
+  if (!fs::exists(previous)) {
+    why = previous.string() + " does not exist";
+    return 0;
+  }
+  std::vector<Entry> copied;
+  try {
+    H5File from(previous.string(), H5File::Mode::Read);
+    H5Group src = from.root();
+    for (const std::string& name : src.children()) {  // step_NNNNNNNNNN: name order is step order
+      if (name.rfind("step_", 0) != 0 || std::stoll(name.substr(5)) > last_step) continue;
+      const H5Group g = src.open_group(name);
+      copied.push_back({name, g.read_double("time"), g.read_doubles("radius").size(),
+                        g.read_doubles("contact_normal_force").size()});
+    }
+    for (const Entry& e : copied) impl_->root.copy_from(src, e.group);
+  } catch (const Error& e) {
+    why = e.what();
+    return 0;
+  }
+  impl_->file.flush();
+  entries_.insert(entries_.begin(), copied.begin(), copied.end());
+  write_xdmf();
+  return static_cast<int>(copied.size());
+}
+
 void SnapshotWriter::write_xdmf() const {
   const std::string h5name = h5_.filename().string();
   std::ostringstream x;
@@ -85,14 +118,24 @@ void SnapshotWriter::write_xdmf() const {
   const auto item = [&](const std::string& path, std::size_t n, int cols, const char* type) {
     return xdmf_data_item(h5name, path, n, cols, type);
   };
+  // A frame without contacts has no contact grid: both of ParaView's XDMF readers refuse an
+  // empty topology, and show no contacts at a time the collection does not hold.
+  const bool any_contacts =
+      std::any_of(entries_.begin(), entries_.end(), [](const Entry& e) { return e.n_contacts > 0; });
   for (const char* which : {"particles", "contacts"}) {
+    const bool particles = std::string(which) == "particles";
+    if (!particles && !any_contacts) continue;
     x << "  <Grid Name=\"" << which << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (const Entry& e : entries_) {
+      if (!particles && e.n_contacts == 0) continue;
       x << "   <Grid Name=\"" << which << "_" << e.group << "\" GridType=\"Uniform\">\n"
         << "    <Time Value=\"" << std::setprecision(12) << e.time << "\"/>\n";
-      if (std::string(which) == "particles") {
-        x << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << e.n_particles << "\"/>\n"
-          << "    <Geometry GeometryType=\"XYZ\">" << item(e.group + "/position", e.n_particles, 3, "Float") << "</Geometry>\n";
+      if (particles) {
+        x << "    <Topology TopologyType=\"Polyvertex\" NodesPerElement=\"1\" NumberOfElements=\"" << e.n_particles
+          << "\">" << item(e.group + "/id", e.n_particles, 1, "Int") << "</Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">" << item(e.group + "/position", e.n_particles, 3, "Float") << "</Geometry>\n"
+          << "    <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">"
+          << item(e.group + "/id", e.n_particles, 1, "Int") << "</Attribute>\n";
         for (auto [name, cols] : {std::pair{"radius", 1}, std::pair{"velocity", 3},
                                   std::pair{"angular_velocity", 3}, std::pair{"force", 3}})
           x << "    <Attribute Name=\"" << name << "\" AttributeType=\"" << (cols == 1 ? "Scalar" : "Vector")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Particle snapshots of a DEM run for ParaView (HDF5 + XDMF).
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -18,6 +19,11 @@ class SnapshotWriter {
   SnapshotWriter(const std::filesystem::path& h5, const std::filesystem::path& xdmf);
   ~SnapshotWriter();
   void write(const System& s);
+  /// A restarted run's snapshot file reads as the uninterrupted run's: the frames of
+  /// `previous` (the snapshot file beside the checkpoint) up to `last_step` are copied in
+  /// first. Returns the number copied; a file that cannot be read (a run killed while it
+  /// wrote) copies none and says so in `why`.
+  int carry_over(const std::filesystem::path& previous, std::int64_t last_step, std::string& why);
 
  private:
   void write_xdmf() const;
