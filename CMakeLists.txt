@@ -36,6 +36,7 @@ pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt 2.7 REQUIRED)  # the diagnosis's BOBYQA (diagnosis.optimizer)
 
 # Layering (docs/design.md): base <- {micro, macro} <- coupling; lab and diagnose above
 # them; apps on top. A library's headers are reachable only through its include root, a

@@ -136,6 +136,18 @@ int run_units_check_command(const std::vector<std::string>& args) {
 
 }  // namespace
 
+// The usage's paragraph of one command (its line and the indented lines under it), or "".
+std::string command_usage(const std::string& cmd) {
+  const std::string text = kUsage, head = "\n  " + cmd + " ";
+  std::size_t at = text.find(head);
+  if (at == std::string::npos) at = text.find("\n  " + cmd + "\n");
+  if (at == std::string::npos) return "";
+  std::size_t end = at + 1;
+  do end = text.find('\n', end) + 1;
+  while (end < text.size() && text.compare(end, 6, "      ") == 0);
+  return "usage: fe2dem " + text.substr(at + 3, end - at - 3);
+}
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
@@ -147,6 +159,13 @@ int main(int argc, char** argv) {
     }
     const std::string cmd = args[0];
     args.erase(args.begin());
+    if (!args.empty() && (args[0] == "-h" || args[0] == "--help")) {
+      const std::string u = command_usage(cmd);
+      if (!u.empty()) {
+        std::cout << u;
+        return 0;
+      }
+    }
     if (cmd == "dem") return run_dem_command(args);
     if (cmd == "units-check") return run_units_check_command(args);
     if (cmd == "mix") return fe2dem::cli::mix(args);

@@ -14,3 +14,10 @@ target_include_directories(fe2dem_base PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_base PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   ${HDF5_C_LIBRARIES} MPI::MPI_C Threads::Threads)
 target_compile_definitions(fe2dem_base PUBLIC FE2DEM_VERSION="${PROJECT_VERSION}")
+if(FE2DEM_SANITIZE)
+  # The sanitizers' default options: an object file on every program's link line, so that its
+  # definitions replace the runtime's weak ones (an archive member would never be pulled in).
+  add_library(fe2dem_sanitize_defaults OBJECT sanitize.cpp)
+  target_link_libraries(fe2dem_base INTERFACE $<TARGET_OBJECTS:fe2dem_sanitize_defaults>)
+  add_dependencies(fe2dem_base fe2dem_sanitize_defaults)
+endif()

@@ -11,5 +11,5 @@ add_library(fe2dem_diagnose
   synthesize.cpp
 )
 fe2dem_include_root(fe2dem_diagnose diagnose)
-target_link_libraries(fe2dem_diagnose PUBLIC fe2dem_lab fe2dem_micro Threads::Threads)
+target_link_libraries(fe2dem_diagnose PUBLIC fe2dem_lab fe2dem_micro Threads::Threads PRIVATE NLopt::nlopt)
 target_compile_definitions(fe2dem_diagnose PRIVATE FE2DEM_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")

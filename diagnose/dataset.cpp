@@ -221,6 +221,7 @@ DiagnosisSettings read_diagnosis_settings(InputMap& m, const std::string& base) 
   s.initial_state = m.choice("initial_state", {"auto", "volume_fraction", "stamp_pressure"}, s.initial_state);
   s.stress_floor = m.number("stress_floor", dims::none, Range{0, 1, false, true}, s.stress_floor);
   s.max_evaluations = static_cast<int>(m.integer("max_evaluations", 4, 100000, s.max_evaluations));
+  s.optimizer = m.choice("optimizer", {"nelder_mead", "bobyqa"}, s.optimizer);
   if (m.has("candidates")) s.candidates = m.strings("candidates");
   s.heldout_fraction = m.number("heldout_fraction", dims::none, Range{0.05, 0.5}, s.heldout_fraction);
   s.threads = static_cast<int>(m.integer("threads", 0, 256, 0));

@@ -80,6 +80,9 @@ struct DiagnosisSettings {
   double loading_time = 1.0;   ///< duration of the model's loading, in the model deck's time unit
   double stress_floor = 0.02;  ///< c / peak: residuals ln((model + c)/(measured + c)) are relative above c
   int max_evaluations = 60;    ///< forward-model evaluations per candidate fit
+  /// The bounded derivative-free search of each fit: "nelder_mead" (the project's) or
+  /// "bobyqa" (NLopt's BOBYQA, Powell's quadratic-model trust region).
+  std::string optimizer = "nelder_mead";
   std::vector<std::string> candidates;  ///< mechanisms to try (empty: every registered one)
   double heldout_fraction = 0.2;  ///< share of each curve held out (whole strain blocks)
   int threads = 0;             ///< forward runs at once (0: one per core)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "diagnose/fit.h"
 
+#include <nlopt.hpp>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -229,6 +231,50 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
   return s[best];
 }
 
+std::vector<double> bobyqa(const std::function<double(const std::vector<double>&)>& f,
+                           std::vector<double> x0, const std::vector<double>& step,
+                           const std::vector<double>& lo, const std::vector<double>& hi,
+                           int max_evaluations) {
+  const std::size_t n = x0.size();
+  // BOBYQA interpolates a quadratic through 2n + 1 points: one parameter is a line search.
+  if (n < 2) return nelder_mead(f, x0, step, lo, hi, max_evaluations);
+  for (std::size_t i = 0; i < n; ++i) x0[i] = std::clamp(x0[i], lo[i], hi[i]);
+  std::vector<double> best = x0, tol(n), radius(n);
+  double f_best = std::numeric_limits<double>::infinity(), worst = 0;
+  int evals = 0;
+  std::function<double(const std::vector<double>&)> wrapped = [&](const std::vector<double>& x) {
+    ++evals;
+    const double v = f(x);
+    if (!std::isfinite(v)) return worst > 0 ? 2 * worst : 1e30;
+    worst = std::max(worst, v);
+    if (v < f_best) f_best = v, best = x;
+    return v;
+  };
+  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(n));
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The first trust region must fit inside the box on both sides of x0.
+    radius[i] = std::min(step[i], 0.5 * (hi[i] - lo[i]));
+    tol[i] = 0.002 * step[i];
+  }
+  opt.set_initial_step(radius);
+  opt.set_xtol_abs(tol);
+  opt.set_maxeval(std::max(max_evaluations, static_cast<int>(2 * n + 2)));
+  opt.set_min_objective(
+      [](const std::vector<double>& x, std::vector<double>&, void* data) {
+        return (*static_cast<std::function<double(const std::vector<double>&)>*>(data))(x);
+      },
+      &wrapped);
+  double fx = 0;
+  try {
+    opt.optimize(x0, fx);
+  } catch (const std::exception&) {
+    // NLopt's roundoff or forced stops leave the best point already seen.
+  }
+  return best;
+}
+
 Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& start, int max_evaluations,
                   std::ostream* log, const std::vector<std::vector<double>>& starts, bool scan) {
   const std::size_t nb = baseline_params(e.model()).size();
@@ -312,7 +358,8 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
   // parameter of the mechanism beyond the scan.
   const int used = e.count() - first;
   const int budget = std::max(max_evaluations - used, 10 * static_cast<int>(n - nb) + static_cast<int>(n) + 2);
-  nelder_mead(objective, u0, step, lo, hi, budget);
+  const auto search = e.model().dataset().settings.optimizer == "bobyqa" ? bobyqa : nelder_mead;
+  search(objective, u0, step, lo, hi, budget);
   // A parameter that ends at a bound has not been estimated: that side is widened (by the
   // range's width, up to the parameter's hard limit) and the search goes on from there.
   const auto near = [&](std::size_t i, double u, double b) { return std::abs(u - b) <= 0.01 * (hi[i] - lo[i]); };
@@ -333,14 +380,14 @@ Fit fit_candidate(Evaluator& e, const Candidate& c, const std::vector<double>& s
     }
     if (!widened) break;
     if (log) *log << "[diagnose] " << c.name << ": a parameter ended at its bound; the search widens it" << std::endl;
-    nelder_mead(objective, ub, step, lo, hi, std::max(10, max_evaluations / 3));
+    search(objective, ub, step, lo, hi, std::max(10, max_evaluations / 3));
   }
   // A simplex as coarse as the first one stops where the DEM objective's roughness hides
   // the slope; a second, finer one from the best point polishes it.
   {
     std::vector<double> ub(n), fine(n);
     for (std::size_t i = 0; i < n; ++i) ub[i] = to_u(c.params[i], fit.best.values[i]), fine[i] = 0.25 * step[i];
-    nelder_mead(objective, ub, fine, lo, hi, std::max(8, max_evaluations / 4));
+    search(objective, ub, fine, lo, hi, std::max(8, max_evaluations / 4));
   }
   fit.at_bound.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {

@@ -93,6 +93,17 @@ std::vector<double> nelder_mead(const std::function<double(const std::vector<dou
                                 const std::vector<double>& lo, const std::vector<double>& hi,
                                 int max_evaluations);
 
+/// NLopt's BOBYQA over the same box, from x0 with initial trust-region steps `step`, at
+/// most max_evaluations calls of f, stopping where a step moves no parameter by more than
+/// 0.2 % of its initial step (its steps shrink with its trust region: Nelder-Mead's 2 %
+/// ends it early in a curved valley, at (0.07, -0.01) on Rosenbrock's). A point where f is
+/// not finite (a run rejected) enters its quadratic model as twice the worst finite value
+/// so far. Returns the best point found.
+std::vector<double> bobyqa(const std::function<double(const std::vector<double>&)>& f,
+                           std::vector<double> x0, const std::vector<double>& step,
+                           const std::vector<double>& lo, const std::vector<double>& hi,
+                           int max_evaluations);
+
 /// Bayesian information criterion n ln(SSE/n) + k ln n, and Akaike's n ln(SSE/n) + 2k.
 double bic(double sse, int n, int k);
 double aic(double sse, int n, int k);

@@ -27,6 +27,7 @@ add_executable(fe2dem_tests
   diagnose/test_dataset.cpp
   diagnose/test_diagnose.cpp
   diagnose/test_model_noise.cpp
+  diagnose/test_optimizers.cpp
   test_inputs.cpp
   register_materials.cpp
 )

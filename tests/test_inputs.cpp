@@ -123,4 +123,26 @@ TEST(Inputs, AnOptionWithoutItsValueIsRefused) {
   fs::remove_all(dir);
 }
 
+// `fe2dem COMMAND --help` (or -h) prints that command's usage and exits 0, for every command.
+TEST(Inputs, EveryCommandHasItsHelp) {
+  const fs::path log = fs::temp_directory_path() / "fe2dem_cli_help.txt";
+  for (const std::string cmd : {"dem", "macro", "probe", "sweep", "calibrate", "compare", "units-check", "mix",
+                                "diagnose", "synthesize", "mold-check"}) {
+    for (const char* flag : {"--help", "-h"}) {
+      const std::string run = std::string(FE2DEM_BINARY) + " " + cmd + " " + flag + " > '" + log.string() + "' 2>&1";
+      EXPECT_EQ(std::system(run.c_str()), 0) << run;
+      std::ifstream in(log);
+      std::stringstream text;
+      text << in.rdbuf();
+      EXPECT_EQ(text.str().rfind("usage: fe2dem " + cmd + " ", 0), 0u) << cmd << ": " << text.str();
+      // Only its own paragraph: the first line, then lines indented as its description.
+      std::istringstream lines(text.str());
+      std::string line;
+      std::getline(lines, line);
+      while (std::getline(lines, line)) EXPECT_EQ(line.rfind("      ", 0), 0u) << cmd << ": " << line;
+    }
+  }
+  fs::remove(log);
+}
+
 }  // namespace

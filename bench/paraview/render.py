@@ -64,9 +64,16 @@ else:
 bar.ComponentTitle = ""
 bar.TitleColor = bar.LabelColor = [0, 0, 0]
 bar.TitleFontSize = bar.LabelFontSize = 20
+pv.Render(view)  # the first render resets the camera: the zoom below comes after it
 view.ResetCamera()
 if kind == "macro":
-    view.CameraParallelScale *= 0.4  # the layer fills the width (ResetCamera fits its diagonal)
+    # The layer fills the picture's width (ResetCamera fits its diagonal in the height).
+    x0, x1, y0, y1, _, _ = deformed.GetDataInformation().GetBounds()
+    view.CameraParallelProjection = 1
+    view.CameraFocalPoint = [0.5 * (x0 + x1), 0.5 * (y0 + y1), 0]
+    view.CameraPosition = [0.5 * (x0 + x1), 0.5 * (y0 + y1), 1]
+    aspect = view.ViewSize[0] / view.ViewSize[1]
+    view.CameraParallelScale = 1.15 * max(0.5 * (y1 - y0), 0.5 * (x1 - x0) / aspect) + 0.02 * (x1 - x0)
 pv.Render(view)
 pv.SaveScreenshot(png, view, ImageResolution=view.ViewSize, TransparentBackground=0)
 print(f"[render] {png}: {kind} at t = {time:g}")

@@ -10,6 +10,7 @@ existed is unchanged; nothing left beside them).
 Usage: check_corpus.py FE2DEM [--jobs N] [--summary FILE.json] [--only COMMAND]"""
 import argparse
 import base64
+import functools
 import json
 import os
 import resource
@@ -29,6 +30,24 @@ SENTINEL = "an earlier run's output\n"
 
 def limit_memory():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+
+
+@functools.lru_cache(maxsize=None)
+def sanitized(fe2dem):
+    """Whether fe2dem is an AddressSanitizer build (scripts/test --sanitize)."""
+    with open(fe2dem, "rb") as f:
+        return b"__asan_init" in f.read()
+
+
+def limits(fe2dem):
+    """(preexec_fn, environment) that hold a case to the memory limit. AddressSanitizer
+    reserves terabytes of shadow address space, so an ASan build gets the same limit on its
+    resident memory from ASan itself instead of one on its address space."""
+    if not sanitized(fe2dem):
+        return limit_memory, None
+    env = dict(os.environ)
+    env["ASAN_OPTIONS"] = f"detect_leaks=0:hard_rss_limit_mb={MEMORY_LIMIT >> 20}"
+    return None, env
 
 
 def snapshot(folder):
@@ -63,7 +82,8 @@ def run_case(fe2dem, case, scratch):
     cmd = [fe2dem, case["command"], path, "--out", out] + case["options"]
     problems = []
     try:
-        p = subprocess.run(cmd, cwd=work, capture_output=True, timeout=TIME_LIMIT_S, preexec_fn=limit_memory)
+        preexec, env = limits(fe2dem)
+        p = subprocess.run(cmd, cwd=work, capture_output=True, timeout=TIME_LIMIT_S, preexec_fn=preexec, env=env)
         rc, err = p.returncode, p.stderr.decode("utf-8", errors="replace")
     except subprocess.TimeoutExpired as e:
         rc, err = None, (e.stderr or b"").decode("utf-8", errors="replace")
