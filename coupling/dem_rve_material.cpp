@@ -39,9 +39,7 @@ void DemRveMaterial::resume_counters(const nlohmann::json& c, MPI_Comm comm) con
 
 nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const {
   const nlohmann::json c = counters(comm);
-  const long counts[3] = {c["unsettled_trials"].get<long>(), c["dem_trials"].get<long>(),
-                          c["linearised_trials"].get<long>()};
-  const long long steps = c["dem_steps"].get<long long>();
+  const long trials = c["dem_trials"].get<long>();
   const QuasiStaticRule& h = spec_.settings->hold;
   return {{"rve",
            {{"particles", dynamic_cast<const DemRve&>(*p[0]).committed_system().particles.size()},
@@ -50,10 +48,10 @@ nlohmann::json DemRveMaterial::summary(const Prototypes& p, MPI_Comm comm) const
             {"hold", {{"criterion", criterion_name(h.criterion)}, {"tolerance", h.tolerance},
                       {"relaxation", relaxation_name(h.relaxation)}}},
             {"adaptive_strain", spec_.settings->adaptive_strain},
-            {"unsettled_trials", counts[0]},
-            {"dem_trials", counts[1]},
-            {"dem_steps_per_trial", counts[1] > 0 ? double(steps) / double(counts[1]) : 0.0},
-            {"linearised_trials", counts[2]}}}};
+            {"unsettled_trials", c["unsettled_trials"]},
+            {"dem_trials", trials},
+            {"dem_steps_per_trial", trials > 0 ? c["dem_steps"].get<double>() / double(trials) : 0.0},
+            {"linearised_trials", c["linearised_trials"]}}}};
 }
 
 void register_dem_rve_material(MaterialRegistry& registry) {

@@ -241,9 +241,7 @@ std::vector<double> bobyqa(const std::function<double(const std::vector<double>&
   for (std::size_t i = 0; i < n; ++i) x0[i] = std::clamp(x0[i], lo[i], hi[i]);
   std::vector<double> best = x0, tol(n), radius(n);
   double f_best = std::numeric_limits<double>::infinity(), worst = 0;
-  int evals = 0;
   std::function<double(const std::vector<double>&)> wrapped = [&](const std::vector<double>& x) {
-    ++evals;
     const double v = f(x);
     if (!std::isfinite(v)) return worst > 0 ? 2 * worst : 1e30;
     worst = std::max(worst, v);
