@@ -114,10 +114,12 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
     in.stated = t.nu0;
     in.stamp_pressure = deck.stages.front().relaxed_pressure.value_or(0.0);
     // The sample swelled to the stated volume fraction (swelling 1, thesis 4.2.1), the
-    // preparation stage's rate and duration, relaxed for the rest of the stage.
+    // preparation stage's rate and duration, relaxed for the rest of the stage with the
+    // walls fixed; the deck's later stages (a hold at the stamp pressure) would move it off nu0.
     std::optional<System> at_nu0;
     if (st.initial_state != "stamp_pressure") {
       Deck v = deck;
+      v.stages.resize(1);
       StageSpec& prep = v.stages.front();
       FE2DEM_CHECK(prep.growth.rate > 0, st.model << ": the preparation stage grows no particles (growth.rate), "
                                                      "so it cannot reach the stated volume fraction");
@@ -176,12 +178,14 @@ std::vector<Finding> ForwardModel::initial_state_findings() const {
          << " weighs more in a small box: a larger " << d_.settings.key << ".particles_per_box (now " << d_.settings.particles_per_box
          << ") packs denser at the stamp pressure";
     }
-    // A stamp-pressure sample that relaxed after its pressure search is not jammed: where
-    // its curve starts depends on the packing (bench/diagnose/noise_size, docs/diagnose.md).
+    // A stamp-pressure sample that relaxed after its pressure search (a deck without a hold
+    // at the stamp pressure) is not jammed: where its curve starts depends on the packing
+    // (bench/diagnose/noise_size, docs/diagnose.md).
     const bool loose = in.method == "stamp_pressure" && in.stamp_pressure > 0 && in.pressure < 0.5 * in.stamp_pressure;
     if (loose) {
       os << "; at the end of its preparation it carries only p0 = " << in.pressure << " Pa, under half the stamp pressure ("
-         << in.stamp_pressure << " Pa): it relaxed after the pressure search and is not jammed at "
+         << in.stamp_pressure << " Pa): it relaxed after the pressure search (no hold at the stamp pressure "
+         << "in the model deck, or too short a one) and is not jammed at "
          << particles(static_cast<int>(i)) << " particles, so its curve's start depends on the packing";
       ok = false;
     }

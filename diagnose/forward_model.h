@@ -4,8 +4,9 @@
 // in a box of the mold's cross-section area and the test's slenderness l0/D, scaled down
 // to `settings.box` (a reduced DEM size; docs/diagnose.md). The sample is prepared once
 // per test and kept in memory: swelled to the test's stated initial volume fraction when
-// that carries no more than twice the stamp pressure, else by the model deck's preparation stage
-// (swelling to the stamp pressure), and the report says which (`initial_state`). Every
+// that carries no more than twice the stamp pressure (the deck's first stage, walls fixed),
+// else by the model deck's preparation (swelling to the stamp pressure, then its later
+// stages: a hold at the stamp pressure), and the report says which (`initial_state`). Every
 // evaluation copies it and drives the top wall through the test's own press history -
 // its time column when it has one, constant speed otherwise - with the loading taking
 // `loading_time` model time units, and the contact laws a CompactionSetup gives. The DEM runs of one evaluation go on several threads; they share

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -170,6 +171,34 @@ TEST_F(DatasetFiles, AVaryingPressSpeedIsCheckedAgainstItsRangeNotItsMedian) {
   EXPECT_EQ(mean.severity, "ok") << mean.message;
   EXPECT_NE(mean.message.find("varies"), std::string::npos) << mean.message;
   EXPECT_EQ(check(5 * 0.01 * e / T).severity, "warning");  // 5 x the mean, 3.2 x the peak rate
+}
+
+// A model deck's stages after the first (here a hold at ten times the stamp pressure) are
+// part of the stamp-pressure preparation only: a sample swelled to the stated nu0 runs the
+// first stage and stays at nu0; the stamp-pressure sample ends under the hold's pressure.
+TEST_F(DatasetFiles, LaterModelStagesPrepareOnlyTheStampPressureSample) {
+  std::ifstream in(std::string(FE2DEM_SOURCE_DIR) + "/inputs/diagnose/compaction_model.yaml");
+  std::string deck((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t run = deck.find("\nrun:");
+  ASSERT_NE(run, std::string::npos);
+  deck.insert(run + 1, "  - name: hold at ten times p_ref\n    duration: 2\n    walls:\n"
+                   "      all: {servo: {stress: 0.6, rate: 0.05}}\n");
+  write("model.yaml", deck);
+  write("t.csv", "eps,s\n0,10\n5,200\n10,900\n");
+  const auto prepared = [&](const std::string& initial_state) {
+    const Dataset d = read_dataset(write(
+        "d.yaml", "name: d\ntests:\n  - name: t\n    curve: {file: t.csv, strain: {column: eps, unit: percent}, "
+                  "stress: {column: s, unit: kPa}}\n    mold_diameter: 0.1125\n    l0: 0.065\n"
+                  "    initial_volume_fraction: 0.45\n    press_speed: 0.87e-3\n"
+                  "diagnosis: {model: model.yaml, initial_state: " + initial_state + ", threads: 1}\n"));
+    return ForwardModel(d, nullptr).initial_state(0);
+  };
+  const InitialState at_nu0 = prepared("volume_fraction");
+  EXPECT_EQ(at_nu0.method, "volume_fraction");
+  EXPECT_NEAR(at_nu0.fraction, 0.45, 0.005);
+  const InitialState stamp = prepared("stamp_pressure");
+  EXPECT_EQ(stamp.method, "stamp_pressure");
+  EXPECT_NEAR(stamp.pressure, 6e4, 0.2 * 6e4);  // the hold's 6e4 Pa, not the swelling's 6e3
 }
 
 // The model follows the test's press: the time column from the point of zero strain, or
