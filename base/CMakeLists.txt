@@ -14,6 +14,9 @@ target_include_directories(fe2dem_base PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_base PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   ${HDF5_C_LIBRARIES} MPI::MPI_C Threads::Threads)
 target_compile_definitions(fe2dem_base PUBLIC FE2DEM_VERSION="${PROJECT_VERSION}")
+# The two third-party headers nearly every file reads (nlohmann/json through base/input.h,
+# Eigen through base/types.h), parsed once per target instead of once per file.
+target_precompile_headers(fe2dem_base PUBLIC <nlohmann/json.hpp> <Eigen/Dense>)
 if(FE2DEM_SANITIZE)
   # The sanitizers' default options: an object file on every program's link line, so that its
   # definitions replace the runtime's weak ones (an archive member would never be pulled in).
