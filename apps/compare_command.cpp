@@ -53,7 +53,7 @@ int compare(const std::vector<std::string>& args) {
     models.push_back({{"name", m.name}, {"command", m.run.command}, {"deck", m.run.deck},
                       {"overrides", m.run.overrides}, {"folder", "cases/" + runs[k].name},
                       {"curve", {{"file", m.curve.file}, {"strain", m.curve.strain}, {"stress", m.curve.stress},
-                                 {"scale", m.curve.scale}}},
+                                 {"scale", m.curve.scale}, {"strain_scale", m.curve.strain_scale}}},
                       {"elapsed_s", done[k].seconds}});
   }
   const nlohmann::json table = compare_curves(names, curves, spec.reference, spec.strains);

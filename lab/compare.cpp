@@ -37,7 +37,7 @@ Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec) {
   for (const std::string& s : spec.stress) cs.push_back(t.column(s));
   Curve c;
   for (const auto& r : t.rows()) {
-    const double e = std::strtod(t.cell(r, ce).c_str(), nullptr);
+    const double e = spec.strain_scale * std::strtod(t.cell(r, ce).c_str(), nullptr);
     double s = 0;
     for (int k : cs) s += std::strtod(t.cell(r, k).c_str(), nullptr);
     s *= spec.scale / double(cs.size());
@@ -136,6 +136,8 @@ ComparisonSpec read_comparison(const std::string& file, const std::vector<std::s
     cm.curve.strain = c.string("strain");
     cm.curve.stress = c.is_scalar("stress") ? std::vector<std::string>{c.string("stress")} : c.strings("stress");
     cm.curve.scale = c.number("scale", dims::none, Range::any(), 1.0);
+    cm.curve.strain_scale = c.number("strain_scale", dims::none, Range::any(), 1.0);
+    if (cm.curve.strain_scale == 0) c.fail("strain_scale", "a non-zero factor");
     c.finish();
     m.finish();
     if (cm.name == reference) {

@@ -20,13 +20,14 @@ struct Curve {
   std::vector<double> strain, stress;
 };
 
-/// Which columns of which CSV make a model's curve: stress = scale x the mean of the
-/// `stress` columns.
+/// Which columns of which CSV make a model's curve: strain = strain_scale x the `strain`
+/// column (e.g. -1/height of a displacement), stress = scale x the mean of the `stress` columns.
 struct CurveSpec {
   std::string file;
   std::string strain;
   std::vector<std::string> stress;
   double scale = 1;
+  double strain_scale = 1;
 };
 
 /// Reads a curve; throws fe2dem::Error naming the file and a missing column.
@@ -57,7 +58,7 @@ struct ComparisonSpec {
 
 /// Reads a comparison file (docs/compare.md): `title`, `reference` (a model's name),
 /// `strains`, `models: [{name, command: dem | macro, deck, set, curve: {file, strain,
-/// stress, scale}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
+/// stress, scale, strain_scale}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
 /// change the file's own values. Throws fe2dem::Error naming file, line, key and value.
 ComparisonSpec read_comparison(const std::string& file, const std::vector<std::string>& overrides = {});
 

@@ -28,7 +28,8 @@ def main(d):
         if row.get("residual_strain") is not None:
             label += f" (residual {row['residual_strain']:.3f})"
         for a in ax:
-            a.plot(c[m["curve"]["strain"]], [v / 1e6 for v in stress], lw=2.5 if ref else 1.2,
+            a.plot([m["curve"].get("strain_scale", 1) * e for e in c[m["curve"]["strain"]]], [v / 1e6 for v in stress],
+                   lw=2.5 if ref else 1.2,
                    color="k" if ref else None, label=label)
     ax[1].set_yscale("log")
     ax[1].set_ylim(bottom=1e-3)

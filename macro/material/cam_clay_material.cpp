@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "macro/material/cam_clay_material.h"
 
+#include <optional>
+
 #include "base/csv_table.h"
 #include "base/error.h"
 
@@ -37,8 +39,12 @@ std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std
     p->M = m.number("M", dims::none, Range::positive());
     p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
     p->flow_stress_ratio = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
+    if (m.has("initial_plastic_strain") && m.has("initial_yield_pressure"))
+      m.fail("initial_yield_pressure", "either initial_plastic_strain or initial_yield_pressure, not both");
     p->initial_plastic_strain =
         m.number("initial_plastic_strain", dims::none, Range::non_negative(), 0.0);
+    // The preconsolidation pressure: the initial plastic strain where the table reaches it.
+    const std::optional<double> initial_pc = m.optional_number("initial_yield_pressure", dims::stress, Range::positive());
     p->tensile_strength = m.number("tensile_strength", dims::stress, Range::non_negative(), 0.0);
     InputMap h = m.map("hardening");
     const std::string measures =
@@ -64,6 +70,9 @@ std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std
     p->hardening = measures == "engineering_cauchy"
                        ? HardeningTable::from_engineering_cauchy(eps, pc, where)
                        : HardeningTable(eps, pc, where);
+    if (initial_pc)
+      p->initial_plastic_strain =
+          p->hardening.strain_at(*initial_pc, m.file() + ": " + m.path() + ".initial_yield_pressure");
   }
   p->validate(m.file() + ": material");
   return p;

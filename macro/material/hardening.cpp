@@ -45,6 +45,18 @@ double HardeningTable::slope(double eps) const {
   return (pc_[i + 1] - pc_[i]) / (eps_[i + 1] - eps_[i]);
 }
 
+double HardeningTable::strain_at(double p, const std::string& where) const {
+  if (p == pc_.front()) return 0.0;
+  if (!(p > pc_.front()))
+    FE2DEM_FAIL(where << ": " << p << " Pa is below the table's p_c(0) = " << pc_.front()
+                      << " Pa (the yield surface cannot start smaller than the table's first point)");
+  for (std::size_t i = 0; i + 1 < eps_.size(); ++i)
+    if (pc_[i + 1] >= p && pc_[i + 1] > pc_[i])
+      return eps_[i] + (eps_[i + 1] - eps_[i]) * (p - pc_[i]) / (pc_[i + 1] - pc_[i]);
+  FE2DEM_FAIL(where << ": " << p << " Pa is above the table's largest p_c, "
+                    << *std::max_element(pc_.begin(), pc_.end()) << " Pa");
+}
+
 HardeningTable HardeningTable::from_engineering_cauchy(const std::vector<double>& eps_eng,
                                                        const std::vector<double>& p_cauchy,
                                                        const std::string& where) {

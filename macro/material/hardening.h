@@ -21,6 +21,10 @@ class HardeningTable {
   /// p_c and dp_c/deps at plastic volumetric strain `eps`.
   double p_c(double eps) const;
   double slope(double eps) const;
+  /// The smallest plastic strain at which p_c reaches `p` (the inverse on the first segment
+  /// that does); 0 for p = p_c(0). Throws fe2dem::Error (prefixed by `where`) for p below
+  /// p_c(0) or above the table's largest p_c.
+  double strain_at(double p, const std::string& where) const;
   const std::vector<double>& strains() const { return eps_; }
   const std::vector<double>& stresses() const { return pc_; }
 

@@ -57,6 +57,24 @@ TEST(Compare, StressesRmsAndResidualStrainsOfKnownCurves) {
   EXPECT_NEAR(m["stress_peak_Pa"].get<double>(), 1.1 * A * 0.04, 1e-6);
 }
 
+TEST(Compare, ACurveIsReadWithItsScales) {
+  // A displacement column read as strain (x -1/height) and the mean of two stress columns.
+  const auto csv = std::filesystem::temp_directory_path() / "fe2dem_compare_curve.csv";
+  std::ofstream(csv) << "top_uz,s1,s2\n0,-1,-3\n-0.002,-5,-7\nnan,1,1\n-0.004,-9,-11\n";
+  CurveSpec spec;
+  spec.file = csv.filename().string();
+  spec.strain = "top_uz";
+  spec.stress = {"s1", "s2"};
+  spec.scale = -1;
+  spec.strain_scale = -1 / 0.1;
+  const Curve c = read_curve(csv, spec);
+  ASSERT_EQ(c.strain.size(), 3u);  // the row with a non-finite strain is skipped
+  EXPECT_DOUBLE_EQ(c.strain[1], 0.02);
+  EXPECT_DOUBLE_EQ(c.strain[2], 0.04);
+  EXPECT_DOUBLE_EQ(c.stress[0], 2);
+  EXPECT_DOUBLE_EQ(c.stress[2], 10);
+}
+
 TEST(Compare, AStudyFileIsValidated) {
   const auto dir = std::filesystem::temp_directory_path() / "fe2dem_compare_study";
   std::filesystem::create_directories(dir);
@@ -81,6 +99,8 @@ TEST(Compare, AStudyFileIsValidated) {
   refused("title: t\nreference: a\nstrains: [0.1, x]\nmodels:\n" + model, "strains");
   refused("title: t\nreference: a, b\nmodels:\n  - {name: 'a, b', deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
           "without commas");
+  refused("title: t\nreference: a\nmodels:\n  - {name: a, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s, strain_scale: 0}}\n",
+          "strain_scale");
 }
 
 }  // namespace

@@ -126,7 +126,9 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
 }
 
 // `material: {include: FILE}` reads FILE's material map (paths in it relative to FILE); a
-// key beside include is refused, and so is an error inside FILE, naming FILE.
+// key beside include is refused, and so is an error inside FILE, naming FILE; `set`
+// changes the included keys (here the initial yield pressure, 1e5 Pa on the table's
+// straight line from 1e4 to 1e6 Pa over 0.1: plastic strain 0.1 x 0.09 / 0.99).
 TEST(MacroRun, AMaterialFileIsIncluded) {
   const fs::path d = test::scratch("include");
   fs::create_directories(d / "materials");
@@ -143,6 +145,20 @@ TEST(MacroRun, AMaterialFileIsIncluded) {
   ASSERT_TRUE(p->porous.has_value());
   EXPECT_EQ(p->porous->shear_modulus, 1.0e6);
   EXPECT_EQ(p->hardening.p_c(0.1), 1.0e6);
+  EXPECT_EQ(p->initial_plastic_strain, 0.0);
+  const MacroDeck set = load_macro_deck(test::write_file(
+      d / "deck_set.yaml", "material: {include: materials/cc.yaml, set: [M=0.9, initial_yield_pressure=1.0e5]}\n" + rest));
+  EXPECT_EQ(test::cam_clay_params(set)->M, 0.9);
+  EXPECT_NEAR(test::cam_clay_params(set)->initial_plastic_strain, 0.1 * 0.09 / 0.99, 1e-15);
+  try {
+    (void)load_macro_deck(test::write_file(
+        d / "deck_both.yaml", "material: {include: materials/cc.yaml, set: [initial_yield_pressure=1.0e5, "
+                              "initial_plastic_strain=0.01]}\n" + rest));
+    ADD_FAILURE() << "accepted initial_yield_pressure beside initial_plastic_strain";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("initial_yield_pressure"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cc.yaml"), std::string::npos) << e.what();
+  }
   try {
     (void)load_macro_deck(test::write_file(d / "deck2.yaml", "material: {include: materials/cc.yaml, M: 1}\n" + rest));
     ADD_FAILURE() << "accepted a key beside include";

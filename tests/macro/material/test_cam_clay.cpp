@@ -342,6 +342,30 @@ TEST(CamClay, HydrostaticCompressionReturnsTheHardeningTable) {
   }
 }
 
+TEST(CamClay, AnInitialYieldPressureStartsTheSurfaceThere) {
+  // The preconsolidation pressure 6e5 Pa on Table 7 (read in the model's measures): the
+  // initial plastic strain is the linear inverse on the segment 0.028-0.061; an isotropic
+  // compression then stays elastic up to 6e5 Pa and yields there.
+  const HardeningTable t(kTable7Eps, kTable7Pc, "table 7");
+  const double e0 = 0.028 + 0.033 * (6e5 - 3.202e5) / (8.315e5 - 3.202e5);
+  EXPECT_NEAR(t.strain_at(6e5, "t"), e0, 1e-15);
+  EXPECT_NEAR(t.p_c(t.strain_at(6e5, "t")), 6e5, 1e-9);
+  EXPECT_EQ(t.strain_at(5.084e3, "t"), 0.0);
+  EXPECT_THROW((void)t.strain_at(4e3, "t"), Error);
+  EXPECT_THROW((void)t.strain_at(3e7, "t"), Error);
+  auto p = params(1e9, 0.3, 1.0, 1.0, 1.0);
+  p->initial_plastic_strain = e0;
+  const double K = 1e9 / (3 * (1 - 2 * 0.3));
+  for (const double f : {0.9, 1.1}) {
+    HenckyCamClay m(p);
+    const double ev = f * 6e5 / K;
+    const Mat3 F = std::exp(-ev / 3) * Mat3::Identity();
+    const MaterialResponse r = m.trial(F, 1);
+    EXPECT_EQ(r.plastic, f > 1) << f;
+    if (f > 1) EXPECT_NEAR(pressure(kirchhoff(r, F)), 6e5, 0.01 * 6e5);
+  }
+}
+
 TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
   // Constant lateral stress sigma3 = p0 after isotropic consolidation to p0; K = beta = 1.
   // Critical state: p_f = 3 p0 / (3 - M), q_f = M p_f (Kirchhoff stresses).
