@@ -138,9 +138,26 @@ class DiagnosisJob {
   double gain(const Fit& f) const { return 1.0 - f.best.heldout_rmse_rel / base_.best.heldout_rmse_rel; }
   // Beats the baseline on the diagnosis's own packing (BIC and held-out gain) ...
   bool screened(const Fit& f) const { return base_.bic - f.bic >= kSignificantBic && gain(f) >= kSignificantGain; }
+  // A candidate whose every mechanism parameter ends at the bound where the mechanism
+  // vanishes (its neutral side: a smooth wall, no relaxation left, the least crushing the
+  // search considers) has not shown its mechanism: what it gains over the baseline is a
+  // run-to-run difference of the model (a few stones that break, another path through the
+  // packing), not the mechanism.
+  bool mechanism_off(const Fit& f) const {
+    const std::size_t nb = base_c_.params.size();
+    if (f.candidate.params.size() <= nb || f.at_bound.size() < f.candidate.params.size()) return false;
+    for (std::size_t i = nb; i < f.candidate.params.size(); ++i) {
+      const ParamSpec& p = f.candidate.params[i];
+      if (!std::isfinite(p.neutral) || f.at_bound[i] == 0) return false;
+      const auto u = [&](double v) { return p.log_scale ? std::log(v) : v; };  // the search's scale
+      const int side = std::abs(u(p.neutral) - u(p.lo)) <= std::abs(u(p.neutral) - u(p.hi)) ? -1 : 1;
+      if (f.at_bound[i] != side) return false;
+    }
+    return true;
+  }
   // ... and, where the model's noise was estimated, on the further packings too.
   bool significant(const Fit& f) const {
-    if (!screened(f)) return false;
+    if (!screened(f) || mechanism_off(f)) return false;
     const auto it = replicated_.find(&f);
     return it == replicated_.end() ||
            (it->second.mean >= kSignificantGain && it->second.mean - 2 * it->second.std_error > 0);
@@ -429,7 +446,7 @@ void DiagnosisJob::summarize_fits() {
     cands.push_back({{"name", x.candidate.name}, {"bic", x.bic}, {"delta_bic", base_.bic - x.bic}, {"aic", x.aic},
                      {"heldout_rmse_relative", x.best.heldout_rmse_rel}, {"heldout_rmse_Pa", x.best.heldout_rmse_pa},
                      {"heldout_gain", gain(x)}, {"replicated_gain", replicated_json(x)},
-                     {"significant", significant(x)}, {"parameters", params_json(x)},
+                     {"significant", significant(x)}, {"mechanism_off", mechanism_off(x)}, {"parameters", params_json(x)},
                      {"scale", x.best.scale}, {"evaluations", x.evaluations}});
   summary_["baseline"] = {{"parameters", params_json(base_)}, {"scale", base_.best.scale}, {"bic", base_.bic},
                           {"rms_relative_fit", std::sqrt(base_.best.sse / base_.best.n_fit)}, {"evaluations", base_.evaluations}};
@@ -499,6 +516,7 @@ void DiagnosisJob::summarize_model() {
   for (const Finding& x : fm_->initial_state_findings()) f.push_back(finding_json(x));
   summary_["model"]["initial_state_findings"] = f;
   summary_["evaluations"] = ev_->count();
+  summary_["model_runs"] = ev_->runs();
 }
 
 void DiagnosisJob::report_model() {
@@ -572,7 +590,7 @@ void DiagnosisJob::report_candidates() {
       rep_ << pct(it->second.mean) << " ± " << pct(it->second.std_error);
     else
       rep_ << "-";
-    rep_ << " | " << (significant(x) ? "yes" : "no") << " |\n";
+    rep_ << " | " << (significant(x) ? "yes" : mechanism_off(x) ? "no (its mechanism is off at its bound)" : "no") << " |\n";
   }
   for (auto it = skipped_.begin(); it != skipped_.end(); ++it)
     rep_ << "\nNot tried: " << it.key() << " (" << it.value().get<std::string>() << ").";
@@ -606,10 +624,15 @@ void DiagnosisJob::report_selection() {
   } else {
     rep_ << "**No significant discrepancy**: no candidate lowers the BIC by " << num(kSignificantBic)
          << " and the held-out error by " << pct(kSignificantGain)
-         << (noise_.estimated() ? " on the diagnosis's packing and on average over the further ones." : ".");
-    if (runner)
+         << (noise_.estimated() ? " on the diagnosis's packing and on average over the further ones" : "")
+         << " with its mechanism acting.";
+    if (runner) {
       rep_ << " Best candidate: " << runner->candidate.name << " (ΔBIC " << num(base_.bic - runner->bic, 4)
            << ", held-out gain " << pct(gain(*runner)) << ").";
+      if (mechanism_off(*runner) && screened(*runner))
+        rep_ << " Its parameters end at the bound where its mechanism vanishes, so what it gains is the model's"
+                " run-to-run difference (another path through the packing), not " << runner->candidate.name << ".";
+    }
     rep_ << "\n";
   }
   rep_ << "\n## 5. Gain\n\n| model | held-out RMSE (Pa) | held-out RMSE (relative) | held-out max error (Pa) |\n|---|---|---|---|\n";
@@ -657,7 +680,7 @@ nlohmann::json DiagnosisJob::finish() {
   out_.commit();
   if (log_)
     *log_ << "[diagnose] cause: " << summary_["cause"].get<std::string>() << "; held-out gain "
-          << pct(summary_["heldout_gain"].get<double>()) << "; " << ev_->count() << " evaluations in "
+          << pct(summary_["heldout_gain"].get<double>()) << "; " << ev_->count() << " evaluations (" << ev_->runs() << " model runs) in "
           << num(summary_["elapsed_s"].get<double>(), 3) << " s -> " << opt_.out.string() << "/report.md" << std::endl;
   return summary_;
 }

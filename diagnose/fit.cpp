@@ -151,7 +151,11 @@ Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> 
 Evaluation Evaluator::evaluate(const Candidate& c, const std::vector<double>& values) {
   ++count_;
   try {
-    return score(m_.run([&](int test) { return c.setup(values, test, m_); }), values);
+    auto key = std::make_pair(c.name, values);
+    auto it = curves_.find(key);
+    if (it == curves_.end())
+      it = curves_.emplace(std::move(key), m_.run([&](int test) { return c.setup(values, test, m_); })).first;
+    return score(it->second, values);
   } catch (const Error& err) {
     std::ostringstream os;
     for (std::size_t i = 0; i < values.size(); ++i) os << (i ? ", " : "") << c.params[i].name << " = " << values[i];

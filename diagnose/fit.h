@@ -10,6 +10,7 @@
 // from a coarse scan of the mechanism's own parameters; their uncertainty is the
 // Gauss-Newton (asymptotic) standard error from the Jacobian of the profiled residuals.
 #include <functional>
+#include <map>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -67,16 +68,21 @@ struct Fit {
 class Evaluator {
  public:
   explicit Evaluator(const ForwardModel& m);
-  /// Runs the model for a candidate's values and scores it.
+  /// Runs the model for a candidate's values and scores it. The model is deterministic, so
+  /// a point asked for again (a restart, a search continued from where another stopped) is
+  /// scored from the curves of its first run.
   Evaluation evaluate(const Candidate& c, const std::vector<double>& values);
   /// Scores model curves against the data (the scale fitted on the non-held-out points).
   Evaluation score(std::vector<ModelCurve> curves, std::vector<double> values) const;
+  /// Evaluations asked for, and the model runs they took (the rest came from the cache).
   int count() const { return count_; }
+  int runs() const { return static_cast<int>(curves_.size()); }
   const ForwardModel& model() const { return m_; }
 
  private:
   const ForwardModel& m_;
   int count_ = 0;
+  std::map<std::pair<std::string, std::vector<double>>, std::vector<ModelCurve>> curves_;  ///< by candidate and values
 };
 
 /// Fits the candidate, starting the baseline part at `start` (empty: its initial values);

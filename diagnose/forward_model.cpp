@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <thread>
@@ -34,15 +35,36 @@ struct Branch {
   std::vector<double> strain, top, bottom;
 };
 
+// Halves s.dt until it is at most `max_fraction` of s's shortest contact duration; returns
+// the factor by which it shrank (1: unchanged).
+std::int64_t refine_dt(System& s, double max_fraction) {
+  std::int64_t factor = 1;
+  const double tc = s.shortest_contact_duration();
+  while (s.dt > max_fraction * tc) {
+    s.dt *= 0.5;
+    factor *= 2;
+  }
+  return factor;
+}
+
 // Advances `steps` steps, recording the window-averaged platen stresses against the
-// window's mean strain every `stride` steps.
-void run_branch(System& s, const CrushingParams& crush, std::int64_t steps, std::int64_t stride, double h0,
-                Branch& b) {
+// window's mean strain every `stride` steps. Stones that split make lighter fragments:
+// where the time step then exceeds `max_fraction` of the shortest contact duration it is
+// halved (the remaining steps, the stride and the crushing checks' interval doubled, so
+// the wall's path and the clock stay the same).
+void run_branch(System& s, CrushingParams& crush, std::int64_t& stride, double max_fraction, std::int64_t steps,
+                double h0, Branch& b) {
   double sum_top = 0, sum_bottom = 0, sum_strain = 0;
   int n = 0;
   for (std::int64_t k = 1; k <= steps; ++k) {
     s.advance();
-    if (crush.active() && s.step % crush.check_every == 0) crush_particles(s, crush);
+    if (crush.active() && s.step % crush.check_every == 0 && crush_particles(s, crush) > 0)
+      if (const std::int64_t f = refine_dt(s, max_fraction); f > 1) {
+        k *= f;
+        steps *= f;
+        stride *= f;
+        crush.check_every *= static_cast<int>(f);
+      }
     const WallBox& w = *s.walls;
     sum_top += w.normal_stress(5);
     sum_bottom += w.normal_stress(4);
@@ -103,6 +125,11 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
       wall_law_ = deck.system.wall_law;
       loading_time_ = st.loading_time * deck.units.to_si(dims::time);
       packing_seed_ = deck.seed;
+      // The deck's time step as a fraction of its shortest contact duration (the lightest
+      // particle as generated); compactions keep it for the prepared samples' masses.
+      dt_fraction_ = deck.system.dt / deck.system.shortest_contact_duration();
+      max_dt_fraction_ = deck.run.max_dt_fraction;
+      deck_dt_ = deck.system.dt;
       first = false;
     }
     if (log)
@@ -147,9 +174,23 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   }
   double sum = 0;
   std::size_t n = 0;
-  for (const System& s : prepared_)
+  double tc = std::numeric_limits<double>::infinity();
+  for (System& s : prepared_) {
     for (double a : s.particles.radius) sum += a, ++n;
+    if (s.particles.size() == 0) continue;
+    s.particle_law = particle_law_;
+    s.wall_law = wall_law_;
+    tc = std::min(tc, s.shortest_contact_duration());
+  }
   mean_radius_ = n ? sum / n : 0;
+  // One time step for every test and candidate (so that a mechanism at its neutral values
+  // reproduces the baseline bit for bit): the deck's fraction of the shortest contact
+  // duration, for the prepared samples, which swelled and are heavier than as generated.
+  if (std::isfinite(tc)) dt_ = dt_fraction_ * tc;
+  if (log && std::isfinite(tc))
+    *log << "[diagnose] compaction time step " << dt_ / units_.to_si(dims::time) << " model time units ("
+         << dt_fraction_ << " of the prepared samples' shortest contact duration; halved where a candidate's "
+         << "laws or fragments make it more than " << max_dt_fraction_ << " of theirs)" << std::endl;
 }
 
 std::vector<Finding> ForwardModel::initial_state_findings() const {
@@ -260,12 +301,17 @@ ModelCurve ForwardModel::run_test(int test, const CompactionSetup& setup) const 
   System s = prepared_[test];
   s.particle_law = setup.particle_law;
   s.wall_law = setup.wall_law;
+  s.dt = dt_;
+  refine_dt(s, max_dt_fraction_);
+  // Crushing checks as often in time as the mechanism's interval at the deck's dt.
+  CrushingParams crush = setup.crushing;
+  crush.check_every = std::max(1, static_cast<int>(std::lround(crush.check_every * deck_dt_ / s.dt)));
   const double h0 = s.walls->wall(5).position - s.walls->wall(4).position;
   // The test's press history on the model's clock: its loading takes loading_time_.
   const LoadingSchedule sch = schedule(t);
   const double clock = loading_time_ / sch.loading_end;
   const std::int64_t loading_steps = std::max<std::int64_t>(1, std::llround(loading_time_ / s.dt));
-  const std::int64_t stride = std::max<std::int64_t>(1, loading_steps / 400);
+  std::int64_t stride = std::max<std::int64_t>(1, loading_steps / 400);
   std::array<WallMotion, WallBox::n_walls> motion{};
   motion[5].kind = WallMotion::Kind::Velocity;
   s.begin_stage(Growth{}, &motion, nullptr);
@@ -275,7 +321,7 @@ ModelCurve ForwardModel::run_test(int test, const CompactionSetup& setup) const 
     // Inward speed towards the next point's strain from where the wall is (no drift).
     const double moved = h0 - (s.walls->wall(5).position - s.walls->wall(4).position);
     s.walls->wall(5).motion.speed = (sch.strain[k + 1] * h0 - moved) / (steps * s.dt);
-    run_branch(s, setup.crushing, steps, stride, h0, branch[sch.branch[k + 1]]);
+    run_branch(s, crush, stride, max_dt_fraction_, steps, h0, branch[sch.branch[k + 1]]);
   }
   ModelCurve c;
   for (const MeasuredPoint& p : t.points) {

@@ -9,8 +9,11 @@
 // stages: a hold at the stamp pressure), and the report says which (`initial_state`). Every
 // evaluation copies it and drives the top wall through the test's own press history -
 // its time column when it has one, constant speed otherwise - with the loading taking
-// `loading_time` model time units, and the contact laws a CompactionSetup gives. The DEM runs of one evaluation go on several threads; they share
-// nothing, so the numbers do not depend on the thread count.
+// `loading_time` model time units, and the contact laws a CompactionSetup gives. The time
+// step is the deck's as a fraction of the shortest contact duration, for the prepared
+// (swelled, heavier) samples: one step for every candidate, halved only where a candidate's
+// laws or crushed fragments need it. The DEM runs of one evaluation go on several
+// threads; they share nothing, so the numbers do not depend on the thread count.
 #include <filesystem>
 #include <functional>
 #include <cmath>
@@ -96,6 +99,8 @@ class ForwardModel {
   Units units_;
   ContactLaw particle_law_, wall_law_;
   double loading_time_ = 0, mean_radius_ = 0;
+  double dt_fraction_ = 0, max_dt_fraction_ = 0.2;  ///< the deck's dt over its shortest contact duration; its limit
+  double dt_ = 0, deck_dt_ = 0;                     ///< the compactions' time step and the deck's, s
   std::uint64_t packing_seed_ = 0;
   std::vector<System> prepared_;
   std::vector<InitialState> initial_;

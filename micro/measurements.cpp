@@ -153,10 +153,11 @@ double System::shortest_contact_duration() const {
   double m_min = std::numeric_limits<double>::infinity();
   for (double m : particles.mass) m_min = std::min(m_min, m);
   const auto k_of = [](const ContactLaw& law) {
-    // The steepest slope of the normal law (k2*, or kc on the adhesive branch), and the
-    // tangential spring: a solid sphere's tangential oscillation is sqrt(7/2) times faster
-    // than a normal one of the same stiffness.
-    return std::max({law.normal.k1, law.normal.k2_max, law.normal.kc, 3.5 * law.sliding.k});
+    // The steepest slope of the normal law (k2*, or kc on the adhesive branch) with the
+    // mastic's Maxwell spring in parallel (its stiffness at times short against tau), and
+    // the tangential spring: a solid sphere's tangential oscillation is sqrt(7/2) times
+    // faster than a normal one of the same stiffness.
+    return std::max(std::max({law.normal.k1, law.normal.k2_max, law.normal.kc}) + (law.mastic.active() ? law.mastic.k : 0.0), 3.5 * law.sliding.k);
   };
   double tc = std::numbers::pi * std::sqrt(0.5 * m_min / k_of(particle_law));
   if (walls) tc = std::min(tc, std::numbers::pi * std::sqrt(m_min / k_of(wall_law)));

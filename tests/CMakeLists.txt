@@ -89,6 +89,8 @@ foreach(probe IN ITEMS
   list(GET parts 3 expect)
   add_library(layering_probe_${name} OBJECT EXCLUDE_FROM_ALL layering/probe.cpp)
   target_link_libraries(layering_probe_${name} PRIVATE ${lib})
+  # One header each, without the libraries' precompiled headers (a probe would build its own).
+  set_target_properties(layering_probe_${name} PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
   target_compile_definitions(layering_probe_${name} PRIVATE FE2DEM_PROBE_HEADER="${header}")
   list(APPEND layering_probes "layering_probe_${name}:${expect}")
 endforeach()
@@ -104,3 +106,10 @@ set_tests_properties(Layering.ForbiddenIncludesFailToCompile PROPERTIES RUN_SERI
 add_test(NAME Standalone.ReadmeCommandsRunWithoutTheSharedFolder
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_standalone.py ${PROJECT_SOURCE_DIR}
           $<TARGET_FILE:fe2dem>)
+
+# The longest of these start first on a fresh clone, where ctest has no timings of its own
+# yet (seconds measured on 2 cores; the gtest cases have none and start after them).
+set_tests_properties(Standalone.ReadmeCommandsRunWithoutTheSharedFolder PROPERTIES COST 130)
+set_tests_properties(Corpus.MalformedInputsAreCleanErrors PROPERTIES COST 100)
+set_tests_properties(KillRestart.DemRunLeavesTheUninterruptedRunsFiles KillRestart.Fe2RunLeavesTheUninterruptedRunsFiles
+  PROPERTIES COST 20)

@@ -7,6 +7,8 @@
 // "stages[compaction].compaction.stress_bottom_max_Pa") must hold for that summary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -65,41 +67,62 @@ int check_expectation(const std::string& spec, const nlohmann::json& summary) {
   return 1;
 }
 
-TEST(Inputs, EveryDeckRunsSmallFromTheCli) {
+// Every .yaml under inputs/, relative to it: one test each, so that ctest runs them side by
+// side (the list is taken when the test binary is built: a new input needs a rebuild).
+std::vector<std::string> every_input() {
   const fs::path root = fs::path(FE2DEM_SOURCE_DIR) / "inputs";
-  int n = 0, checks = 0;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.path().extension() != ".yaml") continue;
-    SCOPED_TRACE(e.path().string());
-    std::ifstream head(e.path());
-    std::string first;
-    std::getline(head, first);
-    EXPECT_EQ(first.rfind("# ", 0), 0u) << "each deck starts with a comment saying what it is";
-    std::istringstream run(header_line(e.path(), "run"));
-    std::string program, command;
-    run >> program >> command;
-    EXPECT_EQ(program, "fe2dem") << "input has no '# run: fe2dem COMMAND ...' line";
-    const std::string opts = header_line(e.path(), "test");
-    if (command == "dem") EXPECT_FALSE(opts.empty()) << "deck has no '# test:' line";
-    const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + e.path().stem().string());
-    fs::remove_all(out);
-    const std::string cmd = std::string(FE2DEM_BINARY) + " " + command + " '" + e.path().string() +
-                            "' --out '" + out.string() + "' " + (command == "dem" || command == "sweep" || command == "macro" ? "--quiet " : "") +
-                            opts + " > '" + out.string() + ".log' 2>&1";
-    const int rc = std::system(cmd.c_str());
-    EXPECT_EQ(rc, 0) << cmd;
-    std::ifstream summary(out / "summary.json");
-    ASSERT_TRUE(summary.good()) << cmd;
-    const nlohmann::json s = nlohmann::json::parse(summary);
-    if (command == "dem") EXPECT_GT(s["steps"].get<long>(), 0);
-    for (const std::string& spec : expect_lines(e.path())) checks += check_expectation(spec, s);
-    fs::remove_all(out);
-    fs::remove(out.string() + ".log");
-    ++n;
-  }
-  EXPECT_GE(n, 2);
-  std::cout << n << " inputs run, " << checks << " expected values checked\n";
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.path().extension() == ".yaml") out.push_back(fs::relative(e.path(), root).generic_string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
+
+class EveryInput : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryInput, RunsSmallFromTheCli) {
+  const fs::path deck = fs::path(FE2DEM_SOURCE_DIR) / "inputs" / GetParam();
+  std::ifstream head(deck);
+  std::string first;
+  std::getline(head, first);
+  EXPECT_EQ(first.rfind("# ", 0), 0u) << "each deck starts with a comment saying what it is";
+  std::istringstream run(header_line(deck, "run"));
+  std::string program, command;
+  run >> program >> command;
+  ASSERT_EQ(program, "fe2dem") << "input has no '# run: fe2dem COMMAND ...' line";
+  const std::string opts = header_line(deck, "test");
+  if (command == "dem") EXPECT_FALSE(opts.empty()) << "deck has no '# test:' line";
+  std::string stem = GetParam();
+  std::replace(stem.begin(), stem.end(), '/', '_');
+  const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + fs::path(stem).stem().string());
+  fs::remove_all(out);
+  const std::string cmd = std::string(FE2DEM_BINARY) + " " + command + " '" + deck.string() + "' --out '" + out.string() +
+                          "' " + (command == "dem" || command == "sweep" || command == "macro" ? "--quiet " : "") + opts +
+                          " > '" + out.string() + ".log' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(rc, 0) << cmd;
+  std::ifstream summary(out / "summary.json");
+  ASSERT_TRUE(summary.good()) << cmd;
+  const nlohmann::json s = nlohmann::json::parse(summary);
+  if (command == "dem") EXPECT_GT(s["steps"].get<long>(), 0);
+  int checks = 0;
+  for (const std::string& spec : expect_lines(deck)) checks += check_expectation(spec, s);
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+  std::cout << GetParam() << ": " << checks << " expected values checked\n";
+}
+
+// Test names from the paths: letters, digits and underscores only.
+std::string input_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = fs::path(info.param).replace_extension().generic_string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Inputs, EveryInput, ::testing::ValuesIn(every_input()), input_name);
+
+TEST(Inputs, ThereAreInputsToRun) { EXPECT_GE(every_input().size(), 2u); }
 
 // An option that takes a value, followed by another option instead (`--out --quiet`), is
 // refused with the usage; nothing is written (not even a folder named --quiet).
