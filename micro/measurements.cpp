@@ -157,7 +157,8 @@ double System::shortest_contact_duration() const {
     // mastic's Maxwell spring in parallel (its stiffness at times short against tau), and
     // the tangential spring: a solid sphere's tangential oscillation is sqrt(7/2) times
     // faster than a normal one of the same stiffness.
-    return std::max(std::max({law.normal.k1, law.normal.k2_max, law.normal.kc}) + (law.mastic.active() ? law.mastic.k : 0.0), 3.5 * law.sliding.k);
+    const double k_normal = std::max({law.normal.k1, law.normal.k2_max, law.normal.kc});
+    return std::max(k_normal + (law.mastic.active() ? law.mastic.k : 0.0), 3.5 * law.sliding.k);
   };
   double tc = std::numbers::pi * std::sqrt(0.5 * m_min / k_of(particle_law));
   if (walls) tc = std::min(tc, std::numbers::pi * std::sqrt(m_min / k_of(wall_law)));

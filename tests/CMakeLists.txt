@@ -38,6 +38,10 @@ target_compile_definitions(fe2dem_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOU
   FE2DEM_BINARY="$<TARGET_FILE:fe2dem>" FE2DEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(fe2dem_tests fe2dem)
 include(GoogleTest)
+# Inputs/EveryInput.* is one test per file under inputs/, listed when the binary is built:
+# an input added there makes the build configure again and rebuild the binary.
+file(GLOB_RECURSE fe2dem_inputs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/inputs/*.yaml)
+set_source_files_properties(test_inputs.cpp PROPERTIES OBJECT_DEPENDS "${fe2dem_inputs}")
 gtest_discover_tests(fe2dem_tests DISCOVERY_TIMEOUT 60)
 
 # ParaView-readiness of the snapshot files (Debian's python3 with python3-h5py).

@@ -68,7 +68,7 @@ int check_expectation(const std::string& spec, const nlohmann::json& summary) {
 }
 
 // Every .yaml under inputs/, relative to it: one test each, so that ctest runs them side by
-// side (the list is taken when the test binary is built: a new input needs a rebuild).
+// side (listed when the binary is built; a new input rebuilds it: tests/CMakeLists.txt).
 std::vector<std::string> every_input() {
   const fs::path root = fs::path(FE2DEM_SOURCE_DIR) / "inputs";
   std::vector<std::string> out;
@@ -82,6 +82,7 @@ class EveryInput : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryInput, RunsSmallFromTheCli) {
   const fs::path deck = fs::path(FE2DEM_SOURCE_DIR) / "inputs" / GetParam();
+  if (!fs::exists(deck)) GTEST_SKIP() << deck << " was removed after the test list was made";
   std::ifstream head(deck);
   std::string first;
   std::getline(head, first);
