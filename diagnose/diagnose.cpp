@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <ostream>
-#include <array>
 #include <set>
 #include <sstream>
 
@@ -34,71 +33,6 @@ namespace {
 
 using namespace report;
 
-
-// What a test varying one covariate (the other mechanism's held fixed) looks like.
-std::string separating_design(const std::string& c) {
-  if (c == covariate::rate) return "a test at another press speed with the same sample height (strain rate varied alone)";
-  if (c == covariate::slenderness)
-    return "a test with another sample height at the same strain rate (press speed scaled with l0)";
-  if (c == covariate::platen) return "the force on the opposite platen as well (load cells top and bottom)";
-  if (c == covariate::temperature) return "a test at another temperature with the same height and press speed";
-  if (c == covariate::branch) return "an unloading branch (the press driven back while the force is recorded)";
-  if (c == covariate::stress) return "tests stopped at different peak stresses";
-  return "a test varying " + c;
-}
-
-// Whether the dataset already has the test separating_design(c) asks for: the force on
-// both platens, an unloading branch, or two tests that differ in c alone (strain rate,
-// l0/D or temperature, the other two equal).
-bool varied_in(const std::string& c, const Dataset& d) {
-  const auto key = [](const MeasuredTest& t) {
-    return std::array<long, 3>{std::lround(100 * std::log(t.strain_rate)), std::lround(100 * std::log(t.slenderness())),
-                               std::lround(10 * t.temperature)};
-  };
-  const int which = c == covariate::rate ? 0 : c == covariate::slenderness ? 1 : c == covariate::temperature ? 2 : -1;
-  for (std::size_t i = 0; i < d.tests.size(); ++i) {
-    const MeasuredTest& a = d.tests[i];
-    if (a.points.empty()) continue;
-    if (c == covariate::platen && a.has_other_platen) return true;
-    if (c == covariate::branch && a.has_unloading) return true;
-    if (which < 0) continue;
-    for (std::size_t j = i + 1; j < d.tests.size(); ++j) {
-      if (d.tests[j].points.empty()) continue;
-      const auto ka = key(a), kb = key(d.tests[j]);
-      bool alone = ka[which] != kb[which];
-      for (int k = 0; k < 3; ++k) alone = alone && (k == which || ka[k] == kb[k]);
-      if (alone) return true;
-    }
-  }
-  return false;
-}
-
-std::string separating_test(const Mechanism& a, const Mechanism& b, const Dataset& d) {
-  const auto ca = a.covariates(), cb = b.covariates();
-  std::vector<std::string> only_a, only_b;
-  for (const auto& c : ca)
-    if (std::find(cb.begin(), cb.end(), c) == cb.end()) only_a.push_back(c);
-  for (const auto& c : cb)
-    if (std::find(ca.begin(), ca.end(), c) == ca.end()) only_b.push_back(c);
-  std::ostringstream os;
-  os << "to separate " << a.name() << " from " << b.name() << ": ";
-  std::vector<std::string> ways, present;
-  const auto add = [&](const std::string& c, const Mechanism& m) {
-    (varied_in(c, d) ? present : ways).push_back(separating_design(c) + " (only " + m.name() + " responds to it)");
-  };
-  for (const auto& c : only_a) add(c, a);
-  for (const auto& c : only_b) add(c, b);
-  if (ways.empty() && present.empty())
-    return os.str() + "no covariate tells them apart; compare their fitted parameters with independent measurements";
-  for (std::size_t k = 0; k < ways.size(); ++k) os << (k ? "; or " : "") << ways[k];
-  if (!present.empty()) {
-    os << (ways.empty() ? "" : ". ") << "The data already have ";
-    for (std::size_t k = 0; k < present.size(); ++k) os << (k ? "; and " : "") << present[k];
-    os << ", and it does not tell them apart at this noise and model size: a larger model (diagnosis.particles_per_box)"
-          " or replicate tests would";
-  }
-  return os.str();
-}
 
 // A complete start (baseline values, then the mechanism's) for `m` from another fit of a
 // mechanism it contains or is contained in (Mechanism::start_from); empty when unrelated.
@@ -138,26 +72,9 @@ class DiagnosisJob {
   double gain(const Fit& f) const { return 1.0 - f.best.heldout_rmse_rel / base_.best.heldout_rmse_rel; }
   // Beats the baseline on the diagnosis's own packing (BIC and held-out gain) ...
   bool screened(const Fit& f) const { return base_.bic - f.bic >= kSignificantBic && gain(f) >= kSignificantGain; }
-  // A candidate whose every mechanism parameter ends at the bound where the mechanism
-  // vanishes (its neutral side: a smooth wall, no relaxation left, the least crushing the
-  // search considers) has not shown its mechanism: what it gains over the baseline is a
-  // run-to-run difference of the model (a few stones that break, another path through the
-  // packing), not the mechanism.
-  bool mechanism_off(const Fit& f) const {
-    const std::size_t nb = base_c_.params.size();
-    if (f.candidate.params.size() <= nb || f.at_bound.size() < f.candidate.params.size()) return false;
-    for (std::size_t i = nb; i < f.candidate.params.size(); ++i) {
-      const ParamSpec& p = f.candidate.params[i];
-      if (!std::isfinite(p.neutral) || f.at_bound[i] == 0) return false;
-      const auto u = [&](double v) { return p.log_scale ? std::log(v) : v; };  // the search's scale
-      const int side = std::abs(u(p.neutral) - u(p.lo)) <= std::abs(u(p.neutral) - u(p.hi)) ? -1 : 1;
-      if (f.at_bound[i] != side) return false;
-    }
-    return true;
-  }
   // ... and, where the model's noise was estimated, on the further packings too.
   bool significant(const Fit& f) const {
-    if (!screened(f) || mechanism_off(f)) return false;
+    if (!screened(f) || f.mechanism_off(base_c_.params.size())) return false;
     const auto it = replicated_.find(&f);
     return it == replicated_.end() ||
            (it->second.mean >= kSignificantGain && it->second.mean - 2 * it->second.std_error > 0);
@@ -446,7 +363,7 @@ void DiagnosisJob::summarize_fits() {
     cands.push_back({{"name", x.candidate.name}, {"bic", x.bic}, {"delta_bic", base_.bic - x.bic}, {"aic", x.aic},
                      {"heldout_rmse_relative", x.best.heldout_rmse_rel}, {"heldout_rmse_Pa", x.best.heldout_rmse_pa},
                      {"heldout_gain", gain(x)}, {"replicated_gain", replicated_json(x)},
-                     {"significant", significant(x)}, {"mechanism_off", mechanism_off(x)}, {"parameters", params_json(x)},
+                     {"significant", significant(x)}, {"mechanism_off", x.mechanism_off(base_c_.params.size())}, {"parameters", params_json(x)},
                      {"scale", x.best.scale}, {"evaluations", x.evaluations}});
   summary_["baseline"] = {{"parameters", params_json(base_)}, {"scale", base_.best.scale}, {"bic", base_.bic},
                           {"rms_relative_fit", std::sqrt(base_.best.sse / base_.best.n_fit)}, {"evaluations", base_.evaluations}};
@@ -590,7 +507,7 @@ void DiagnosisJob::report_candidates() {
       rep_ << pct(it->second.mean) << " ± " << pct(it->second.std_error);
     else
       rep_ << "-";
-    rep_ << " | " << (significant(x) ? "yes" : mechanism_off(x) ? "no (its mechanism is off at its bound)" : "no") << " |\n";
+    rep_ << " | " << (significant(x) ? "yes" : x.mechanism_off(base_c_.params.size()) ? "no (its mechanism is off at its bound)" : "no") << " |\n";
   }
   for (auto it = skipped_.begin(); it != skipped_.end(); ++it)
     rep_ << "\nNot tried: " << it.key() << " (" << it.value().get<std::string>() << ").";
@@ -629,7 +546,7 @@ void DiagnosisJob::report_selection() {
     if (runner) {
       rep_ << " Best candidate: " << runner->candidate.name << " (ΔBIC " << num(base_.bic - runner->bic, 4)
            << ", held-out gain " << pct(gain(*runner)) << ").";
-      if (mechanism_off(*runner) && screened(*runner))
+      if (runner->mechanism_off(base_c_.params.size()) && screened(*runner))
         rep_ << " Its parameters end at the bound where its mechanism vanishes, so what it gains is the model's"
                 " run-to-run difference (another path through the packing), not " << runner->candidate.name << ".";
     }

@@ -56,6 +56,18 @@ Candidate make_candidate(const Mechanism* mech, const Dataset& d, const ForwardM
 double bic(double sse, int n, int k) { return n * std::log(sse / n) + k * std::log(double(n)); }
 double aic(double sse, int n, int k) { return n * std::log(sse / n) + 2.0 * k; }
 
+bool Fit::mechanism_off(std::size_t n_baseline) const {
+  const std::vector<ParamSpec>& ps = candidate.params;
+  if (ps.size() <= n_baseline || at_bound.size() < ps.size()) return false;
+  for (std::size_t i = n_baseline; i < ps.size(); ++i) {
+    const ParamSpec& p = ps[i];
+    if (!std::isfinite(p.neutral) || at_bound[i] == 0) return false;
+    const double n = to_u(p, p.neutral);  // distances on the search's scale
+    if (at_bound[i] != (std::abs(n - u_lo(p)) <= std::abs(n - u_hi(p)) ? -1 : 1)) return false;
+  }
+  return true;
+}
+
 Evaluator::Evaluator(const ForwardModel& m) : m_(m) {}
 
 Evaluation Evaluator::score(std::vector<ModelCurve> curves, std::vector<double> values) const {

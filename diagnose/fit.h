@@ -63,6 +63,12 @@ struct Fit {
   /// Per parameter: -1 at its lower bound, +1 at its upper one (after any widening): the
   /// value is a bound, not an estimate; 0 inside.
   std::vector<int> at_bound;
+  /// Whether every mechanism parameter (those after the first `n_baseline`) ends at the
+  /// bound where the mechanism vanishes (ParamSpec::neutral's side: a smooth wall, no
+  /// relaxation left, the least crushing the search considers). Such a fit has not shown
+  /// its mechanism: what it gains over the baseline is a run-to-run difference of the model
+  /// (a few stones that break, another path through the packing).
+  bool mechanism_off(std::size_t n_baseline) const;
 };
 
 class Evaluator {

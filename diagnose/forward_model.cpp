@@ -95,6 +95,7 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   prepared_.resize(d.tests.size());
   initial_.resize(d.tests.size());
   bool first = true;
+  double dt_fraction = 0;  // the deck's dt over its shortest contact duration, as generated
   for (std::size_t i = 0; i < d.tests.size(); ++i) {
     const MeasuredTest& t = d.tests[i];
     if (t.points.empty()) continue;
@@ -127,7 +128,7 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
       packing_seed_ = deck.seed;
       // The deck's time step as a fraction of its shortest contact duration (the lightest
       // particle as generated); compactions keep it for the prepared samples' masses.
-      dt_fraction_ = deck.system.dt / deck.system.shortest_contact_duration();
+      dt_fraction = deck.system.dt / deck.system.shortest_contact_duration();
       max_dt_fraction_ = deck.run.max_dt_fraction;
       deck_dt_ = deck.system.dt;
       first = false;
@@ -186,10 +187,11 @@ ForwardModel::ForwardModel(const Dataset& d, std::ostream* log) : d_(d) {
   // One time step for every test and candidate (so that a mechanism at its neutral values
   // reproduces the baseline bit for bit): the deck's fraction of the shortest contact
   // duration, for the prepared samples, which swelled and are heavier than as generated.
-  if (std::isfinite(tc)) dt_ = dt_fraction_ * tc;
-  if (log && std::isfinite(tc))
+  if (!std::isfinite(tc)) return;
+  dt_ = dt_fraction * tc;
+  if (log)
     *log << "[diagnose] compaction time step " << dt_ / units_.to_si(dims::time) << " model time units ("
-         << dt_fraction_ << " of the prepared samples' shortest contact duration; halved where a candidate's "
+         << dt_fraction << " of the prepared samples' shortest contact duration; halved where a candidate's "
          << "laws or fragments make it more than " << max_dt_fraction_ << " of theirs)" << std::endl;
 }
 

@@ -99,7 +99,7 @@ class ForwardModel {
   Units units_;
   ContactLaw particle_law_, wall_law_;
   double loading_time_ = 0, mean_radius_ = 0;
-  double dt_fraction_ = 0, max_dt_fraction_ = 0.2;  ///< the deck's dt over its shortest contact duration; its limit
+  double max_dt_fraction_ = 0.2;                    ///< the deck's limit on dt over the shortest contact duration
   double dt_ = 0, deck_dt_ = 0;                     ///< the compactions' time step and the deck's, s
   std::uint64_t packing_seed_ = 0;
   std::vector<System> prepared_;

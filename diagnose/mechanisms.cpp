@@ -2,6 +2,7 @@
 #include "diagnose/mechanisms.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -207,6 +208,75 @@ CompactionSetup baseline_setup(const double* v, const ForwardModel& m) {
   }
   s.particle_law.sliding.mu_static = s.particle_law.sliding.mu_dynamic = v[1];
   return s;
+}
+
+namespace {
+
+// What a test varying one covariate (the other mechanism's held fixed) looks like.
+std::string separating_design(const std::string& c) {
+  if (c == covariate::rate) return "a test at another press speed with the same sample height (strain rate varied alone)";
+  if (c == covariate::slenderness)
+    return "a test with another sample height at the same strain rate (press speed scaled with l0)";
+  if (c == covariate::platen) return "the force on the opposite platen as well (load cells top and bottom)";
+  if (c == covariate::temperature) return "a test at another temperature with the same height and press speed";
+  if (c == covariate::branch) return "an unloading branch (the press driven back while the force is recorded)";
+  if (c == covariate::stress) return "tests stopped at different peak stresses";
+  return "a test varying " + c;
+}
+
+// Whether the dataset already has the test separating_design(c) asks for: the force on
+// both platens, an unloading branch, or two tests that differ in c alone (strain rate,
+// l0/D or temperature, the other two equal).
+bool varied_in(const std::string& c, const Dataset& d) {
+  const auto key = [](const MeasuredTest& t) {
+    return std::array<long, 3>{std::lround(100 * std::log(t.strain_rate)), std::lround(100 * std::log(t.slenderness())),
+                               std::lround(10 * t.temperature)};
+  };
+  const int which = c == covariate::rate ? 0 : c == covariate::slenderness ? 1 : c == covariate::temperature ? 2 : -1;
+  for (std::size_t i = 0; i < d.tests.size(); ++i) {
+    const MeasuredTest& a = d.tests[i];
+    if (a.points.empty()) continue;
+    if (c == covariate::platen && a.has_other_platen) return true;
+    if (c == covariate::branch && a.has_unloading) return true;
+    if (which < 0) continue;
+    for (std::size_t j = i + 1; j < d.tests.size(); ++j) {
+      if (d.tests[j].points.empty()) continue;
+      const auto ka = key(a), kb = key(d.tests[j]);
+      bool alone = ka[which] != kb[which];
+      for (int k = 0; k < 3; ++k) alone = alone && (k == which || ka[k] == kb[k]);
+      if (alone) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string separating_test(const Mechanism& a, const Mechanism& b, const Dataset& d) {
+  const auto ca = a.covariates(), cb = b.covariates();
+  std::vector<std::string> only_a, only_b;
+  for (const auto& c : ca)
+    if (std::find(cb.begin(), cb.end(), c) == cb.end()) only_a.push_back(c);
+  for (const auto& c : cb)
+    if (std::find(ca.begin(), ca.end(), c) == ca.end()) only_b.push_back(c);
+  std::ostringstream os;
+  os << "to separate " << a.name() << " from " << b.name() << ": ";
+  std::vector<std::string> ways, present;
+  const auto add = [&](const std::string& c, const Mechanism& m) {
+    (varied_in(c, d) ? present : ways).push_back(separating_design(c) + " (only " + m.name() + " responds to it)");
+  };
+  for (const auto& c : only_a) add(c, a);
+  for (const auto& c : only_b) add(c, b);
+  if (ways.empty() && present.empty())
+    return os.str() + "no covariate tells them apart; compare their fitted parameters with independent measurements";
+  for (std::size_t k = 0; k < ways.size(); ++k) os << (k ? "; or " : "") << ways[k];
+  if (!present.empty()) {
+    os << (ways.empty() ? "" : ". ") << "The data already have ";
+    for (std::size_t k = 0; k < present.size(); ++k) os << (k ? "; and " : "") << present[k];
+    os << ", and it does not tell them apart at this noise and model size: a larger model (diagnosis.particles_per_box)"
+          " or replicate tests would";
+  }
+  return os.str();
 }
 
 }  // namespace fe2dem

@@ -73,6 +73,10 @@ const std::vector<std::unique_ptr<Mechanism>>& mechanism_registry();
 /// One by name; throws fe2dem::Error listing the registered names when unknown.
 const Mechanism& find_mechanism(const std::string& name);
 
+/// In words, the tests that would separate mechanism a from b (those varying a covariate
+/// only one of them acts along), and those of that kind the dataset already has.
+std::string separating_test(const Mechanism& a, const Mechanism& b, const Dataset& d);
+
 /// The baseline's parameters (k1 in the model deck's stiffness unit, mu) and setup.
 std::vector<ParamSpec> baseline_params(const ForwardModel& m);
 CompactionSetup baseline_setup(const double* v, const ForwardModel& m);

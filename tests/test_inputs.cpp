@@ -78,6 +78,15 @@ std::vector<std::string> every_input() {
   return out;
 }
 
+// An input's path less its extension, in letters, digits and underscores: its test's name
+// and its output folder's.
+std::string flat_name(const std::string& input) {
+  std::string name = fs::path(input).replace_extension().generic_string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
 class EveryInput : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryInput, RunsSmallFromTheCli) {
@@ -93,9 +102,7 @@ TEST_P(EveryInput, RunsSmallFromTheCli) {
   ASSERT_EQ(program, "fe2dem") << "input has no '# run: fe2dem COMMAND ...' line";
   const std::string opts = header_line(deck, "test");
   if (command == "dem") EXPECT_FALSE(opts.empty()) << "deck has no '# test:' line";
-  std::string stem = GetParam();
-  std::replace(stem.begin(), stem.end(), '/', '_');
-  const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + fs::path(stem).stem().string());
+  const fs::path out = fs::temp_directory_path() / ("fe2dem_inputs_" + flat_name(GetParam()));
   fs::remove_all(out);
   const std::string cmd = std::string(FE2DEM_BINARY) + " " + command + " '" + deck.string() + "' --out '" + out.string() +
                           "' " + (command == "dem" || command == "sweep" || command == "macro" ? "--quiet " : "") + opts +
@@ -113,15 +120,8 @@ TEST_P(EveryInput, RunsSmallFromTheCli) {
   std::cout << GetParam() << ": " << checks << " expected values checked\n";
 }
 
-// Test names from the paths: letters, digits and underscores only.
-std::string input_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string name = fs::path(info.param).replace_extension().generic_string();
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Inputs, EveryInput, ::testing::ValuesIn(every_input()), input_name);
+INSTANTIATE_TEST_SUITE_P(Inputs, EveryInput, ::testing::ValuesIn(every_input()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return flat_name(info.param); });
 
 TEST(Inputs, ThereAreInputsToRun) { EXPECT_GE(every_input().size(), 2u); }
 
