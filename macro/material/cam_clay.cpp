@@ -30,6 +30,7 @@ void CamClayParams::validate(const std::string& where) const {
   if (!plastic) return;
   if (!(M > 0)) FE2DEM_FAIL(where << ": M = " << M << ", expected > 0");
   if (!(beta > 0)) FE2DEM_FAIL(where << ": beta = " << beta << ", expected > 0");
+  if (!(flow_M >= 0)) FE2DEM_FAIL(where << ": flow_M = " << flow_M << ", expected > 0 (or 0: associated flow)");
   if (!(flow_stress_ratio >= 0.778 && flow_stress_ratio <= 1))
     FE2DEM_FAIL(where << ": K = " << flow_stress_ratio
                       << ", expected in [0.778, 1] (below 0.778 the yield surface's deviatoric "
@@ -117,7 +118,7 @@ double val(const AD2& x) { return x.value().value(); }
 
 /// Phi(tau_1, tau_2, tau_3, a) for any scalar type (x[3] = a).
 template <class T>
-T yield_function(const CamClayParams& c, const T* x) {
+T yield_function(const CamClayParams& c, const T* x, double M) {
   const T p0 = -(x[0] + x[1] + x[2]) / 3.0;
   const T s0 = x[0] + p0, s1 = x[1] + p0, s2 = x[2] + p0;
   const T p = p0 + c.tensile_strength;  // p - p_t
@@ -144,13 +145,15 @@ T yield_function(const CamClayParams& c, const T* x) {
   const double b = val(p) > val(x[3]) ? c.beta : 1.0;
   const T d = p - x[3];
   using std::sqrt;
-  return sqrt(d * d / (b * b) + t2 / (c.M * c.M)) - x[3];
+  return sqrt(d * d / (b * b) + t2 / (M * M)) - x[3];
 }
 
 }  // namespace
 
-YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a,
-                                bool autodiff) {
+namespace {
+
+/// The surface of eq. 33 with the slope M (the yield function's, or the plastic potential's).
+YieldDerivatives surface_derivatives(const CamClayParams& c, const Vec3& tau, double a, bool autodiff, double M) {
   if (c.flow_stress_ratio == 1.0 && !autodiff) {
     // K = 1 in closed form: with d = p - a and S = d^2/b^2 + q^2/M^2, F = sqrt(S) - a,
     // grad F = g / sqrt(S) - e_a and hess F = (hess S / 2) / sqrt(S) - g g^T / sqrt(S)^3,
@@ -158,7 +161,7 @@ YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double 
     const double p0 = -tau.sum() / 3;
     const Vec3 s = tau + p0 * Vec3::Ones();
     const double p = p0 + c.tensile_strength;  // p - p_t
-    const double b2 = (p > a ? c.beta * c.beta : 1.0), M2 = c.M * c.M;
+    const double b2 = (p > a ? c.beta * c.beta : 1.0), M2 = M * M;
     const double d = p - a;
     const double S = d * d / b2 + 1.5 * s.squaredNorm() / M2;
     const double R = std::sqrt(S);
@@ -185,7 +188,7 @@ YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double 
     for (int j = 0; j < 4; ++j)
       x[i].derivatives()(j) = AD1(i == j ? 1.0 : 0.0, Eigen::Matrix<double, 4, 1>::Zero());
   }
-  const AD2 F = yield_function(c, x);
+  const AD2 F = yield_function(c, x, M);
   YieldDerivatives y;
   y.F = F.value().value();
   for (int i = 0; i < 3; ++i) {
@@ -197,12 +200,22 @@ YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double 
   return y;
 }
 
+}  // namespace
+
+YieldDerivatives cam_clay_yield(const CamClayParams& c, const Vec3& tau, double a, bool autodiff) {
+  return surface_derivatives(c, tau, a, autodiff, c.M);
+}
+
+YieldDerivatives cam_clay_potential(const CamClayParams& c, const Vec3& tau, double a, bool autodiff) {
+  return surface_derivatives(c, tau, a, autodiff, c.potential_M());
+}
+
 namespace {
 
-/// F and dF/dtau only (one level of forward differentiation).
-void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F, Vec3& n) {
+/// The surface's value and d/dtau only (one level of forward differentiation), at slope M.
+void surface_gradient(const CamClayParams& c, const Vec3& tau, double a, double M, double& F, Vec3& n) {
   if (c.flow_stress_ratio == 1.0) {
-    const YieldDerivatives y = cam_clay_yield(c, tau, a);
+    const YieldDerivatives y = surface_derivatives(c, tau, a, false, M);
     F = y.F;
     n = y.n;
     return;
@@ -210,7 +223,7 @@ void yield_gradient(const CamClayParams& c, const Vec3& tau, double a, double& F
   AD1 x[4];
   const double v[4] = {tau[0], tau[1], tau[2], a};
   for (int i = 0; i < 4; ++i) x[i] = AD1(v[i], Eigen::Matrix<double, 4, 1>::Unit(i));
-  const AD1 f = yield_function(c, x);
+  const AD1 f = yield_function(c, x, M);
   F = f.value();
   n = f.derivatives().head<3>();
 }
@@ -227,7 +240,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   if (!c.plastic) return r;
   const double a_n = c.a(eps_vol_pl_n);
   const double x0[4] = {r.tau[0], r.tau[1], r.tau[2], a_n};
-  if (yield_function(c, x0) <= 1e-12 * a_n) return r;
+  if (yield_function(c, x0, c.M) <= 1e-12 * a_n) return r;
   // Phi is divided by the P-wave modulus (at the trial state) so that every residual is a
   // strain: the line search's merit function then weighs them alike.
   const double s = trial.D.diagonal().mean();
@@ -237,6 +250,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   Vec3 e = e_trial;
   double dl = 0, eps_vol_pl = eps_vol_pl_n;
   const Vec3 one = Vec3::Ones();
+  const bool associated = c.potential_M() == c.M;
   Mat5 J;
   for (int it = 0; it < 60; ++it) {
     const double a = c.a(eps_vol_pl);
@@ -245,19 +259,21 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     const Mat3& C = el.D;
     const Vec3& tau = el.tau;
     const YieldDerivatives y = cam_clay_yield(c, tau, a);
+    // The flow direction: the yield surface's normal, or the plastic potential's.
+    const YieldDerivatives g = associated ? y : cam_clay_potential(c, tau, a);
     Vec5 R;
-    R.head<3>() = e - e_trial + dl * y.n;
+    R.head<3>() = e - e_trial + dl * g.n;
     R[3] = y.F / s;
-    R[4] = eps_vol_pl - eps_vol_pl_n + dl * y.n.sum();
+    R[4] = eps_vol_pl - eps_vol_pl_n + dl * g.n.sum();
     J.setZero();
-    J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * y.H * C;
-    J.block<3, 1>(0, 3) = y.n;
-    J.block<3, 1>(0, 4) = dl * y.h * ap;
+    J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * g.H * C;
+    J.block<3, 1>(0, 3) = g.n;
+    J.block<3, 1>(0, 4) = dl * g.h * ap;
     J.block<1, 3>(3, 0) = (y.n.transpose() * C) / s;
     J(3, 4) = y.F_a * ap / s;
-    J.block<1, 3>(4, 0) = dl * one.transpose() * y.H * C;
-    J(4, 3) = y.n.sum();
-    J(4, 4) = 1 + dl * one.dot(y.h) * ap;
+    J.block<1, 3>(4, 0) = dl * one.transpose() * g.H * C;
+    J(4, 3) = g.n.sum();
+    J(4, 4) = 1 + dl * one.dot(g.h) * ap;
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
     // Phi cannot be resolved better than the round-off of the stress computed from
     // e = e_trial - dlambda n, i.e. (lambda + 2 mu) eps |e_trial|.
@@ -281,9 +297,11 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     // a small surface, and the hardening table has kinks).
     const Vec5 dx = J.partialPivLu().solve(-R);
     const auto residual_norm = [&](const Vec3& e1, double dl1, double k1) {
-      double F1;
+      double F1, G1;
       Vec3 n1;
-      yield_gradient(c, c.elastic(e1).tau, c.a(k1), F1, n1);
+      const Vec3 tau1 = c.elastic(e1).tau;
+      surface_gradient(c, tau1, c.a(k1), c.M, F1, n1);
+      if (!associated) surface_gradient(c, tau1, c.a(k1), c.potential_M(), G1, n1);  // the flow's direction
       Vec5 R1;
       R1.head<3>() = e1 - e_trial + dl1 * n1;
       R1[3] = F1 / s;

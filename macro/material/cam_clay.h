@@ -57,6 +57,14 @@ struct CamClayParams {
   std::optional<PorousElasticity> porous;  ///< absent: linear (Hencky) elasticity
   bool plastic = true;        ///< false: Hencky elasticity only
   double M = 1;               ///< slope of the critical state line in the p-t plane
+  /// The plastic potential's slope where the flow is not associated: the plastic strain
+  /// follows the normal of the ellipse of the same centre a and wet-side shape with slope
+  /// flow_M in place of M (fe2dem's extension; Abaqus's model is associated). The critical
+  /// state stays at p = a, t = M a (no volumetric flow there whatever flow_M is); below it
+  /// a larger flow_M gives less volumetric and more deviatoric flow at a stress ratio, which
+  /// lowers a mold's lateral stress (K0). 0: associated (flow_M = M).
+  double flow_M = 0;
+  double potential_M() const { return flow_M > 0 ? flow_M : M; }
   double beta = 1;            ///< wet-side shape of the yield surface (b for p > a)
   /// Abaqus's K: the ratio of the flow stress in triaxial tension to that in triaxial
   /// compression (the deviatoric section's shape, eq. 36), not a bulk modulus.
@@ -69,7 +77,7 @@ struct CamClayParams {
   HardeningTable hardening;
 
   /// Throws fe2dem::Error (prefixed by `where`) on values outside the model's domain:
-  /// E > 0, -1 < nu < 0.5, M > 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
+  /// E > 0, -1 < nu < 0.5, M > 0, flow_M >= 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
   /// section); porous: kappa > 0, e0 > 0, p_t > 0, G > 0 or a valid nu.
   void validate(const std::string& where) const;
   /// Linear elasticity's Lame constants.
@@ -107,6 +115,9 @@ struct YieldDerivatives {
 /// K = 1 in closed form; otherwise (or with `autodiff`) by nested forward AutoDiff.
 YieldDerivatives cam_clay_yield(const CamClayParams& p, const Vec3& tau, double a,
                                 bool autodiff = false);
+/// The plastic potential's (the same surface with slope potential_M()); its n is the flow's
+/// direction.
+YieldDerivatives cam_clay_potential(const CamClayParams& p, const Vec3& tau, double a, bool autodiff = false);
 
 /// Backward-Euler return on principal values (small strain in log strains).
 struct PrincipalReturn {

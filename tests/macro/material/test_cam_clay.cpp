@@ -419,8 +419,9 @@ TEST(CamClay, DrainedTriaxialReachesTheCriticalState) {
 
 /// Oedometric compaction integrated as an ODE in the p-q plane (K = 1), written from the
 /// rate equations and independent of the return mapping: elastic rates with bulk modulus
-/// Kb and shear modulus G, associated flow in (p, q), consistency condition for the
-/// plastic multiplier; classical RK4 in the axial log strain.
+/// Kb and shear modulus G, flow along the potential's gradient in (p, q) (the yield
+/// surface's where flow_M is 0), consistency condition for the plastic multiplier;
+/// classical RK4 in the axial log strain.
 struct PQState {
   double p = 0, q = 0, eps_vol_pl = 0;
 };
@@ -432,13 +433,16 @@ PQState oedometric_ode(const CamClayParams& c, double eps_end, int n) {
     const double F = (s.p - a) * (s.p - a) / (b * b) + s.q * s.q / (c.M * c.M) - a * a;
     const double Fp = 2 * (s.p - a) / (b * b), Fq = 2 * s.q / (c.M * c.M);
     const double Fa = -2 * (s.p - a) / (b * b) - 2 * a;
+    // The flow's direction: the potential's gradient (the same ellipse with flow_M).
+    const double Mg = c.flow_M > 0 ? c.flow_M : c.M;
+    const double Gp = Fp, Gq = 2 * s.q / (Mg * Mg);
     const double ev = 1, eq = 2.0 / 3.0;  // per unit axial compression
     double dl = 0;
     if (F >= -1e-9 * a * a) {
-      dl = (Fp * Kb * ev + Fq * 3 * G * eq) / (Kb * Fp * Fp + 3 * G * Fq * Fq - Fa * ap * Fp);
+      dl = (Fp * Kb * ev + Fq * 3 * G * eq) / (Kb * Fp * Gp + 3 * G * Fq * Gq - Fa * ap * Gp);
       dl = std::max(dl, 0.0);
     }
-    return PQState{Kb * (ev - dl * Fp), 3 * G * (eq - dl * Fq), dl * Fp};
+    return PQState{Kb * (ev - dl * Gp), 3 * G * (eq - dl * Gq), dl * Gp};
   };
   PQState s{0, 0, c.initial_plastic_strain};
   const double h = eps_end / n;
@@ -456,8 +460,13 @@ PQState oedometric_ode(const CamClayParams& c, double eps_end, int n) {
 }
 
 TEST(CamClay, OedometricCompactionMatchesStressPathOde) {
-  for (const double beta : {1.0, 0.5}) {
+  struct Case {
+    double beta, flow_M;
+  };
+  for (const Case c : {Case{1.0, 0.0}, Case{0.5, 0.0}, Case{1.0, 1.6}, Case{0.5, 0.7}}) {
+    const double beta = c.beta;
     auto p = params(1e9, 0.3, 1.0, beta, 1.0);
+    p->flow_M = c.flow_M;
     p->initial_plastic_strain = 1e-5;
     HenckyCamClay m(p);
     const int steps = 1000;
@@ -470,12 +479,62 @@ TEST(CamClay, OedometricCompactionMatchesStressPathOde) {
       if (i % 250 != 0) continue;
       const Mat3 t = kirchhoff(r, F);
       const PQState ode = oedometric_ode(*p, e, 20000);
-      SCOPED_TRACE(testing::Message() << "beta " << beta << " eps " << e);
+      SCOPED_TRACE(testing::Message() << "beta " << beta << " flow_M " << c.flow_M << " eps " << e);
       EXPECT_NEAR(pressure(t), ode.p, 2e-3 * ode.p);
       EXPECT_NEAR(mises(t), ode.q, 2e-3 * ode.p);
       EXPECT_NEAR(r.plastic_volumetric_strain, ode.eps_vol_pl, 2e-3 * ode.eps_vol_pl);
     }
   }
+}
+
+TEST(CamClay, NonAssociatedFlowTangentMatchesFiniteDifferences) {
+  for (const double flow_M : {1.6, 0.5}) {
+    auto p = params(1e8, 0.3, 1.0, 1.0, 1.0);
+    p->flow_M = flow_M;
+    SCOPED_TRACE(testing::Message() << "flow_M " << flow_M);
+    HenckyCamClay m(p);
+    m.trial(deformation(0.05, 0.0, 0.0), 1);
+    m.commit();
+    const Mat3 F_wet = deformation(0.08, 0.004, 0.5);
+    ASSERT_TRUE(m.trial(F_wet, 1).plastic);
+    EXPECT_LT(tangent_error(m, F_wet), 1e-6);
+    HenckyCamClay d(p);
+    d.trial(deformation(0.12, 0, 0), 1);
+    d.commit();
+    const Mat3 F_un = std::cbrt(std::exp(-0.12 + 2.2e-2)) * Mat3::Identity();
+    ASSERT_FALSE(d.trial(F_un, 1).plastic);
+    d.commit();
+    const Mat3 F_dry = F_un * deformation(0.0, 0.02, 0.2);
+    ASSERT_TRUE(d.trial(F_dry, 1).plastic);
+    EXPECT_LT(tangent_error(d, F_dry), 1e-6);
+  }
+}
+
+TEST(CamClay, NonAssociatedFlowLowersTheMoldsLateralStress) {
+  // In a mold the lateral plastic strain vanishes: a potential steeper in q (flow_M > M)
+  // puts more of the flow into shear at a given stress ratio, so the stress ratio of the
+  // compaction rises and the lateral stress falls; flow_M = M is the associated model.
+  double previous = 2;
+  for (const double flow_M : {0.5, 1.0, 2.0}) {
+    auto p = params(1e9, 0.3, 1.0, 1.0, 1.0);
+    p->flow_M = flow_M;
+    p->initial_plastic_strain = 1e-5;
+    HenckyCamClay m(p);
+    Mat3 t = Mat3::Zero();
+    for (int i = 1; i <= 200; ++i) {
+      const Mat3 F = Vec3(1, 1, std::exp(-0.2 * i / 200)).asDiagonal();
+      t = kirchhoff(m.trial(F, 1), F);
+      m.commit();
+    }
+    const double k0 = t(0, 0) / t(2, 2);
+    EXPECT_LT(k0, previous) << "flow_M " << flow_M;
+    previous = k0;
+  }
+  auto assoc = params(1e9, 0.3, 1.0, 1.0, 1.0), same = params(1e9, 0.3, 1.0, 1.0, 1.0);
+  same->flow_M = 1.0;
+  HenckyCamClay a(assoc), b(same);
+  const Mat3 F = deformation(0.1, 0.01, 0.3);
+  EXPECT_EQ((a.trial(F, 1).P - b.trial(F, 1).P).norm(), 0.0);
 }
 
 TEST(CamClay, InvalidParametersAreRefused) {
@@ -493,6 +552,7 @@ TEST(CamClay, InvalidParametersAreRefused) {
   refuses([](CamClayParams& q) { q.flow_stress_ratio = 0.7; }, "K = 0.7");
   refuses([](CamClayParams& q) { q.M = 0; }, "M = 0");
   refuses([](CamClayParams& q) { q.beta = -1; }, "beta = -1");
+  refuses([](CamClayParams& q) { q.flow_M = -0.5; }, "flow_M = -0.5");
   refuses([](CamClayParams& q) { q.nu = 0.5; }, "nu = 0.5");
   refuses([](CamClayParams& q) { q.tensile_strength = -1; }, "tensile_strength = -1 Pa");
   refuses([](CamClayParams& q) { q.porous = PorousElasticity{0.02, 0.8, 0, 0}; }, "tensile_limit = 0 Pa");
