@@ -633,6 +633,7 @@ nlohmann::json DiagnosisJob::run() {
 }  // namespace
 
 nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOptions& opt) {
+  if (is_continuum_dataset(dataset_file)) return run_continuum_diagnosis(dataset_file, opt);
   return DiagnosisJob(dataset_file, opt).run();
 }
 

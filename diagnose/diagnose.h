@@ -37,6 +37,10 @@ struct DiagnoseOptions {
   std::ostream* log = nullptr;
 };
 
+/// A dataset of measured compaction curves (the DEM model's diagnosis), or one with `paths`
+/// (the continuum model's: diagnose/continuum.h), told apart by that key.
 nlohmann::json run_diagnosis(const std::string& dataset_file, const DiagnoseOptions& opt);
+bool is_continuum_dataset(const std::string& dataset_file);
+nlohmann::json run_continuum_diagnosis(const std::string& dataset_file, const DiagnoseOptions& opt);
 
 }  // namespace fe2dem

@@ -28,6 +28,7 @@ add_executable(fe2dem_tests
   diagnose/test_diagnose.cpp
   diagnose/test_model_noise.cpp
   diagnose/test_optimizers.cpp
+  diagnose/test_continuum.cpp
   test_inputs.cpp
   register_materials.cpp
 )
@@ -85,6 +86,7 @@ foreach(probe IN ITEMS
     "macro_coupling:fe2dem_macro:coupling/dem_rve.h:fail"
     "coupling:fe2dem_coupling:coupling/dem_rve.h:ok"
     "lab_macro:fe2dem_lab:macro/fe/deck.h:fail"
+    "diagnose_macro:fe2dem_diagnose:macro/material/cam_clay.h:ok"
     "diagnose_coupling:fe2dem_diagnose:coupling/dem_rve.h:fail")
   string(REPLACE ":" ";" parts "${probe}")
   list(GET parts 0 name)

@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Figure of a continuum diagnosis (`fe2dem diagnose` on a dataset with `paths`),
+DIR/curves.png: per path and channel, the measured stress, the material as calibrated, the
+refitted baseline and the extended model (the cause's) against the strain (log stress).
+Usage: plot_continuum_diagnosis.py DIR"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(d):
+    with open(os.path.join(d, "summary.json")) as f:
+        s = json.load(f)
+    rows = list(csv.DictReader(open(os.path.join(d, "curves.csv"))))
+    panels = []
+    for r in rows:
+        if (r["path"], r["channel"]) not in panels:
+            panels.append((r["path"], r["channel"]))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 4.2), squeeze=False)
+    cause = s["cause"]
+    named = any(c["name"] == cause for c in s["candidates"])
+    styles = [("measured_Pa", "measured", dict(color="k", lw=2.2)),
+              ("calibrated_Pa", "as calibrated", dict(color="0.55", ls="--")),
+              ("baseline_Pa", "baseline refitted", dict(color="tab:blue")),
+              ("extended_Pa", f"extended: {cause}", dict(color="tab:red"))]
+    for ax, (path, channel) in zip(axes[0], panels):
+        sel = [r for r in rows if r["path"] == path and r["channel"] == channel]
+        strain = [float(r["strain"]) for r in sel]
+        for col, label, st in styles:
+            if col == "extended_Pa" and not named:
+                continue
+            ax.plot(strain, [max(float(r[col]), 1.0) / 1e6 for r in sel], label=label, **st)
+        peak = max(float(r["measured_Pa"]) for r in sel) / 1e6
+        ax.set_yscale("log")
+        ax.set_ylim(peak * 1e-3, peak * 3)
+        ax.set_xlabel("strain")
+        ax.set_ylabel(f"{channel} (MPa)")
+        ax.set_title(f"{path} ({sel[0]['kind']})")
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle(f"{s['name']}: cause {cause}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "curves.png"), dpi=110)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

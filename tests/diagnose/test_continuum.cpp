@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: MIT
+// The continuum diagnosis (diagnose/continuum.h): the material-point paths against closed
+// forms and against the finite element model of the same tests, and the diagnosis on data
+// the finite element solver made with an extension hidden in its material.
+#include <gtest/gtest.h>
+
+#include <petscsys.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "base/csv_table.h"
+#include "base/error.h"
+#include "base/input.h"
+#include "diagnose/continuum.h"
+#include "diagnose/material_paths.h"
+#include "macro/fe/deck.h"
+#include "macro/fe/run.h"
+#include "macro/material/cam_clay_material.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = FE2DEM_SOURCE_DIR;
+const std::string kMaterial = kSource + "/data/calibrated/thesis_material_camclay.yaml";
+
+std::shared_ptr<const CamClayParams> calibrated(const std::vector<std::string>& set = {}) {
+  std::vector<std::string> changes;
+  for (const auto& s : set) changes.push_back("material." + s);
+  InputMap f = InputMap::load(kMaterial, changes);
+  InputMap m = f.map("material");
+  m.string("model");
+  return read_cam_clay_params(m, fs::path(kMaterial).parent_path(), true);
+}
+
+TEST(MaterialPaths, IsotropicPorousElasticityIsItsClosedForm) {
+  // Elastic throughout (the surface far away): p J = p_t (exp(-ln J / kappa_hat) - 1).
+  auto p = std::make_shared<CamClayParams>(*calibrated());
+  p->initial_plastic_strain = p->hardening.strain_at(3e7, "test");
+  const HenckyCamClay point(p);
+  const std::vector<double> e = {0.005, 0.01, 0.02, 0.03, 0.02, 0.01};
+  const PathResponse r = drive_path(point, PathKind::isotropic, e);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double pt = p->porous->tensile_limit, kh = p->porous->kappa_hat();
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double J = 1 - e[k];
+    const double expected = pt * (std::exp(-std::log(J) / kh) - 1) / J;
+    EXPECT_NEAR(r.channels[0][k], expected, 1e-9 * expected) << "record " << k;
+  }
+}
+
+TEST(MaterialPaths, IsotropicLoadingFollowsTheHardeningTable) {
+  // On the hydrostatic axis Cam Clay yields at p = p_c: the Kirchhoff pressure equals the
+  // table at the plastic strain left when the porous law's elastic strain is taken off.
+  const auto p = calibrated();
+  const HenckyCamClay point(p);
+  std::vector<double> e;
+  for (int k = 1; k <= 20; ++k) e.push_back(0.015 * k);
+  const PathResponse r = drive_path(point, PathKind::isotropic, e);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double pt = p->porous->tensile_limit, kh = p->porous->kappa_hat();
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double J = 1 - e[k], tau = r.channels[0][k] * J;
+    const double eps_pl = -std::log(J) - kh * std::log((tau + pt) / pt);
+    EXPECT_NEAR(tau, p->hardening.p_c(eps_pl), 1e-6 * tau) << "record " << k;
+  }
+}
+
+TEST(MaterialPaths, TriaxialHoldsTheConfinementAndEndsAtTheCriticalState) {
+  // Drained at constant lateral stress s3: the critical state q = M p, p = s3 + q/3 gives
+  // q = 3 M s3 / (3 - M) (Cauchy and Kirchhoff alike at constant volume).
+  const auto p = calibrated({"initial_yield_pressure=6e5"});
+  const HenckyCamClay point(p);
+  std::vector<double> e;
+  for (int k = 1; k <= 60; ++k) e.push_back(0.01 * k);
+  const PathResponse r = drive_path(point, PathKind::triaxial, e, 6e5);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double q_cs = 3 * p->M * 6e5 / (3 - p->M);
+  EXPECT_NEAR(r.channels[0].back(), q_cs, 0.01 * q_cs);
+  EXPECT_GT(r.volumetric_strain.back(), 0.01);  // normally consolidated: it contracts
+  EXPECT_NEAR(r.volumetric_strain.back(), r.volumetric_strain[r.volumetric_strain.size() - 2], 1e-4);
+}
+
+/// Runs a macro deck (overrides) into a fresh folder; the curve's columns.
+CsvTable run_fe(const std::string& deck_file, const std::vector<std::string>& overrides, const std::string& name) {
+  const MacroDeck deck = load_macro_deck(deck_file, overrides);
+  MacroRunOptions opt;
+  opt.out = fs::temp_directory_path() / ("fe2dem_continuum_" + name);
+  fs::remove_all(opt.out);
+  run_macro(deck, opt, PETSC_COMM_WORLD);
+  return CsvTable::read((opt.out / "curve.csv").string());
+}
+
+TEST(MaterialPaths, MoldIsTheFiniteElementModelsOneElement) {
+  // The one-element FE mold (sides and bottom fixed, a unilateral top platen down to 0.2
+  // and back) and the material point at the same strains.
+  const CsvTable t = run_fe(kSource + "/inputs/thesis/camclay_one_element_calibrated.yaml", {}, "mold");
+  const int ce = t.column("eps_vol"), cz = t.column("szz"), cx = t.column("sxx");
+  std::vector<double> e, szz, sxx;
+  for (const auto& row : t.rows()) {
+    const double x = t.number(row, ce, -1, 1);
+    if (row.line <= t.header_line() + 1) continue;  // t = 0
+    e.push_back(x);
+    szz.push_back(-t.number(row, cz, -1e300, 1e300));
+    sxx.push_back(-t.number(row, cx, -1e300, 1e300));
+  }
+  // In the FE model's steps (2e-3): backward Euler's result depends on the step.
+  const PathResponse r = drive_path(HenckyCamClay(calibrated()), PathKind::uniaxial_strain, e, 0, 2e-3 + 1e-12);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double peak = *std::max_element(szz.begin(), szz.end());
+  int compared = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    if (e[k] <= 0) continue;
+    EXPECT_NEAR(r.channels[0][k], szz[k], 1e-6 * peak) << "eps " << e[k];
+    EXPECT_NEAR(r.channels[1][k], sxx[k], 1e-6 * peak) << "eps " << e[k];
+    ++compared;
+  }
+  EXPECT_GT(compared, 150);
+}
+
+/// A mold compaction and an isotropic load-unload made by the FE solver with `set` in the
+/// calibrated material, written as CSVs with a seeded 2 % noise, and a dataset on them.
+std::string fe_dataset(const std::vector<std::string>& set, const std::string& name, unsigned seed) {
+  const fs::path dir = fs::temp_directory_path() / ("fe2dem_continuum_data_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string list;
+  for (const auto& s : set) list += (list.empty() ? "" : ", ") + s;
+  const std::string material = "material={include: " + kMaterial + ", set: [" + list + "]}";
+  std::uint64_t state = seed;
+  const auto noise = [&] {  // SplitMix64 -> two uniforms -> a normal deviate (Box-Muller)
+    const auto next = [&] {
+      std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      return ((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    const double u1 = next() + 1e-300, u2 = next();
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  };
+  {
+    const CsvTable t = run_fe(kSource + "/inputs/thesis/camclay_one_element_calibrated.yaml",
+                              {material, "steps.dt=0.02", "steps.dt_max=0.02"}, name + "_mold");
+    std::ofstream f(dir / "mold.csv");
+    f << "strain,axial_Pa,lateral_Pa\n";
+    for (const auto& row : t.rows())
+      f << t.number(row, t.column("eps_vol"), -1, 1) << ","
+        << -t.number(row, t.column("szz"), -1e300, 1e300) * (1 + 0.02 * noise()) << ","
+        << -t.number(row, t.column("sxx"), -1e300, 1e300) * (1 + 0.02 * noise()) << "\n";
+  }
+  {
+    // All three faces of a symmetric eighth pressed in by 4 % and back: F = (1 - d/L) I.
+    std::ofstream deck(dir / "iso.yaml");
+    deck << "title: isotropic load and unload\n"
+            "mesh: {box: {dim: 3, cells: [1, 1, 1], lower: [0, 0, 0], upper: [0.1, 0.1, 0.1]}}\n"
+            "material: {include: " << kMaterial << "}\n"
+            "boundary:\n"
+            "  - {name: x0, where: {x: min}, displacement: {x: 0}}\n"
+            "  - {name: y0, where: {y: min}, displacement: {y: 0}}\n"
+            "  - {name: z0, where: {z: min}, displacement: {z: 0}}\n"
+            "  - {name: x1, where: {x: max}, displacement: {x: {table: [[0, 0], [1, -0.004], [2, 0]]}}}\n"
+            "  - {name: y1, where: {y: max}, displacement: {y: {table: [[0, 0], [1, -0.004], [2, 0]]}}}\n"
+            "  - {name: z1, where: {z: max}, displacement: {z: {table: [[0, 0], [1, -0.004], [2, 0]]}}}\n"
+            "steps: {end_time: 1.9, dt: 0.02, dt_max: 0.02}\n";
+    deck.close();
+    const CsvTable t = run_fe((dir / "iso.yaml").string(), {material}, name + "_iso");
+    std::ofstream f(dir / "iso.csv");
+    f << "strain,p_Pa\n";
+    for (const auto& row : t.rows())
+      f << t.number(row, t.column("eps_vol"), -1, 1) << "," << t.number(row, t.column("p"), -1e300, 1e300) * (1 + 0.02 * noise())
+        << "\n";
+  }
+  std::ofstream ds(dir / "dataset.yaml");
+  ds << "name: " << name << "\nmaterial: " << kMaterial
+     << "\npaths:\n"
+        "  - {name: mold, kind: uniaxial_strain, curve: {file: mold.csv, strain: strain, channels: {axial: axial_Pa, "
+        "lateral: lateral_Pa}}}\n"
+        "  - {name: iso, kind: isotropic, curve: {file: iso.csv, strain: strain, channels: {p: p_Pa}}}\n"
+        "diagnosis: {max_evaluations: 400, points_per_branch: 16, candidates: [nonassociated_flow, wet_side_shape]}\n";
+  return (dir / "dataset.yaml").string();
+}
+
+TEST(ContinuumDiagnosis, NamesNonAssociatedFlowHiddenInTheFiniteElementModelsData) {
+  const std::string file = fe_dataset({"flow_M=1.5"}, "flow", 7);
+  const ContinuumDataset d = read_continuum_dataset(file);
+  const fs::path out = fs::path(file).parent_path() / "out";
+  fs::create_directories(out);
+  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
+  ASSERT_EQ(s["cause"], "nonassociated_flow") << s.dump(1);
+  for (const auto& c : s["candidates"])
+    if (c["name"] == "nonassociated_flow") {
+      const double ratio = c["parameters"]["flow_ratio"]["value"], se = c["parameters"]["flow_ratio"]["std_error"];
+      const double truth = 1.5 / d.material.M;
+      EXPECT_NEAR(ratio, truth, std::max(2 * se, 0.05 * truth)) << "flow ratio " << ratio << " +- " << se;
+      EXPECT_GT(c["heldout_gain"].get<double>(), 0.3);
+    }
+}
+
+TEST(ContinuumDiagnosis, NamesAWetSideShapeHiddenInTheFiniteElementModelsData) {
+  const std::string file = fe_dataset({"beta=0.5"}, "beta", 9);
+  const ContinuumDataset d = read_continuum_dataset(file);
+  const fs::path out = fs::path(file).parent_path() / "out";
+  fs::create_directories(out);
+  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
+  ASSERT_EQ(s["cause"], "wet_side_shape") << s.dump(1);
+  for (const auto& c : s["candidates"])
+    if (c["name"] == "wet_side_shape") {
+      const double beta = c["parameters"]["beta"]["value"], se = c["parameters"]["beta"]["std_error"];
+      EXPECT_NEAR(beta, 0.5, std::max(2 * se, 0.025)) << "beta " << beta << " +- " << se;
+    }
+}
+
+TEST(ContinuumDiagnosis, TheCalibratedMaterialsOwnDataShowNoDiscrepancy) {
+  const std::string file = fe_dataset({"beta=1.0"}, "control", 8);
+  const ContinuumDataset d = read_continuum_dataset(file);
+  const fs::path out = fs::path(file).parent_path() / "out";
+  fs::create_directories(out);
+  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
+  EXPECT_EQ(s["cause"], "no significant discrepancy") << s.dump(1);
+}
+
+TEST(ContinuumDiagnosis, BadInputNamesTheFileAndKey) {
+  const fs::path dir = fs::temp_directory_path() / "fe2dem_continuum_bad";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "c.csv") << "e,s\n0,0\n0.1,1e5\n0.2,3e5\n";
+  const auto write = [&](const std::string& body) {
+    std::ofstream(dir / "d.yaml") << "name: bad\nmaterial: " << kMaterial << "\npaths:\n" << body;
+    return (dir / "d.yaml").string();
+  };
+  const auto message = [&](const std::string& body) {
+    try {
+      read_continuum_dataset(write(body));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("  - {name: a, kind: triaxial, confinement: 6e5, curve: {file: c.csv, strain: e, channels: {axial: s}}}\n")
+                .find("measures q"),
+            std::string::npos);
+  EXPECT_NE(message("  - {name: a, kind: shear, curve: {file: c.csv, strain: e, channels: {p: s}}}\n").find("kind"),
+            std::string::npos);
+  EXPECT_NE(message("  - {name: a, kind: isotropic, curve: {file: none.csv, strain: e, channels: {p: s}}}\n")
+                .find("none.csv does not exist"),
+            std::string::npos);
+  EXPECT_NE(message("  - {name: a, kind: isotropic, curve: {file: c.csv, strain: eps, channels: {p: s}}}\n").find("eps"),
+            std::string::npos);
+  EXPECT_NE(message("  - {name: a, kind: isotropic, curve: {file: c.csv, strain: e, channels: {p: s}}}\n"
+                    "diagnosis: {candidates: [crushing]}\n")
+                .find("crushing"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace fe2dem
