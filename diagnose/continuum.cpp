@@ -43,7 +43,12 @@ struct CurveColumns {
 /// A measured curve's loading and unloading branches (the branch column, else after the
 /// largest strain); the loading branch starts at zero strain, the unloading one where
 /// loading ended.
-std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns& cc, const std::string& path) {
+/// `carried` (an index into cc.channels, or -1) is the stress the platens carry: the
+/// unloading branch ends where it first turns tensile, and `dropped` counts the records
+/// after (a test whose platens stick to the sample and pull on it, as the DEM's adhesive
+/// walls do, goes on where a platen that cannot pull - the model's - has left).
+std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns& cc, const std::string& path,
+                                    int carried, int& dropped) {
   const CsvTable t = CsvTable::read(file);
   const int strain_col = t.column(cc.strain);
   const int branch_col = cc.branch.empty() ? -1 : t.column(cc.branch);
@@ -87,11 +92,17 @@ std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns&
       b.e.push_back(x);
       for (std::size_t k = 0; k < cols.size(); ++k) b.v[k].push_back(vals[k][i]);
     };
+    bool released = false;
     for (std::size_t i = 0; i < e.size(); ++i) {
       if (branch[i] != unl) continue;
+      if (released) {
+        ++dropped;
+        continue;
+      }
       if (unl && b.e.empty() && i > 0) add(e[i - 1], i - 1);  // where loading ended
       if (!unl && b.e.empty() && e[i] > 0) add(0.0, i);       // the path starts at zero strain
       add(e[i], i);
+      released = unl && carried >= 0 && vals[carried][i] <= 0;
     }
   }
   FE2DEM_CHECK(out[0].e.size() >= 2, file << ": path '" << path << "' has no loading branch (strain never increases)");
@@ -139,8 +150,13 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
   chm.finish();
   c.finish();
   m.finish();
+  // The stress the platens carry: a mold's axial stress, the walls' p.
+  int carried = -1;
+  for (std::size_t c = 0; c < p.channels.size(); ++c)
+    if ((p.kind == PathKind::uniaxial_strain && p.channels[c] == "axial") || (p.kind == PathKind::isotropic && p.channels[c] == "p"))
+      carried = static_cast<int>(c);
   std::vector<std::array<Branch, 2>> reps;
-  for (const std::string& f : files) reps.push_back(read_branches(f, cc, p.name));
+  for (const std::string& f : files) reps.push_back(read_branches(f, cc, p.name, carried, p.dropped_in_tension));
   // The records: `points` loading strains evenly up to the first replicate's largest, half
   // as many unloading ones down to its last.
   std::vector<std::vector<std::vector<double>>> per_rep(reps.size());  // replicate, channel, record
@@ -156,7 +172,9 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
         const std::vector<double> v = reps[r][unl].e.size() >= 2 ? reps[r][unl].at(x, unl)
                                                                  : std::vector<double>(cc.channels.size(), 0.0);
         per_rep[r].resize(v.size());
-        for (std::size_t ch = 0; ch < v.size(); ++ch) per_rep[r][ch].push_back(v[ch]);
+        // Past a replicate's own release the stress its platens carry is zero (they left).
+        for (std::size_t ch = 0; ch < v.size(); ++ch)
+          per_rep[r][ch].push_back(unl && static_cast<int>(ch) == carried ? std::max(v[ch], 0.0) : v[ch]);
       }
     }
   }
@@ -166,17 +184,21 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
     for (std::size_t k = 0; k < nrec; ++k) {
       for (std::size_t r = 0; r < nrep; ++r) p.measured[ch][k] += per_rep[r][ch][k] / nrep;
     }
-    p.peak.push_back(std::max(*std::max_element(p.measured[ch].begin(), p.measured[ch].end()), 1.0));
+    double peak = 0;
+    for (double v : p.measured[ch]) peak = std::max(peak, is_strain_channel(p.channels[ch]) ? std::abs(v) : v);
+    p.peak.push_back(std::max(peak, is_strain_channel(p.channels[ch]) ? 1e-6 : 1.0));
   }
-  // The scatter in the residuals' own measure: the spread of ln(v + c) over the replicates.
+  // The scatter in the residuals' own measure: the spread over the replicates of ln(v + c)
+  // (a stress) or of v over the channel's peak (a strain).
   p.scatter.assign(p.channels.size(), std::vector<double>(nrec, NAN));
   if (nrep >= 2)
     for (std::size_t ch = 0; ch < p.channels.size(); ++ch)
       for (std::size_t k = 0; k < nrec; ++k) {
         const double floor = stress_floor * p.peak[ch];
+        const bool strain = is_strain_channel(p.channels[ch]);
         double m1 = 0, m2 = 0;
         for (std::size_t r = 0; r < nrep; ++r) {
-          const double l = std::log(std::max(per_rep[r][ch][k], 0.0) + floor);
+          const double l = strain ? per_rep[r][ch][k] / p.peak[ch] : std::log(std::max(per_rep[r][ch][k], 0.0) + floor);
           m1 += l / nrep;
           m2 += l * l / nrep;
         }
@@ -210,7 +232,7 @@ ContinuumDataset read_continuum_dataset(const std::string& file, const std::vect
     if (g->has("candidates")) d.candidates = g->strings("candidates");
     d.max_evaluations = static_cast<int>(g->integer("max_evaluations", 10, 100000, d.max_evaluations));
     d.points_per_branch = static_cast<int>(g->integer("points_per_branch", 4, 10000, d.points_per_branch));
-    d.stress_floor = g->number("stress_floor", dims::none, Range{0, 1}, d.stress_floor);
+    d.stress_floor = g->number("stress_floor", dims::none, Range::open(0, 1), d.stress_floor);
     g->finish();
   }
   for (InputMap& p : root.map_list("paths")) d.paths.push_back(read_path(p, dir, d.points_per_branch, d.stress_floor));
@@ -257,29 +279,29 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
   b.n_baseline = base.size();
   out.push_back(b);
 
-  ContinuumCandidate beta = b;
-  beta.name = "wet_side_shape";
-  beta.cause = "the yield surface's wet side (p > p_c/2) is not the ellipse: Abaqus's beta shapes it, and "
-               "a path that yields there at a stress ratio (the mold's K0 path) compacts at another pressure "
-               "than the hydrostatic test's table says";
-  beta.params.push_back({"beta", "1", "the wet side's shape (1: the ellipse)", 1, 0.05, 5, true, 1});
-  out.push_back(beta);
-
-  ContinuumCandidate ocr = b;
-  ocr.name = "overconsolidation";
-  ocr.cause = "the sample starts denser than the normal consolidation line at its preparation pressure (on "
-              "the dry side): its yield pressure is a multiple of that pressure, so it is stiff at first, "
-              "peaks and dilates in shear";
-  ocr.params.push_back({"ocr", "1", "initial yield pressure over the preparation pressure", 2, 1, 100, true, 1});
-  out.push_back(ocr);
-
-  ContinuumCandidate flow = b;
-  flow.name = "nonassociated_flow";
-  flow.cause = "the plastic flow is not normal to the yield surface: the packing's dilatancy at a stress "
-               "ratio differs from what the ellipse's normal gives, which sets the mold's lateral stress "
-               "(K0) and its compaction at a given pressure";
-  flow.params.push_back({"flow_ratio", "1", "the plastic potential's slope over M (1: associated)", 1, 0.2, 5, true, 1});
-  out.push_back(flow);
+  // The baseline plus one parameter of its own.
+  const auto extension = [&](const std::string& name, const std::string& cause, const ContinuumParam& p) {
+    ContinuumCandidate c = b;
+    c.name = name;
+    c.cause = cause;
+    c.params.push_back(p);
+    return c;
+  };
+  out.push_back(extension("wet_side_shape",
+                          "the yield surface's wet side (p > p_c/2) is not the ellipse: Abaqus's beta shapes it, and "
+                          "a path that yields there at a stress ratio (the mold's K0 path) compacts at another "
+                          "pressure than the hydrostatic test's table says",
+                          {"beta", "1", "the wet side's shape (1: the ellipse)", 1, 0.05, 5, true, 1}));
+  out.push_back(extension("overconsolidation",
+                          "the sample starts denser than the normal consolidation line at its preparation pressure "
+                          "(on the dry side): its yield pressure is a multiple of that pressure, so it is stiff at "
+                          "first, peaks and dilates in shear",
+                          {"ocr", "1", "initial yield pressure over the preparation pressure", 2, 1, 100, true, 1}));
+  out.push_back(extension("nonassociated_flow",
+                          "the plastic flow is not normal to the yield surface: the packing's dilatancy at a stress "
+                          "ratio differs from what the ellipse's normal gives, which sets the mold's lateral stress "
+                          "(K0) and its compaction at a given pressure",
+                          {"flow_ratio", "1", "the plastic potential's slope over M (1: associated)", 1, 0.2, 5, true, 1}));
 
   if (m.porous) {
     ContinuumCandidate lin;
@@ -296,12 +318,11 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
   }
 
   // Every path kind here is axisymmetric compression (r/q = 1, so g = 1 whatever K is).
-  ContinuumCandidate k = b;
-  k.name = "flow_stress_ratio";
-  k.cause = "the flow stress differs between triaxial tension and compression (Abaqus's K)";
-  k.params.push_back({"K", "1", "flow stress in tension over compression", 0.9, 0.778, 1, false, 1});
+  ContinuumCandidate k = extension("flow_stress_ratio",
+                                   "the flow stress differs between triaxial tension and compression (Abaqus's K)",
+                                   {"K", "1", "flow stress in tension over compression", 0.9, 0.778, 1, false, 1});
   k.not_applicable = "every path is axisymmetric compression (the third invariant's ratio r/q is 1 throughout), "
-                       "where K has no effect: a triaxial extension or a simple shear would inform it";
+                     "where K has no effect: a triaxial extension or a simple shear would inform it";
   out.push_back(k);
   return out;
 }
@@ -358,10 +379,15 @@ std::vector<double> continuum_residuals(const ContinuumPath& p, const PathRespon
   if (!r.ok) return res;
   for (std::size_t c = 0; c < p.channels.size(); ++c) {
     const double floor = stress_floor * p.peak[c];
+    const bool strain = is_strain_channel(p.channels[c]);
     const std::vector<double>& model = r.channels[p.channel_index[c]];
     for (std::size_t k = 0; k < p.strain.size(); ++k) {
-      const double mk = std::max(model[k], 0.0), dk = std::max(p.measured[c][k], 0.0);
       if (!std::isfinite(model[k])) return {};
+      if (strain) {
+        res.push_back((model[k] - p.measured[c][k]) / p.peak[c]);
+        continue;
+      }
+      const double mk = std::max(model[k], 0.0), dk = std::max(p.measured[c][k], 0.0);
       res.push_back(std::log((mk + floor) / (dk + floor)));
     }
   }

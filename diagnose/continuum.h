@@ -9,15 +9,17 @@
 // (diagnose/material_paths.h). The baseline refits the material's own constants to all the
 // paths: the hardening table's level (a factor on p_c), the elastic constants (porous: kappa
 // and G; linear: E) and M. A candidate adds a physical extension (the wet-side shape beta,
-// an initial overconsolidation) or swaps a part (linear for porous elasticity). Residuals
-// are r = ln((model + c)/(measured + c)) per channel (c the stress floor's share of the
-// channel's peak) on each branch resampled to a fixed number of points, so every path
-// weighs alike. Selection is diagnose's: BIC lower by 10 and held-out gain of 10 %, where
-// held out means left out: each path is predicted by the fit on the others.
+// non-associated flow, an initial overconsolidation) or swaps a part (linear for porous
+// elasticity). Residuals
+// are r = ln((model + c)/(measured + c)) per stress channel (c the stress floor's share of
+// the channel's peak), and (model - measured) / peak |measured| for a strain channel (the
+// triaxial's volumetric strain), on each branch resampled to a fixed number of points, so
+// every path weighs alike. Selection is diagnose's: BIC lower by 10 (on the effective number
+// of residuals, which are correlated along a curve) and a held-out gain of 10 %, where held
+// out means left out: each path is predicted by the fit on the others.
 #include <cmath>
 #include <filesystem>
 #include <iosfwd>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -41,6 +43,10 @@ struct ContinuumPath {
   /// Per channel and record: the replicates' standard deviation of ln(v + c), the
   /// residuals' measure (NaN with one file).
   std::vector<std::vector<double>> scatter;
+  /// Unloading records left out (over the replicates) because the test's platens went on
+  /// pulling on the sample after the stress they carry turned tensile (the DEM's adhesive
+  /// walls): the model's platens leave there.
+  int dropped_in_tension = 0;
 };
 
 struct ContinuumDataset {
@@ -95,8 +101,8 @@ std::vector<PathResponse> run_continuum(const ContinuumCandidate& c, const std::
 /// Residuals of path `p` (per channel and record, concatenated); empty if the run failed.
 std::vector<double> continuum_residuals(const ContinuumPath& p, const PathResponse& r, double stress_floor);
 
-/// Runs the diagnosis; writes report.md, summary.json, curves.csv, candidates.csv into
-/// `out` (an existing folder) and returns the summary. Progress to `log`.
+/// Runs the diagnosis; writes report.md, summary.json and curves.csv into `out` (an
+/// existing folder) and returns the summary. Progress to `log`.
 nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesystem::path& out, std::ostream* log);
 
 }  // namespace fe2dem

@@ -64,10 +64,26 @@ struct CFit {
   std::vector<double> v;
   double sse = kRejected;
   int n = 0, evaluations = 0;
-  std::vector<double> se;     ///< Gauss-Newton standard error per parameter (NaN: not estimable)
+  std::vector<double> se;     ///< Gauss-Newton standard error per parameter, for correlated residuals (NaN: not estimable)
   std::vector<int> at_bound;  ///< -1 / +1 at the lower / upper bound, 0 inside
   bool mechanism_off = false;
+  double rho = 0;             ///< lag-1 autocorrelation of its residuals along each channel
 };
+
+/// Lag-1 autocorrelation of the residuals along each channel's records (pairs within a
+/// channel only), over the paths in `use`.
+double lag1_autocorrelation(const std::vector<PathScore>& s, const std::vector<bool>& use, const ContinuumDataset& d) {
+  double num = 0, den = 0;
+  for (std::size_t p = 0; p < s.size(); ++p) {
+    if (!use[p] || s[p].r.empty()) continue;
+    const std::size_t m = d.paths[p].strain.size();
+    for (std::size_t j = 0; j < s[p].r.size(); ++j) {
+      den += s[p].r[j] * s[p].r[j];
+      if ((j + 1) % m != 0 && j + 1 < s[p].r.size()) num += s[p].r[j] * s[p].r[j + 1];
+    }
+  }
+  return den > 0 ? num / den : 0;
+}
 
 /// Bounded Nelder-Mead on the search coordinates from `start`, over the paths in `use`;
 /// a scan of the mechanism's own parameters first (five values each, the rest at start).
@@ -119,6 +135,7 @@ CFit fit(const ContinuumCandidate& c, const ContinuumDataset& d, const std::vect
   for (std::size_t i = 0; i < k; ++i) f.v[i] = c.params[i].value(u[i]);
   const std::vector<PathScore> s = score(c, f.v, d);
   f.sse = sse_of(s, use, &f.n);
+
   // Gauss-Newton standard errors from central differences of the residuals.
   f.se.assign(k, kNaN);
   f.at_bound.assign(k, 0);
@@ -158,6 +175,12 @@ CFit fit(const ContinuumCandidate& c, const ContinuumDataset& d, const std::vect
       }
     }
   }
+  // Residuals correlated along a curve carry less information than their number: the
+  // Gauss-Newton variance grows by (1 + rho)/(1 - rho) for an AR(1) series (the n_eff of
+  // the selection below).
+  f.rho = lag1_autocorrelation(s, use, d);
+  const double rho = std::clamp(f.rho, 0.0, 0.95);
+  for (double& e : f.se) e *= std::sqrt((1 + rho) / (1 - rho));
   // Off: every mechanism parameter within 1 % of its range of the value where it vanishes.
   f.mechanism_off = c.params.size() > c.n_baseline;
   for (std::size_t i = c.n_baseline; i < k; ++i) {
@@ -217,7 +240,7 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
       const std::size_t c = t / np, p = t % np;
       std::vector<bool> use(np, true);
       use[p] = false;
-      const CFit f = fit(cands[c], d, fits[c].v, use, d.max_evaluations / 2, false);
+      const CFit f = fit(cands[c], d, fits[c].v, use, d.max_evaluations, false);
       heldout[c][p] = score(cands[c], f.v, d)[p].rmse();
     });
   const auto combined = [&](const std::vector<double>& h) {
@@ -225,22 +248,31 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
     for (double x : h) s += x * x;
     return std::sqrt(s / h.size());
   };
-  // Selection, as `diagnose`'s.
+  // Selection, as `diagnose`'s, with the BIC on the effective number of residuals: what a
+  // candidate leaves unexplained is smooth along a curve where the model misses in form (a
+  // protocol that is not the test's, a law of another shape), and such residuals are not
+  // independent. With rho the lag-1 autocorrelation of the candidate's own residuals, an
+  // AR(1) series of n residuals carries n_eff = n (1 - rho)/(1 + rho) independent ones;
+  // each candidate is scored against the baseline on its n_eff (its ΔBIC is n_eff
+  // ln(SSE_0/SSE) - (k - k_0) ln n_eff), so that a mechanism that whitens the residuals
+  // keeps its evidence and one that only bends a misfit of another form does not.
   nlohmann::json table = nlohmann::json::array();
-  const double bic0 = bic(fits[0].sse, fits[0].n, static_cast<int>(cands[0].params.size()));
   const double h0 = combined(heldout[0]);
   int winner = -1;
-  std::vector<double> bics(cands.size()), gains(cands.size(), 0);
+  std::vector<double> dbic(cands.size(), 0), gains(cands.size(), 0), n_eff(cands.size());
   std::vector<bool> significant(cands.size(), false);
   for (std::size_t c = 0; c < cands.size(); ++c) {
-    bics[c] = bic(fits[c].sse, fits[c].n, static_cast<int>(cands[c].params.size()));
+    const double rho = std::clamp(fits[c].rho, 0.0, 0.95);
+    n_eff[c] = std::max(fits[c].n * (1 - rho) / (1 + rho), static_cast<double>(cands[c].params.size() + 1));
+    const double k_extra = static_cast<double>(cands[c].params.size()) - static_cast<double>(cands[0].params.size());
+    dbic[c] = c == 0 ? 0.0 : n_eff[c] * std::log(fits[0].sse / fits[c].sse) - k_extra * std::log(n_eff[c]);
     gains[c] = np >= 2 ? 1 - combined(heldout[c]) / h0 : kNaN;
-    significant[c] = c > 0 && bic0 - bics[c] >= kSignificantBic && gains[c] >= kSignificantGain && !fits[c].mechanism_off;
-    if (significant[c] && (winner < 0 || bics[c] < bics[winner])) winner = static_cast<int>(c);
+    significant[c] = c > 0 && dbic[c] >= kSignificantBic && gains[c] >= kSignificantGain && !fits[c].mechanism_off;
+    if (significant[c] && (winner < 0 || dbic[c] > dbic[winner])) winner = static_cast<int>(c);
   }
   int runner = -1;
   for (std::size_t c = 1; c < cands.size(); ++c)
-    if (static_cast<int>(c) != winner && (runner < 0 || bics[c] < bics[runner])) runner = static_cast<int>(c);
+    if (static_cast<int>(c) != winner && (runner < 0 || dbic[c] > dbic[runner])) runner = static_cast<int>(c);
 
   // Outputs.
   std::vector<std::vector<PathResponse>> curves(cands.size());
@@ -269,19 +301,27 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
   rep << "# What Cam Clay gets wrong: " << d.name << "\n\n";
   if (!d.source.empty()) rep << d.source << "\n\n";
   rep << "Material `" << d.material_file << "`, driven along each path at one material point. Residuals "
-      << "r = ln((model + c)/(measured + c)), c = " << d.stress_floor << " of each channel's peak; "
+      << "r = ln((model + c)/(measured + c)) for a stress, c = " << d.stress_floor << " of the channel's peak, "
+      << "(model - measured)/peak for a strain; "
       << d.points_per_branch << " loading points per path (half as many unloading).\n\n";
-  rep << "## What the baseline gets wrong\n\nModel over measured as the geometric mean over the branch's records, "
-         "the RMS of r, and the replicates' scatter (RMS over the records of one replicate's standard deviation of "
-         "ln(v + c)); a misfit is beyond the scatter where its RMS exceeds it (a model without error would miss "
+  for (const ContinuumPath& path : d.paths)
+    if (path.dropped_in_tension > 0)
+      rep << "Path " << path.name << ": its unloading ends where the stress its platens carry first turns tensile; "
+          << path.dropped_in_tension << " records after that (over its " << path.files.size()
+          << " file(s)) are left out: the test's platens went on pulling on the sample (adhesive walls), the "
+             "model's leave it there.\n\n";
+  rep << "## What the baseline gets wrong\n\nThe bias (model over measured as the geometric mean over the branch's "
+         "records for a stress; the mean of (model - measured) over the channel's peak for a strain), the RMS of r, "
+         "and the replicates' scatter (RMS over the records of one replicate's standard deviation of r's measure: "
+         "ln(v + c), or v over the peak); a misfit is beyond the scatter where its RMS exceeds it (a model without error would miss "
          "the replicates' mean by the scatter over the square root of their number).\n\n"
-         "| path | channel | branch | calibrated: model/measured | RMS of r | refitted baseline: model/measured | "
+         "| path | channel | branch | calibrated: bias | RMS of r | refitted baseline: bias | "
          "RMS of r | replicates' scatter | beyond it |\n|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json structure = nlohmann::json::array(), beyond = nlohmann::json::array();
   bool scatter_known = true;
+  const std::vector<PathScore> sb = score(cands[0], fits[0].v, d);
   for (std::size_t p = 0; p < np; ++p) {
     const ContinuumPath& path = d.paths[p];
-    const std::vector<PathScore> sb = score(cands[0], fits[0].v, d);
     for (std::size_t ch = 0; ch < path.channels.size(); ++ch)
       for (int unl = 0; unl < 2; ++unl) {
         double m_cal = 0, q_cal = 0, m_b = 0, q_b = 0, sc = 0;
@@ -296,29 +336,36 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
         }
         if (n == 0) continue;
         const double scatter = std::sqrt(sc / n), rms_b = std::sqrt(q_b / n);
+        // The bias: model over measured (a stress: the geometric mean), or the mean of
+        // (model - measured) over the channel's peak (a strain).
+        const bool strain = is_strain_channel(path.channels[ch]);
+        const double bias_cal = strain ? m_cal / n : std::exp(m_cal / n), bias_b = strain ? m_b / n : std::exp(m_b / n);
+        const auto bias_text = [&](double b) { return strain ? (b >= 0 ? "+" : "") + num(b, 2) + " of the peak" : num(b, 3); };
         const bool out_of = std::isfinite(scatter) && rms_b > scatter;
         scatter_known = scatter_known && std::isfinite(scatter);
         const nlohmann::json row = {{"path", path.name}, {"channel", path.channels[ch]},
                                     {"branch", unl ? "unloading" : "loading"},
-                                    {"calibrated_ratio", std::exp(m_cal / n)}, {"calibrated_rms", std::sqrt(q_cal / n)},
-                                    {"baseline_ratio", std::exp(m_b / n)}, {"baseline_rms", rms_b},
+                                    {"calibrated_bias", bias_cal}, {"calibrated_rms", std::sqrt(q_cal / n)},
+                                    {"baseline_bias", bias_b}, {"baseline_rms", rms_b},
                                     {"replicate_scatter", std::isfinite(scatter) ? nlohmann::json(scatter) : nlohmann::json(nullptr)},
                                     {"beyond_scatter", out_of}};
         structure.push_back(row);
         if (out_of) beyond.push_back(path.name + " " + path.channels[ch] + " " + (unl ? "unloading" : "loading"));
         rep << "| " << path.name << " | " << path.channels[ch] << " | " << (unl ? "unloading" : "loading") << " | "
-            << num(std::exp(m_cal / n), 3) << " | " << num(std::sqrt(q_cal / n), 3) << " | "
-            << num(std::exp(m_b / n), 3) << " | " << num(rms_b, 3) << " | " << num(scatter, 3) << " | "
+            << bias_text(bias_cal) << " | " << num(std::sqrt(q_cal / n), 3) << " | " << bias_text(bias_b) << " | "
+            << num(rms_b, 3) << " | " << num(scatter, 3) << " | "
             << (std::isfinite(scatter) ? (out_of ? "yes" : "no") : "-") << " |\n";
       }
   }
-  rep << "\n## Candidates\n\n| candidate | parameters (± Gauss-Newton SE) | ΔBIC vs baseline | held-out RMS per path ("
+  rep << "\n## Candidates\n\nΔBIC on the candidate's effective number of residuals n_eff = n (1 - rho)/(1 + rho), "
+         "rho the lag-1 autocorrelation of its residuals along each channel.\n\n"
+         "| candidate | parameters (± Gauss-Newton SE) | rho (n_eff of n) | ΔBIC vs baseline | held-out RMS per path ("
       << [&] {
            std::string s;
            for (const auto& p : d.paths) s += (s.empty() ? "" : ", ") + p.name;
            return s;
          }()
-      << ") | held-out gain | significant |\n|---|---|---|---|---|---|\n";
+      << ") | held-out gain | significant |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < cands.size(); ++c) {
     nlohmann::json params = nlohmann::json::object();
     std::ostringstream ptxt;
@@ -332,19 +379,21 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
     std::string ho;
     for (double h : heldout[c]) ho += (ho.empty() ? "" : ", ") + num(h, 3);
     const std::string sig = c == 0 ? "-" : significant[c] ? "yes" : fits[c].mechanism_off ? "no (its mechanism is off)" : "no";
-    rep << "| " << cands[c].name << " | " << ptxt.str() << " | " << (c ? num(bic0 - bics[c], 3) : "-") << " | " << ho
+    rep << "| " << cands[c].name << " | " << ptxt.str() << " | " << num(fits[c].rho, 2) << " (" << num(n_eff[c], 3) << " of "
+        << fits[c].n << ") | " << (c ? num(dbic[c], 3) : "-") << " | " << ho
         << " | " << (c ? pct(gains[c]) : "-") << " | " << sig << " |\n";
     nlohmann::json ho_json = nlohmann::json::object();
     for (std::size_t p = 0; p < np; ++p)
       ho_json[d.paths[p].name] = std::isfinite(heldout[c][p]) ? nlohmann::json(heldout[c][p]) : nlohmann::json(nullptr);
     table.push_back({{"name", cands[c].name}, {"cause", cands[c].cause}, {"parameters", params}, {"sse", fits[c].sse},
-                     {"residuals", fits[c].n}, {"bic", bics[c]}, {"delta_bic_vs_baseline", bic0 - bics[c]},
+                     {"residuals", fits[c].n}, {"lag1_autocorrelation", fits[c].rho}, {"effective_residuals", n_eff[c]}, {"delta_bic_vs_baseline", dbic[c]},
                      {"heldout_rms_per_path", ho_json}, {"heldout_gain", std::isfinite(gains[c]) ? nlohmann::json(gains[c]) : nlohmann::json(nullptr)},
                      {"significant", significant[c]}, {"mechanism_off", fits[c].mechanism_off},
                      {"evaluations", fits[c].evaluations}});
   }
   for (const auto& t : not_tried) rep << "\nNot tried: " << t["name"].get<std::string>() << " — " << t["why"].get<std::string>() << ".\n";
   rep << "\n## Selection\n\n";
+  if (np < 2) rep << "One path: none can be left out, so no candidate can show a held-out gain.\n\n";
   nlohmann::json summary = {{"dataset", d.file}, {"name", d.name}, {"material", d.material_file},
                             {"model", "cam_clay"}, {"candidates", table}, {"not_tried", not_tried},
                             {"residual_structure", structure},
@@ -354,7 +403,7 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
     summary["cause"] = w.name;
     summary["cause_description"] = w.cause;
     summary["heldout_gain"] = gains[winner];
-    rep << "**Cause: " << w.name << "** — " << w.cause << ". ΔBIC " << num(bic0 - bics[winner], 3)
+    rep << "**Cause: " << w.name << "** — " << w.cause << ". ΔBIC " << num(dbic[winner], 3)
         << " against the refitted baseline; each path predicted from the others: held-out RMS "
         << num(combined(heldout[winner]), 3) << " against " << num(h0, 3) << " (gain " << pct(gains[winner]) << ").\n";
   } else if (scatter_known && !beyond.empty()) {
@@ -382,21 +431,21 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
   summary["discrepancy_beyond_scatter"] = beyond;
   // Where the two criteria disagree (one passes, the other does not), say so with both.
   for (std::size_t c = 1; c < cands.size(); ++c) {
-    const bool by_bic = bic0 - bics[c] >= kSignificantBic, by_gain = gains[c] >= kSignificantGain;
+    const bool by_bic = dbic[c] >= kSignificantBic, by_gain = gains[c] >= kSignificantGain;
     if (by_bic != by_gain && !fits[c].mechanism_off)
-      rep << "\n" << cands[c].name << ": the criteria disagree: ΔBIC " << num(bic0 - bics[c], 3)
+      rep << "\n" << cands[c].name << ": the criteria disagree: ΔBIC " << num(dbic[c], 3)
           << (by_bic ? " (passes)" : " (fails)") << ", held-out gain " << pct(gains[c]) << (by_gain ? " (passes)" : " (fails)")
           << (by_gain ? ": it predicts the paths left out better, but fits all of them worse than the baseline."
                       : ": it fits all the paths better, but does not predict those left out.")
           << "\n";
   }
   if (runner >= 0)
-    summary["runner_up"] = {{"name", cands[runner].name}, {"delta_bic_vs_baseline", bic0 - bics[runner]},
+    summary["runner_up"] = {{"name", cands[runner].name}, {"delta_bic_vs_baseline", dbic[runner]},
                             {"heldout_gain", std::isfinite(gains[runner]) ? nlohmann::json(gains[runner]) : nlohmann::json(nullptr)},
                             {"significant", static_cast<bool>(significant[runner])},
-                            {"bic_margin", winner >= 0 ? bics[runner] - bics[winner] : 0.0}};
+                            {"bic_margin", winner >= 0 ? dbic[winner] - dbic[runner] : 0.0}};
   if (runner >= 0 && winner >= 0) {
-    const double margin = bics[runner] - bics[winner];
+    const double margin = dbic[winner] - dbic[runner];
     summary["separable"] = margin >= kSeparableBic;
     rep << "Runner-up " << cands[runner].name << ", " << num(margin, 3) << " behind in BIC"
         << (margin >= kSeparableBic ? "." : ": the data do not separate the two.") << "\n";

@@ -73,10 +73,12 @@ std::vector<std::string> path_channels(PathKind k) {
   switch (k) {
     case PathKind::uniaxial_strain: return {"axial", "lateral"};
     case PathKind::isotropic: return {"p"};
-    case PathKind::triaxial: return {"q"};
+    case PathKind::triaxial: return {"q", "volumetric_strain"};
   }
   return {};
 }
+
+bool is_strain_channel(const std::string& name) { return name == "volumetric_strain"; }
 
 PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::vector<double>& strain,
                         double confinement, double max_increment) {
@@ -86,7 +88,7 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
   out.channels.assign(nc, std::vector<double>(n, kNaN));
   out.volumetric_strain.assign(n, kNaN);
   std::unique_ptr<MaterialPoint> mp = point.clone();
-  const double tol = 1e-10 * std::max(confinement, 1.0);
+  const double tol = 1e-9 * std::max(confinement, 1.0);  // Pa, on the lateral stress
   // A step whose trial the material refuses (a return mapping that does not converge far
   // outside a small surface) is done as two halves, as the FE solver cuts a step back.
   constexpr int kMaxHalvings = 12;
@@ -121,9 +123,10 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
       mp->trial(s * Mat3::Identity(), 1);
       mp->commit();
       const double J0 = s * s * s;
-      double lambda = s;
+      double lambda = s, dlambda = 0;  // the last step's change of the lateral stretch
       Mat3 F = Mat3::Identity(), sig = Mat3::Zero();
-      // Axial strain a to b at the confinement (lambda from the lateral stress).
+      // Axial strain a to b at the confinement (lambda from the lateral stress), the search
+      // started from the stretch extrapolated from the last step.
       std::function<void(double, double, int)> advance = [&](double a, double b, int depth) {
         const double Fz = s * (1 - b), lambda0 = lambda;
         const auto g = [&](double l) {
@@ -132,13 +135,16 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
           return -0.5 * (sl(0, 0) + sl(1, 1)) - confinement;
         };
         try {
-          lambda = decreasing_root(g, lambda, g(lambda), 1e-4 * lambda, tol);
+          const double x0 = lambda + dlambda;
+          lambda = decreasing_root(g, x0, g(x0), 0.1 * std::abs(dlambda) + 1e-8 * lambda, tol);
+          dlambda = lambda - lambda0;
           F = Eigen::Vector3d(lambda, lambda, Fz).asDiagonal();
           sig = cauchy(mp->trial(F, 1), F);
           mp->commit();
         } catch (const Error&) {
           if (depth >= kMaxHalvings) throw;
           lambda = lambda0;
+          dlambda = 0;
           advance(a, 0.5 * (a + b), depth + 1);
           advance(0.5 * (a + b), b, depth + 1);
         }
@@ -148,7 +154,7 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
         const int sub = std::max(1, static_cast<int>(std::ceil(std::abs(strain[k] - e) / max_increment)));
         for (int j = 1; j <= sub; ++j) advance(e + (strain[k] - e) * (j - 1) / sub, e + (strain[k] - e) * j / sub, 0);
         out.channels[0][k] = -sig(2, 2) + 0.5 * (sig(0, 0) + sig(1, 1));
-        out.volumetric_strain[k] = 1 - F.determinant() / J0;
+        out.volumetric_strain[k] = out.channels[1][k] = 1 - F.determinant() / J0;
         e = strain[k];
       }
       return out;

@@ -8,7 +8,8 @@
 //   triaxial         consolidated isotropically to the confinement, then F_zz = F0 (1 - eps)
 //                    with the lateral Cauchy stress held at -confinement (F_xx = F_yy found by
 //                    a bracketed secant search); outputs q = sigma_lateral - sigma_axial
-//                    (compression positive) and the volumetric strain since the consolidation.
+//                    (compression positive) and the volumetric strain since the consolidation
+//                    (compaction positive: the dilatancy).
 // Strains are compression positive, stresses compression positive. On unloading the
 // platens leave the sample where the stress they carry vanishes (a platen cannot pull), as
 // the DEM's walls and the FE model's unilateral platen do: walls on every side leave it
@@ -30,7 +31,8 @@ PathKind path_kind(const std::string& name);
 const char* path_kind_name(PathKind k);
 
 struct PathResponse {
-  /// Per record: uniaxial_strain: axial stress, lateral stress; isotropic: p; triaxial: q.
+  /// Per record: uniaxial_strain: axial stress, lateral stress; isotropic: p; triaxial: q,
+  /// volumetric strain.
   std::vector<std::vector<double>> channels;
   std::vector<double> volumetric_strain;  ///< per record (triaxial: since the consolidation)
   bool ok = true;
@@ -39,6 +41,8 @@ struct PathResponse {
 
 /// The names of a path's output channels, in PathResponse::channels order.
 std::vector<std::string> path_channels(PathKind k);
+/// Whether a channel is a strain (volumetric_strain) rather than a stress.
+bool is_strain_channel(const std::string& name);
 
 /// Drives a copy of `point` (its committed state is the sample's initial state) through the
 /// strains `strain` (record by record, in the order given: loading, then unloading).

@@ -21,7 +21,7 @@ paths:
     confinement: 6.0e5
     curve: {file: [../../data/dem_paths/triaxial_500_s1.csv, ../../data/dem_paths/triaxial_500_s2.csv,
                    ../../data/dem_paths/triaxial_500_s3.csv],
-            strain: axial_strain, channels: {q: q_Pa}}
+            strain: axial_strain, channels: {q: q_Pa, volumetric_strain: volumetric_strain}}
   - name: hydrostatic
     kind: isotropic
     curve: {file: [../../data/dem_paths/hydrostatic_1331_s1.csv, ../../data/dem_paths/hydrostatic_1331_s2.csv,

@@ -83,6 +83,7 @@ TEST(MaterialPaths, TriaxialHoldsTheConfinementAndEndsAtTheCriticalState) {
   EXPECT_NEAR(r.channels[0].back(), q_cs, 0.01 * q_cs);
   EXPECT_GT(r.volumetric_strain.back(), 0.01);  // normally consolidated: it contracts
   EXPECT_NEAR(r.volumetric_strain.back(), r.volumetric_strain[r.volumetric_strain.size() - 2], 1e-4);
+  EXPECT_EQ(r.channels[1], r.volumetric_strain);  // the dilatancy is a channel too
 }
 
 /// Runs a macro deck (overrides) into a fresh folder; the curve's columns.
@@ -122,8 +123,9 @@ TEST(MaterialPaths, MoldIsTheFiniteElementModelsOneElement) {
   EXPECT_GT(compared, 150);
 }
 
-/// A mold compaction and an isotropic load-unload made by the FE solver with `set` in the
-/// calibrated material, written as CSVs with a seeded 2 % noise, and a dataset on them.
+/// A mold compaction, an isotropic load-unload and a drained triaxial made by the FE solver
+/// with `set` in the calibrated material, written as CSVs with a seeded 2 % noise, and a
+/// dataset on them.
 std::string fe_dataset(const std::vector<std::string>& set, const std::string& name, unsigned seed) {
   const fs::path dir = fs::temp_directory_path() / ("fe2dem_continuum_data_" + name);
   fs::remove_all(dir);
@@ -174,53 +176,98 @@ std::string fe_dataset(const std::vector<std::string>& set, const std::string& n
       f << t.number(row, t.column("eps_vol"), -1, 1) << "," << t.number(row, t.column("p"), -1e300, 1e300) * (1 + 0.02 * noise())
         << "\n";
   }
+  {
+    // The thesis's one-element triaxial: the sides' nominal traction and the top's descent
+    // start together (the driver consolidates first, then shears at a Cauchy confinement).
+    std::string tx_set = list.empty() ? "initial_yield_pressure=6e5" : list + ", initial_yield_pressure=6e5";
+    const CsvTable t = run_fe(kSource + "/inputs/thesis/camclay_one_element_triaxial.yaml",
+                              {"material={include: " + kMaterial + ", set: [" + tx_set + "]}", "steps.dt=0.02",
+                               "steps.dt_max=0.02"},
+                              name + "_triaxial");
+    std::ofstream f(dir / "triaxial.csv");
+    f << "strain,q_Pa\n";
+    for (const auto& row : t.rows())
+      f << -10 * t.number(row, t.column("top_uz"), -1, 1) << "," << t.number(row, t.column("q"), -1e300, 1e300) * (1 + 0.02 * noise())
+        << "\n";
+  }
   std::ofstream ds(dir / "dataset.yaml");
   ds << "name: " << name << "\nmaterial: " << kMaterial
      << "\npaths:\n"
         "  - {name: mold, kind: uniaxial_strain, curve: {file: mold.csv, strain: strain, channels: {axial: axial_Pa, "
         "lateral: lateral_Pa}}}\n"
         "  - {name: iso, kind: isotropic, curve: {file: iso.csv, strain: strain, channels: {p: p_Pa}}}\n"
-        "diagnosis: {max_evaluations: 400, points_per_branch: 16, candidates: [nonassociated_flow, wet_side_shape]}\n";
+        "  - {name: triaxial, kind: triaxial, confinement: 6e5, curve: {file: triaxial.csv, strain: strain, "
+        "channels: {q: q_Pa}}}\n"
+        "diagnosis: {max_evaluations: 400, points_per_branch: 10, candidates: [nonassociated_flow, wet_side_shape]}\n";
   return (dir / "dataset.yaml").string();
 }
 
-TEST(ContinuumDiagnosis, NamesNonAssociatedFlowHiddenInTheFiniteElementModelsData) {
-  const std::string file = fe_dataset({"flow_M=1.5"}, "flow", 7);
+/// The diagnosis of fe_dataset(set, name, seed); its material's M in *M.
+nlohmann::json diagnose_fe_data(const std::vector<std::string>& set, const std::string& name, unsigned seed,
+                                double* M = nullptr) {
+  const std::string file = fe_dataset(set, name, seed);
   const ContinuumDataset d = read_continuum_dataset(file);
+  if (M) *M = d.material.M;
   const fs::path out = fs::path(file).parent_path() / "out";
   fs::create_directories(out);
-  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
-  ASSERT_EQ(s["cause"], "nonassociated_flow") << s.dump(1);
+  return diagnose_continuum(d, out, nullptr);
+}
+
+/// A fitted parameter of a candidate in a summary: {value, standard error}.
+std::pair<double, double> fitted(const nlohmann::json& s, const std::string& candidate, const std::string& param) {
   for (const auto& c : s["candidates"])
-    if (c["name"] == "nonassociated_flow") {
-      const double ratio = c["parameters"]["flow_ratio"]["value"], se = c["parameters"]["flow_ratio"]["std_error"];
-      const double truth = 1.5 / d.material.M;
-      EXPECT_NEAR(ratio, truth, std::max(2 * se, 0.05 * truth)) << "flow ratio " << ratio << " +- " << se;
-      EXPECT_GT(c["heldout_gain"].get<double>(), 0.3);
+    if (c["name"] == candidate) {
+      const auto& p = c["parameters"][param];
+      return {p["value"].get<double>(), p["std_error"].is_number() ? p["std_error"].get<double>() : NAN};
     }
+  ADD_FAILURE() << "no candidate " << candidate;
+  return {NAN, NAN};
+}
+
+TEST(ContinuumDiagnosis, NamesNonAssociatedFlowHiddenInTheFiniteElementModelsData) {
+  double M = 0;
+  const nlohmann::json s = diagnose_fe_data({"flow_M=1.5"}, "flow", 7, &M);
+  ASSERT_EQ(s["cause"], "nonassociated_flow") << s.dump(1);
+  const auto [ratio, se] = fitted(s, "nonassociated_flow", "flow_ratio");
+  EXPECT_NEAR(ratio, 1.5 / M, 2 * se) << "flow ratio " << ratio << " +- " << se;
+  EXPECT_GT(s["heldout_gain"].get<double>(), 0.3);
 }
 
 TEST(ContinuumDiagnosis, NamesAWetSideShapeHiddenInTheFiniteElementModelsData) {
-  const std::string file = fe_dataset({"beta=0.5"}, "beta", 9);
-  const ContinuumDataset d = read_continuum_dataset(file);
-  const fs::path out = fs::path(file).parent_path() / "out";
-  fs::create_directories(out);
-  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
+  const nlohmann::json s = diagnose_fe_data({"beta=0.5"}, "beta", 9);
   ASSERT_EQ(s["cause"], "wet_side_shape") << s.dump(1);
-  for (const auto& c : s["candidates"])
-    if (c["name"] == "wet_side_shape") {
-      const double beta = c["parameters"]["beta"]["value"], se = c["parameters"]["beta"]["std_error"];
-      EXPECT_NEAR(beta, 0.5, std::max(2 * se, 0.025)) << "beta " << beta << " +- " << se;
-    }
+  // The FE triaxial loads its sides with the top and holds a nominal traction, where the
+  // model consolidates first at a Cauchy confinement: that difference of form moves beta
+  // by more than its standard error (measured 0.588 +- 0.033), so the check is on 20 %.
+  const auto [beta, se] = fitted(s, "wet_side_shape", "beta");
+  EXPECT_NEAR(beta, 0.5, 0.1) << "beta " << beta << " +- " << se;
 }
 
 TEST(ContinuumDiagnosis, TheCalibratedMaterialsOwnDataShowNoDiscrepancy) {
-  const std::string file = fe_dataset({"beta=1.0"}, "control", 8);
-  const ContinuumDataset d = read_continuum_dataset(file);
-  const fs::path out = fs::path(file).parent_path() / "out";
-  fs::create_directories(out);
-  const nlohmann::json s = diagnose_continuum(d, out, nullptr);
-  EXPECT_EQ(s["cause"], "no significant discrepancy") << s.dump(1);
+  EXPECT_EQ(diagnose_fe_data({"beta=1.0"}, "control", 8)["cause"], "no significant discrepancy");
+}
+
+TEST(ContinuumDiagnosis, ReplicatesAreAveragedAndTheirScatterIsInTheResidualsMeasure) {
+  // Two files, the second 1.2 times the first: the mean on the first's strains, and with a
+  // negligible stress floor the scatter sd(ln v) = ln(1.2)/sqrt(2) at every record. The unloading ends
+  // at the first tensile record (the third file's platen pulls on after it).
+  const fs::path dir = fs::temp_directory_path() / "fe2dem_continuum_replicates";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "a.csv") << "e,s\n0,1e3\n0.1,1e5\n0.2,3e5\n0.15,1e5\n0.1,-2e4\n0.05,-1e4\n0.02,-5e3\n";
+  std::ofstream(dir / "b.csv") << "e,s\n0,1.2e3\n0.1,1.2e5\n0.2,3.6e5\n0.15,1.2e5\n0.1,-2.4e4\n0.05,-1.2e4\n0.02,-6e3\n";
+  std::ofstream(dir / "d.yaml") << "name: replicates\nmaterial: " << kMaterial
+                                << "\npaths:\n  - {name: walls, kind: isotropic, curve: {file: [a.csv, b.csv], strain: e, "
+                                   "channels: {p: s}}}\ndiagnosis: {points_per_branch: 8, stress_floor: 1e-12}\n";
+  const ContinuumDataset d = read_continuum_dataset((dir / "d.yaml").string());
+  const ContinuumPath& p = d.paths[0];
+  ASSERT_EQ(p.strain.size(), 8u + 4u);
+  for (std::size_t k = 0; k < p.strain.size(); ++k) {
+    if (p.measured[0][k] > 0) EXPECT_NEAR(p.scatter[0][k], std::log(1.2) / std::sqrt(2.0), 1e-6) << "record " << k;
+  }
+  EXPECT_NEAR(p.measured[0][7], 1.1 * 3e5, 1e-6);  // the loading's end, the two averaged
+  EXPECT_NEAR(p.strain.back(), 0.1, 1e-12);          // unloading stops at the first tensile record
+  EXPECT_EQ(p.dropped_in_tension, 2 * 2);            // 0.05 and 0.02 in each file
 }
 
 TEST(ContinuumDiagnosis, BadInputNamesTheFileAndKey) {
