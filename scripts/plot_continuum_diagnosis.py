@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Figure of a continuum diagnosis (`fe2dem diagnose` on a dataset with `paths`),
-DIR/curves.png: per path and channel, the measured stress, the material as calibrated, the
-refitted baseline and the extended model (the cause's) against the strain (log stress).
+DIR/curves.png: per path and channel, the measured stress (or the triaxial's volumetric
+strain), the material as calibrated, the refitted baseline and the extended model (the
+cause's) against the strain (stresses on a log scale).
 Usage: plot_continuum_diagnosis.py DIR"""
 import csv
 import json
@@ -32,15 +33,20 @@ def main(d):
     for ax, (path, channel) in zip(axes[0], panels):
         sel = [r for r in rows if r["path"] == path and r["channel"] == channel]
         strain = [float(r["strain"]) for r in sel]
+        is_strain = channel == "volumetric_strain"  # the triaxial's dilatancy: linear, no unit
         for col, label, st in styles:
             if col == "extended_Pa" and not named:
                 continue
-            ax.plot(strain, [max(float(r[col]), 1.0) / 1e6 for r in sel], label=label, **st)
-        peak = max(float(r["measured_Pa"]) for r in sel) / 1e6
-        ax.set_yscale("log")
-        ax.set_ylim(peak * 1e-3, peak * 3)
+            values = [float(r[col]) if is_strain else max(float(r[col]), 1.0) / 1e6 for r in sel]
+            ax.plot(strain, values, label=label, **st)
+        if is_strain:
+            ax.set_ylabel("volumetric strain (compaction positive)")
+        else:
+            peak = max(float(r["measured_Pa"]) for r in sel) / 1e6
+            ax.set_yscale("log")
+            ax.set_ylim(peak * 1e-3, peak * 3)
+            ax.set_ylabel(f"{channel} (MPa)")
         ax.set_xlabel("strain")
-        ax.set_ylabel(f"{channel} (MPa)")
         ax.set_title(f"{path} ({sel[0]['kind']})")
         ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
