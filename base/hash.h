@@ -3,6 +3,7 @@
 // SplitMix64 (Steele, Lea & Flood 2014): a 64-bit mixing function and the stream built on
 // it, for hashes and random draws that must be the same on every platform and library
 // (the standard library's distributions are implementation-defined).
+#include <cmath>
 #include <cstdint>
 
 namespace fe2dem {
@@ -29,6 +30,20 @@ class SplitMix64 {
 
  private:
   std::uint64_t state_;
+};
+
+/// Standard normal deviates from a seeded SplitMix64 stream (Box-Muller), the same on
+/// every platform and library.
+class NormalDeviates {
+ public:
+  explicit NormalDeviates(std::uint64_t seed) : stream_(seed) {}
+  double operator()() {
+    const double u1 = (stream_.next() >> 11) * 0x1.0p-53, u2 = (stream_.next() >> 11) * 0x1.0p-53;
+    return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * M_PI * u2);
+  }
+
+ private:
+  SplitMix64 stream_;
 };
 
 }  // namespace fe2dem

@@ -2,12 +2,12 @@
 // The continuum diagnosis's fits, selection and report (diagnose/continuum.h).
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -20,6 +20,7 @@
 #include "diagnose/continuum.h"
 #include "diagnose/diagnose.h"
 #include "diagnose/fit.h"
+#include "diagnose/outputs.h"
 
 namespace fe2dem {
 
@@ -191,8 +192,8 @@ CFit fit(const ContinuumCandidate& c, const ContinuumDataset& d, const std::vect
   return f;
 }
 
-std::string pct(double x) { return std::isfinite(x) ? format_number(100 * x, 3) + " %" : "-"; }
-std::string num(double x, int digits = 4) { return std::isfinite(x) ? format_number(x, digits) : "-"; }
+using report::num;
+using report::pct;
 
 }  // namespace
 
@@ -216,7 +217,8 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
   // first: the extensions start from its optimum).
   std::vector<double> calibrated;
   for (const ContinuumParam& p : cands[0].params) calibrated.push_back(p.initial);
-  const std::vector<PathScore> s_cal = score(cands[0], calibrated, d);
+  std::vector<PathResponse> cal_curves;
+  const std::vector<PathScore> s_cal = score(cands[0], calibrated, d, &cal_curves);
   std::vector<CFit> fits(cands.size());
   fits[0] = fit(cands[0], d, calibrated, every, d.max_evaluations, false);
   if (log) *log << "[diagnose] baseline: SSE " << num(fits[0].sse) << " over " << fits[0].n << " residuals\n";
@@ -276,9 +278,11 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
 
   // Outputs.
   std::vector<std::vector<PathResponse>> curves(cands.size());
-  for (std::size_t c = 0; c < cands.size(); ++c) score(cands[c], fits[c].v, d, &curves[c]);
-  std::vector<PathResponse> cal_curves;
-  score(cands[0], calibrated, d, &cal_curves);
+  std::vector<PathScore> sb;  // the refitted baseline's residuals
+  for (std::size_t c = 0; c < cands.size(); ++c) {
+    std::vector<PathScore> sc = score(cands[c], fits[c].v, d, &curves[c]);
+    if (c == 0) sb = std::move(sc);
+  }
   const std::size_t shown = winner >= 0 ? winner : 0;
   {
     std::ofstream csv(out / "curves.csv");
@@ -319,7 +323,6 @@ nlohmann::json diagnose_continuum(const ContinuumDataset& d, const std::filesyst
          "RMS of r | replicates' scatter | beyond it |\n|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json structure = nlohmann::json::array(), beyond = nlohmann::json::array();
   bool scatter_known = true;
-  const std::vector<PathScore> sb = score(cands[0], fits[0].v, d);
   for (std::size_t p = 0; p < np; ++p) {
     const ContinuumPath& path = d.paths[p];
     for (std::size_t ch = 0; ch < path.channels.size(); ++ch)
@@ -473,16 +476,7 @@ nlohmann::json run_continuum_diagnosis(const std::string& dataset_file, const Di
     *opt.log << "[diagnose] " << d.name << ": " << d.paths.size() << " paths, continuum model " << d.material_file
              << " -> " << opt.out.string() << std::endl;
   nlohmann::json s = diagnose_continuum(d, out.staging(), opt.log);
-  // The figure (Debian's python3 with matplotlib; the report says so when it is missing).
-  const std::filesystem::path script = std::filesystem::path(FE2DEM_SCRIPTS_DIR) / "plot_continuum_diagnosis.py";
-  bool figures = false;
-  if (std::filesystem::exists(script) && std::filesystem::exists("/usr/bin/python3")) {
-    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out.staging().string() + "' > '" +
-                            out.path("plot.log").string() + "' 2>&1";
-    figures = std::system(cmd.c_str()) == 0;
-    if (figures) std::filesystem::remove(out.path("plot.log"));
-  }
-  s["figures"] = figures;
+  s["figures"] = report::draw_figures(out, "plot_continuum_diagnosis.py");
   s["elapsed_s"] = seconds_since(t0);
   write_json(out.path("summary.json"), s);
   out.commit();

@@ -578,14 +578,7 @@ void DiagnosisJob::report_selection() {
 
 // Figures (Debian's python3 with matplotlib; the report says so when they are missing).
 void DiagnosisJob::draw_figures() {
-  const fs::path script = fs::path(FE2DEM_SCRIPTS_DIR) / "plot_diagnosis.py";
-  bool figures = false;
-  if (fs::exists(script) && fs::exists("/usr/bin/python3")) {
-    const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + out_.staging().string() + "' > '" +
-                            out_.path("plot.log").string() + "' 2>&1";
-    figures = std::system(cmd.c_str()) == 0;
-    if (figures) fs::remove(out_.path("plot.log"));
-  }
+  const bool figures = report::draw_figures(out_, "plot_diagnosis.py");
   if (!figures) rep_ << "\n(Figures not drawn: run `scripts/plot_diagnosis.py DIR`; see plot.log.)\n";
   summary_["figures"] = figures;
 }

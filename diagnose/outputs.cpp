@@ -2,6 +2,8 @@
 #include "diagnose/outputs.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <set>
@@ -13,6 +15,16 @@
 namespace fe2dem::report {
 
 std::string num(double x, int precision) { return std::isfinite(x) ? format_number(x, precision) : "n/a"; }
+
+bool draw_figures(const OutputDir& out, const std::string& script) {
+  const std::filesystem::path path = std::filesystem::path(FE2DEM_SCRIPTS_DIR) / script;
+  if (!std::filesystem::exists(path) || !std::filesystem::exists("/usr/bin/python3")) return false;
+  const std::string cmd = "/usr/bin/python3 '" + path.string() + "' '" + out.staging().string() + "' > '" +
+                          out.path("plot.log").string() + "' 2>&1";
+  const bool drawn = std::system(cmd.c_str()) == 0;
+  if (drawn) std::filesystem::remove(out.path("plot.log"));
+  return drawn;
+}
 
 std::string pct(double f) {
   if (!std::isfinite(f)) return "n/a";

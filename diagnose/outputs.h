@@ -21,6 +21,9 @@ nlohmann::json finding_json(const Finding& f);
 nlohmann::json params_json(const Fit& f);
 /// "name = value ± se unit, ..." from parameter `from` on.
 std::string params_text(const Fit& f, std::size_t from = 0);
+/// Runs scripts/`script` with Debian's python3 (which has matplotlib) on out's staging
+/// folder; whether it drew its figures (if not, its output stays in plot.log).
+bool draw_figures(const OutputDir& out, const std::string& script);
 /// curves.csv (measured, baseline and extended model per point and platen) and residuals.csv.
 void write_csvs(const OutputDir& out, const Dataset& d, const Evaluation& base, const Evaluation& ext);
 

@@ -22,25 +22,6 @@ namespace fe2dem {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Standard normal deviates from a seeded SplitMix64 stream (Box-Muller), the same on
-// every platform and library.
-class Normal {
- public:
-  explicit Normal(std::uint64_t seed) : stream_(seed) {}
-  double operator()() {
-    const double u1 = (stream_.next() >> 11) * 0x1.0p-53, u2 = (stream_.next() >> 11) * 0x1.0p-53;
-    return std::sqrt(-2.0 * std::log(1.0 - u1)) * std::cos(2 * M_PI * u2);
-  }
-
- private:
-  SplitMix64 stream_;
-};
-
-
-}  // namespace
-
 nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::path& out_dir,
                                   const std::vector<std::string>& overrides, std::ostream* log) {
   InputMap root = InputMap::load(generator_file, overrides);
@@ -148,7 +129,7 @@ nlohmann::json synthesize_dataset(const std::string& generator_file, const fs::p
   if (log) *log << "[synthesize] " << d.name << ": model runs with mechanism " << mech_name << std::endl;
   const std::vector<ModelCurve> curves = fm.run([&](int test) { return c.setup(values, test, fm); });
 
-  Normal normal(seed);
+  NormalDeviates normal(seed);
   std::ostringstream y;
   y << "# Synthetic compaction data made by `fe2dem synthesize " << generator_file << "`\n"
     << "# (the generator's settings are in truth.json, which a diagnosis never reads).\n"

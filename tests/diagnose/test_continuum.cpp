@@ -13,6 +13,7 @@
 
 #include "base/csv_table.h"
 #include "base/error.h"
+#include "base/hash.h"
 #include "base/input.h"
 #include "diagnose/continuum.h"
 #include "diagnose/material_paths.h"
@@ -133,17 +134,7 @@ std::string fe_dataset(const std::vector<std::string>& set, const std::string& n
   std::string list;
   for (const auto& s : set) list += (list.empty() ? "" : ", ") + s;
   const std::string material = "material={include: " + kMaterial + ", set: [" + list + "]}";
-  std::uint64_t state = seed;
-  const auto noise = [&] {  // SplitMix64 -> two uniforms -> a normal deviate (Box-Muller)
-    const auto next = [&] {
-      std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-      return ((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    };
-    const double u1 = next() + 1e-300, u2 = next();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  };
+  NormalDeviates noise(seed);
   {
     const CsvTable t = run_fe(kSource + "/inputs/thesis/camclay_one_element_calibrated.yaml",
                               {material, "steps.dt=0.02", "steps.dt_max=0.02"}, name + "_mold");
