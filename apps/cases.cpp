@@ -17,6 +17,7 @@
 
 #include "base/clock.h"
 #include "base/error.h"
+#include "coupling/probe.h"
 #include "macro/fe/deck.h"
 #include "micro/io/deck.h"
 
@@ -99,8 +100,11 @@ std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::s
 void validate_cases(const std::vector<SweepCase>& cases, const std::string& command, const std::string& what) {
   for (const SweepCase& c : cases) {
     try {
-      if ((c.command.empty() ? command : c.command) == "macro")
+      const std::string& cmd = c.command.empty() ? command : c.command;
+      if (cmd == "macro")
         (void)load_macro_deck(c.deck, c.overrides);
+      else if (cmd == "probe")
+        (void)load_probe_deck(c.deck, c.overrides);
       else
         (void)load_deck(c.deck, c.overrides);
     } catch (const Error& e) {

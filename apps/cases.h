@@ -23,7 +23,7 @@ struct CaseRun {
 std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::string& command,
                                const OutputDir& dir, int jobs, const std::string& tag);
 
-/// Loads every case's deck (as its command's deck: dem or macro) before anything runs;
+/// Loads every case's deck (as its command's deck: dem, macro or probe) before anything runs;
 /// throws fe2dem::Error prefixed by `what` and the case's name on the first bad one.
 void validate_cases(const std::vector<SweepCase>& cases, const std::string& command, const std::string& what);
 

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `fe2dem compare STUDY.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`: one load
 // path in several models (dem or macro runs as child processes, apps/cases.h), their
-// curves compared with a reference model's (lab/compare.h): DIR/comparison.csv and
-// DIR/summary.json.
+// curves compared with a reference model's (lab/compare.h): DIR/comparison.csv,
+// DIR/curves.csv and DIR/summary.json.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -53,20 +54,39 @@ int compare(const std::vector<std::string>& args) {
     models.push_back({{"name", m.name}, {"command", m.run.command}, {"deck", m.run.deck},
                       {"overrides", m.run.overrides}, {"folder", "cases/" + runs[k].name},
                       {"curve", {{"file", m.curve.file}, {"strain", m.curve.strain}, {"stress", m.curve.stress},
-                                 {"scale", m.curve.scale}, {"strain_scale", m.curve.strain_scale}}},
+                                 {"scale", m.curve.scale}, {"strain_scale", m.curve.strain_scale},
+                                 {"pressure", m.curve.pressure},
+                                 {"where", m.curve.where_column.empty()
+                                               ? nlohmann::json()
+                                               : nlohmann::json{{"column", m.curve.where_column},
+                                                                {"value", m.curve.where_value}}}}},
                       {"elapsed_s", done[k].seconds}});
   }
   const nlohmann::json table = compare_curves(names, curves, spec.reference, spec.strains);
+  const bool ratios = std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return !c.pressure.empty(); });
+  {
+    // The curves as compared (what the figure draws).
+    std::ofstream csv(dir.path("curves.csv"));
+    csv << "model,strain,stress_Pa,pressure_Pa\n";
+    for (std::size_t k = 0; k < curves.size(); ++k)
+      for (std::size_t i = 0; i < curves[k].strain.size(); ++i)
+        csv << names[k] << "," << format_number(curves[k].strain[i], 10) << ","
+            << format_number(curves[k].stress[i], 10) << ","
+            << (curves[k].pressure.empty() ? "" : format_number(curves[k].pressure[i], 10)) << "\n";
+  }
   {
     std::ofstream csv(dir.path("comparison.csv"));
     csv << "model";
     for (double e : spec.strains) csv << ",stress_at_" << e << "_MPa";
-    csv << ",stress_peak_MPa,residual_strain,rms_over_reference_peak,rms_log_ratio\n";
+    csv << ",stress_peak_MPa,residual_strain,rms_over_reference_peak,rms_log_ratio";
+    csv << (ratios ? ",stress_over_pressure_at_strain_max\n" : "\n");
     for (const auto& r : table) {
       csv << r["name"].get<std::string>();
       for (const auto& v : r["stress_at_strains_Pa"]) csv << "," << cell(v, 1e-6);
       csv << "," << cell(r["stress_peak_Pa"], 1e-6) << "," << cell(r["residual_strain"]) << ","
-          << cell(r["rms_over_reference_peak"]) << "," << cell(r["rms_log_ratio"]) << "\n";
+          << cell(r["rms_over_reference_peak"]) << "," << cell(r["rms_log_ratio"]);
+      if (ratios) csv << "," << cell(r.value("stress_over_pressure_at_strain_max", nlohmann::json()));
+      csv << "\n";
     }
   }
   write_json(dir.path("summary.json"),
@@ -78,14 +98,16 @@ int compare(const std::vector<std::string>& args) {
     std::printf("[compare] %s; reference %s\n%-34s", spec.title.c_str(), spec.models[spec.reference].name.c_str(),
                 "model");
     for (double e : spec.strains) std::printf(" %9s", ("e=" + cell(e)).c_str());
-    std::printf(" %9s %9s %9s %9s\n", "peak", "residual", "rms/peak", "rms log");
+    std::printf(" %9s %9s %9s %9s%s\n", "peak", "residual", "rms/peak", "rms log", ratios ? "  stress/p" : "");
     for (const auto& r : table) {
       std::printf("%-34s", r["name"].get<std::string>().c_str());
       for (const auto& v : r["stress_at_strains_Pa"]) std::printf(" %9s", cell(v, 1e-6).c_str());
-      std::printf(" %9s %9s %9s %9s\n", cell(r["stress_peak_Pa"], 1e-6).c_str(), cell(r["residual_strain"]).c_str(),
+      std::printf(" %9s %9s %9s %9s", cell(r["stress_peak_Pa"], 1e-6).c_str(), cell(r["residual_strain"]).c_str(),
                   cell(r["rms_over_reference_peak"]).c_str(), cell(r["rms_log_ratio"]).c_str());
+      if (ratios) std::printf(" %9s", cell(r.value("stress_over_pressure_at_strain_max", nlohmann::json())).c_str());
+      std::printf("\n");
     }
-    std::printf("[compare] stresses in MPa; table %s/comparison.csv, summary.json (%.0f s)\n", j.out.c_str(),
+    std::printf("[compare] stresses in MPa; table %s/comparison.csv, curves.csv, summary.json (%.0f s)\n", j.out.c_str(),
                 seconds_since(t0));
   }
   return 0;

@@ -71,10 +71,18 @@ void set_value(YAML::Node root, const std::string& file, const std::string& path
     }
     YAML::Node next = cur[key];
     if (index >= 0) {
-      if (!next.IsSequence() || index >= static_cast<int>(next.size()))
-        FE2DEM_FAIL("override '" << spec << "': '" << key << "' has no entry [" << index << "]");
+      const int size = next.IsSequence() ? static_cast<int>(next.size()) : -1;
+      // The last key may name the entry after a list's last one: it is appended.
+      if (index > size || (index == size && !last) || size < 0)
+        FE2DEM_FAIL("override '" << spec << "': '" << key << "' has no entry [" << index << "]"
+                                 << (size >= 0 ? " (it has " + std::to_string(size) + "; [" + std::to_string(size) +
+                                                     "] as the last key appends one)"
+                                               : std::string()));
       if (last) {
-        next[index] = value;
+        if (index == size)
+          next.push_back(value);
+        else
+          next[index] = value;
         break;
       }
       next.reset(next[index]);  // yaml-cpp: operator= would overwrite the referenced node
@@ -505,6 +513,7 @@ std::vector<std::vector<double>> InputMap::rows(const std::string& key,
 }
 
 bool InputMap::is_scalar(const std::string& key) const { return child(key).IsScalar(); }
+bool InputMap::is_list(const std::string& key) const { return child(key).IsSequence(); }
 
 Mat3 InputMap::matrix(const std::string& key, Dim d) {
   const YAML::Node c = child(key);

@@ -53,8 +53,8 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& file);
 
 class InputMap {
  public:
-  /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML) and then the
-  /// typed ones; throws fe2dem::Error on unreadable or malformed YAML or an override that
+  /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML; "a.b[N]=VALUE"
+  /// with N the list's length appends an entry) and then the typed ones; throws fe2dem::Error on unreadable or malformed YAML or an override that
   /// does not fit.
   static InputMap load(const std::string& file, const std::vector<std::string>& overrides = {},
                        const std::vector<InputOverride>& typed = {});
@@ -91,6 +91,8 @@ class InputMap {
   std::vector<std::vector<double>> rows(const std::string& key, const std::vector<Dim>& dims);
   /// Whether the value at `key` is a scalar (as opposed to a map or a list).
   bool is_scalar(const std::string& key) const;
+  /// Whether `key` holds a list.
+  bool is_list(const std::string& key) const;
   /// A 3x3 matrix given as [[a,b,c],[d,e,f],[g,h,i]].
   Mat3 matrix(const std::string& key, Dim d);
   /// The name of the only key present among `keys` (error when none or several).

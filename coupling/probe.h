@@ -1,36 +1,60 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// `fe2dem probe INPUT.yaml --out DIR`: one DEM RVE driven along a deformation path
-// (docs/fe2.md, "RVE stress probing"): isotropic compression, uniaxial strain
-// (oedometric), triaxial with a constant lateral stress (mixed control: the lateral
-// stretches are solved for with the RVE's own tangent), simple shear, or an F table.
-// Records stress, p, q, the tangent (6x6 Voigt and 9x9 dP/dF), fabric, coordination and
-// contact regimes at every step; optionally checks the tangent against finite differences.
+// `fe2dem probe INPUT.yaml --out DIR`: one material point driven along a deformation path
+// (docs/fe2.md, "RVE stress probing"): a DEM RVE (`rve:`) or any registered material
+// (`material:`, e.g. a calibrated Cam Clay), optionally consolidated first under an
+// isotropic stress, then one or several segments, each isotropic compression, uniaxial
+// strain (oedometric), triaxial with a constant lateral stress (mixed control: the lateral
+// stretches are solved for with the point's own tangent), simple shear or an F table.
+// Records stress, p, q and the tangent (6x6 Voigt and 9x9 dP/dF) at every step, and for a
+// DEM RVE its fabric, coordination and contact regimes; optionally checks an RVE's tangent
+// against finite differences.
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coupling/rve_spec.h"
+#include "macro/material/registry.h"
 
 namespace fe2dem {
 
-struct ProbePath {
+/// One segment of a path. Segments compose as the stages of a DEM deck's periodic cell do:
+/// the total F is the segment's F times the F where the segment started.
+struct ProbeSegment {
   std::string kind;        ///< isotropic | oedometric | triaxial | simple_shear | table
   double strain = 0;       ///< final strain: compression positive (axial, or per axis), shear gamma
   int steps = 10;
   double lateral_stress = 0;  ///< triaxial: compressive lateral Cauchy stress, Pa
-  std::vector<Mat3> table;    ///< table: F at each step
-  /// F at step k for the kinematic paths (triaxial: the axial part; lateral from the solve).
+  std::vector<Mat3> table;    ///< table: the segment's F at each step (identity first)
+  /// The segment's F at its step k for the kinematic kinds (triaxial: the axial part; the
+  /// lateral stretch comes from the solve).
   Mat3 F(int k) const;
+};
+
+struct ProbePath {
+  std::vector<ProbeSegment> segments;
+  int steps() const;
+};
+
+/// An isotropic consolidation before the path: the mean Cauchy stress raised to `pressure`
+/// in `steps` equal increments, each by Newton on the isotropic stretch with the point's
+/// tangent. The path's F is then relative to the consolidated state.
+struct ProbeConsolidation {
+  double pressure = 0;  ///< compressive, Pa
+  int steps = 10;
 };
 
 struct ProbeDeck {
   std::string file;
-  RveSpec rve;
+  std::optional<RveSpec> rve;                     ///< `rve:` (a DEM RVE), or
+  std::shared_ptr<const MaterialModel> material;  ///< `material:` (a registered model)
+  std::optional<ProbeConsolidation> consolidate;
   ProbePath path;
-  int tangent_check_every = 0;  ///< FD tangent check every this many steps (0: none)
+  int tangent_check_every = 0;  ///< FD tangent check every this many steps (0: none; RVE only)
   nlohmann::json echo;
 };
 

@@ -7,6 +7,7 @@
 
 #include "base/csv_table.h"
 #include "base/error.h"
+#include "base/format.h"
 #include "base/input.h"
 
 namespace fe2dem {
@@ -35,17 +36,25 @@ Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec) {
   const int ce = t.column(spec.strain);
   std::vector<int> cs;
   for (const std::string& s : spec.stress) cs.push_back(t.column(s));
+  const int cw = spec.where_column.empty() ? -1 : t.column(spec.where_column);
+  const int cp = spec.pressure.empty() ? -1 : t.column(spec.pressure);
   Curve c;
   for (const auto& r : t.rows()) {
+    if (cw >= 0 && std::strtod(t.cell(r, cw).c_str(), nullptr) != spec.where_value) continue;
     const double e = spec.strain_scale * std::strtod(t.cell(r, ce).c_str(), nullptr);
     double s = 0;
     for (int k : cs) s += std::strtod(t.cell(r, k).c_str(), nullptr);
     s *= spec.scale / double(cs.size());
-    if (!std::isfinite(e) || !std::isfinite(s)) continue;
+    const double p = cp >= 0 ? std::strtod(t.cell(r, cp).c_str(), nullptr) : 0.0;
+    if (!std::isfinite(e) || !std::isfinite(s) || !std::isfinite(p)) continue;
     c.strain.push_back(e);
     c.stress.push_back(s);
+    if (cp >= 0) c.pressure.push_back(p);
   }
-  FE2DEM_CHECK(c.strain.size() >= 2, csv.string() << ": fewer than 2 rows with a finite " << spec.strain << " and stress");
+  FE2DEM_CHECK(c.strain.size() >= 2, csv.string() << ": fewer than 2 rows with a finite " << spec.strain << " and stress"
+                                                 << (cw >= 0 ? " where " + spec.where_column + " = " +
+                                                                   format_number(spec.where_value, 6)
+                                                             : std::string()));
   return c;
 }
 
@@ -61,6 +70,7 @@ nlohmann::json compare_curves(const std::vector<std::string>& names, const std::
     const std::size_t pk = peak_index(c);
     const double peak = *std::max_element(c.stress.begin(), c.stress.begin() + pk + 1);
     nlohmann::json j = {{"name", names[m]}, {"strain_max", c.strain[pk]}, {"stress_peak_Pa", peak}};
+    if (!c.pressure.empty()) j["stress_over_pressure_at_strain_max"] = number(c.stress[pk] / c.pressure[pk]);
     nlohmann::json at = nlohmann::json::array(), rel = nlohmann::json::array();
     for (double e : strains) {
       const double s = loading_stress(c, pk, e), r = loading_stress(ref, rpk, e);
@@ -125,7 +135,7 @@ ComparisonSpec read_comparison(const std::string& file, const std::vector<std::s
       m.fail("name", "a non-empty name without commas (it labels the rows of comparison.csv)");
     for (const ComparisonModel& o : spec.models)
       if (o.name == cm.name) m.fail("name", "a name no other model has ('" + cm.name + "' is used twice)");
-    cm.run.command = m.choice("command", {"dem", "macro"}, "macro");
+    cm.run.command = m.choice("command", {"dem", "macro", "probe"}, "macro");
     cm.run.deck = deck_path(m, base);
     cm.run.overrides = m.has("set") ? m.strings("set") : std::vector<std::string>{};
     cm.run.overrides.insert(cm.run.overrides.end(), common.begin(), common.end());
@@ -137,7 +147,13 @@ ComparisonSpec read_comparison(const std::string& file, const std::vector<std::s
     cm.curve.stress = c.is_scalar("stress") ? std::vector<std::string>{c.string("stress")} : c.strings("stress");
     cm.curve.scale = c.number("scale", dims::none, Range::any(), 1.0);
     cm.curve.strain_scale = c.number("strain_scale", dims::none, Range::any(), 1.0);
+    cm.curve.pressure = c.string("pressure", "");
     if (cm.curve.strain_scale == 0) c.fail("strain_scale", "a non-zero factor");
+    if (auto w = c.optional_map("where")) {
+      cm.curve.where_column = w->string("column");
+      cm.curve.where_value = w->number("value", dims::none);
+      w->finish();
+    }
     c.finish();
     m.finish();
     if (cm.name == reference) {

@@ -18,24 +18,32 @@ namespace fe2dem {
 /// largest strain, unloading after it.
 struct Curve {
   std::vector<double> strain, stress;
+  std::vector<double> pressure;  ///< the mean stress at each record (Pa), when the spec names it
 };
 
 /// Which columns of which CSV make a model's curve: strain = strain_scale x the `strain`
-/// column (e.g. -1/height of a displacement), stress = scale x the mean of the `stress` columns.
+/// column (e.g. -1/height of a displacement), stress = scale x the mean of the `stress` columns,
+/// on the rows whose `where_column` (when given) equals `where_value`: one stage of a DEM run
+/// or one segment of a probe's path.
 struct CurveSpec {
   std::string file;
   std::string strain;
   std::vector<std::string> stress;
   double scale = 1;
   double strain_scale = 1;
+  std::string where_column;
+  double where_value = 0;
+  std::string pressure;  ///< optional: a column of the mean stress (Pa, compression positive)
 };
 
-/// Reads a curve; throws fe2dem::Error naming the file and a missing column.
+/// Reads a curve; throws fe2dem::Error naming the file and a missing column, or when fewer
+/// than 2 rows are left.
 Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec);
 
 /// Per model: the peak stress and strain, the stress at `strains` on the loading branch
 /// (null outside it), the residual strain (unloading: where the stress first falls to
-/// 1e-3 of the peak, interpolated; null if it never does), and against the reference
+/// 1e-3 of the peak, interpolated; null if it never does), the stress over the pressure at
+/// the largest strain (where the curves have a pressure), and against the reference
 /// (models[reference]) at the reference's loading records within both branches: the RMS
 /// of the stress difference over the reference's peak, the RMS of ln(stress ratio) where
 /// both exceed 1e-3 of their peaks, and the relative difference at `strains`.
@@ -57,8 +65,8 @@ struct ComparisonSpec {
 };
 
 /// Reads a comparison file (docs/compare.md): `title`, `reference` (a model's name),
-/// `strains`, `models: [{name, command: dem | macro, deck, set, curve: {file, strain,
-/// stress, scale, strain_scale}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
+/// `strains`, `models: [{name, command: dem | macro | probe, deck, set, curve: {file, strain,
+/// stress, scale, strain_scale, where: {column, value}, pressure}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
 /// change the file's own values. Throws fe2dem::Error naming file, line, key and value.
 ComparisonSpec read_comparison(const std::string& file, const std::vector<std::string>& overrides = {});
 

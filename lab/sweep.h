@@ -18,7 +18,7 @@ struct SweepCase {
   std::string deck;                    ///< path of the deck
   std::vector<std::string> overrides;  ///< KEY=VALUE for --set
   nlohmann::json parameters;           ///< label -> value (the grid point)
-  std::string command;                 ///< the subcommand, when not the runner's (dem, macro)
+  std::string command;                 ///< the subcommand, when not the runner's (dem, macro, probe)
 };
 
 struct SweepSpec {

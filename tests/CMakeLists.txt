@@ -24,6 +24,7 @@ add_executable(fe2dem_tests
   macro/test_thesis_camclay.cpp
   coupling/test_dem_rve.cpp
   coupling/test_fe2.cpp
+  coupling/test_probe.cpp
   diagnose/test_dataset.cpp
   diagnose/test_diagnose.cpp
   diagnose/test_model_noise.cpp

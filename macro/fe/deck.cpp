@@ -319,25 +319,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   mesh.finish();
 
   InputMap mat = root.map("material");
-  if (mat.has("include")) {
-    // A material file (e.g. `fe2dem calibrate`'s camclay.yaml): its `material` map, with
-    // paths in it relative to that file; `set` changes its keys (KEY=VALUE, KEY inside the
-    // material map, as a deck's --set does).
-    const std::string given = mat.string("include");
-    const std::filesystem::path inc = dir / given;
-    if (!std::filesystem::exists(inc))
-      mat.fail("include", "a material file (" + inc.string() + " does not exist)");
-    std::vector<std::string> changes;
-    if (mat.has("set"))
-      for (const std::string& c : mat.strings("set")) changes.push_back("material." + c);
-    mat.finish();
-    InputMap other = InputMap::load(inc.string(), changes);
-    InputMap m = other.map("material");
-    d.material = MaterialRegistry::instance().read(m, inc.parent_path());
-    other.finish();
-  } else {
-    d.material = MaterialRegistry::instance().read(mat, dir);
-  }
+  d.material = read_material(mat, dir);
 
   for (InputMap& b : root.map_list("boundary")) d.boundary.push_back(read_boundary(b, ms.dim));
   for (std::size_t i = 0; i < d.boundary.size(); ++i)

@@ -46,4 +46,19 @@ std::shared_ptr<const MaterialModel> MaterialRegistry::read(InputMap& m, const s
   return nullptr;  // not reached: choice() accepts registered names only
 }
 
+std::shared_ptr<const MaterialModel> read_material(InputMap& mat, const std::filesystem::path& deck_dir) {
+  if (!mat.has("include")) return MaterialRegistry::instance().read(mat, deck_dir);
+  const std::filesystem::path inc = deck_dir / mat.string("include");
+  if (!std::filesystem::exists(inc)) mat.fail("include", "a material file (" + inc.string() + " does not exist)");
+  std::vector<std::string> changes;
+  if (mat.has("set"))
+    for (const std::string& c : mat.strings("set")) changes.push_back("material." + c);
+  mat.finish();
+  InputMap other = InputMap::load(inc.string(), changes);
+  InputMap m = other.map("material");
+  auto model = MaterialRegistry::instance().read(m, inc.parent_path());
+  other.finish();
+  return model;
+}
+
 }  // namespace fe2dem

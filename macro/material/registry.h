@@ -68,4 +68,11 @@ class MaterialRegistry {
   std::vector<std::pair<std::string, MaterialFactory>> entries_;
 };
 
+/// A deck's `material:` map: a model's map (MaterialRegistry::read), or `{include: FILE,
+/// set: [KEY=VALUE, ...]}`, the `material` map of another file (e.g. `fe2dem calibrate`'s
+/// camclay.yaml; paths in it relative to that file) with `set` changing its keys as a
+/// deck's --set does (KEY inside the material map). Paths relative to `deck_dir`; the map
+/// is finished. Throws fe2dem::Error naming the file, key and value.
+std::shared_ptr<const MaterialModel> read_material(InputMap& mat, const std::filesystem::path& deck_dir);
+
 }  // namespace fe2dem

@@ -75,6 +75,35 @@ TEST(Compare, ACurveIsReadWithItsScales) {
   EXPECT_DOUBLE_EQ(c.stress[2], 10);
 }
 
+TEST(Compare, ACurveIsReadOnTheRowsOfOneStageWithItsPressure) {
+  // A DEM run's last stage: its rows only, the stress ratio at the largest strain.
+  const auto csv = std::filesystem::temp_directory_path() / "fe2dem_compare_stage.csv";
+  std::ofstream(csv) << "stage,g,t,p\n5,0,7,9\n6,0,0,2\n6,0.1,1,2\n6,0.2,1.5,3\n7,0.3,9,9\n";
+  CurveSpec spec;
+  spec.file = csv.filename().string();
+  spec.strain = "g";
+  spec.stress = {"t"};
+  spec.pressure = "p";
+  spec.where_column = "stage";
+  spec.where_value = 6;
+  const Curve c = read_curve(csv, spec);
+  ASSERT_EQ(c.strain.size(), 3u);
+  ASSERT_EQ(c.pressure.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.strain[2], 0.2);
+  EXPECT_DOUBLE_EQ(c.pressure[1], 2);
+  const nlohmann::json t = compare_curves({"a"}, {c}, 0, {0.1});
+  EXPECT_DOUBLE_EQ(t[0]["stress_over_pressure_at_strain_max"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(t[0]["stress_at_strains_Pa"][0].get<double>(), 1);
+  // A stage the file does not have leaves no curve, and says which rows were asked for.
+  spec.where_value = 8;
+  try {
+    (void)read_curve(csv, spec);
+    ADD_FAILURE() << "a curve from no rows";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("where stage = 8"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Compare, AStudyFileIsValidated) {
   const auto dir = std::filesystem::temp_directory_path() / "fe2dem_compare_study";
   std::filesystem::create_directories(dir);
@@ -94,8 +123,10 @@ TEST(Compare, AStudyFileIsValidated) {
   refused("title: t\nreference: a\nmodels:\n" + model + model, "used twice");
   refused("title: t\nreference: a\nmodels:\n  - {name: a, deck: none.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
           "none.yaml");
-  refused("title: t\nreference: a\nmodels:\n  - {name: a, command: probe, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
+  refused("title: t\nreference: a\nmodels:\n  - {name: a, command: mix, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
           "command");
+  refused("title: t\nreference: a\nmodels:\n  - {name: a, deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s, where: {column: k}}}\n",
+          "value");
   refused("title: t\nreference: a\nstrains: [0.1, x]\nmodels:\n" + model, "strains");
   refused("title: t\nreference: a, b\nmodels:\n  - {name: 'a, b', deck: deck.yaml, curve: {file: c.csv, strain: e, stress: s}}\n",
           "without commas");

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "base/csv_table.h"
 #include "base/error.h"
 #include "base/output.h"
 #include "tests/micro/io/deck_fixture.h"
@@ -378,6 +379,59 @@ TEST_F(DeckTest, PreparedSampleStartsANewRun) {
   std::string wrong = deck;
   wrong.replace(wrong.find("walls: {}"), 9, "periodic: {}");
   EXPECT_THROW(load_deck(write("wrong.yaml", wrong)), Error);
+}
+
+}  // namespace
+}  // namespace fe2dem
+
+namespace fe2dem {
+namespace {
+using test::DeckTest;
+
+// An override one past the end of a list appends an entry (a stage here); further is
+// refused with the list's length. A periodic run records each stage's engineering shear
+// strains from its cell: at the end of a simple-shear stage its gamma, and in the next
+// stage the strains since that stage's start.
+TEST_F(DeckTest, AnAppendedStageShearsThePeriodicCellByItsTarget) {
+  const std::string deck = write("p.yaml", R"(units: {system: thesis, time_unit: 1.0}
+species:
+  particle:
+    density: 2000
+    normal: {law: luding, k1: 20, k2_max: 100, kc: 20, phi: 0.1, gamma: 0.001}
+    sliding: {k: 20, mu: 0.2, gamma: 0.01}
+background_damping: {translation: 0.01, rotation: 0.01}
+boundary:
+  periodic: {box: [0.04, 0.04, 0.04]}
+sample:
+  generate: {count: 27, radius: {uniform: [0.002, 0.004]}, speed: 0.01, seed: 3}
+stages:
+  - name: rest
+    duration: 0.01
+  - name: shear
+    duration: 0.02
+    cell: {F: [[1, 0, 0.1], [0, 1, 0], [0, 0, 1]]}
+run: {dt: 1.0e-4, record_every: 10}
+)");
+  EXPECT_THROW(load_deck(deck, {"stages[3]={name: late, duration: 0.01}"}), Error);
+  try {
+    load_deck(deck, {"stages[3]={name: late, duration: 0.01}"});
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("it has 2"), std::string::npos) << e.what();
+  }
+  const nlohmann::json s =
+      run(deck, "out", "", {"stages[2]={name: stretch, duration: 0.01, cell: {F: [[1, 0, 0], [0, 1, 0.05], [0, 0, 1]]}}"});
+  ASSERT_EQ(s["stages"].size(), 3u);
+  const CsvTable t = CsvTable::read((dir_ / "out" / "timeseries.csv").string());
+  const int st = t.column("stage"), xz = t.column("stage_shear_strain_xz"), yz = t.column("stage_shear_strain_yz");
+  double xz_end_of_shear = NAN, yz_end = NAN, xz_end = NAN;
+  for (const auto& r : t.rows()) {
+    const int stage = std::stoi(t.cell(r, st));
+    if (stage == 1) xz_end_of_shear = std::stod(t.cell(r, xz));
+    if (stage == 2) xz_end = std::stod(t.cell(r, xz)), yz_end = std::stod(t.cell(r, yz));
+  }
+  EXPECT_NEAR(xz_end_of_shear, 0.1, 1e-12);
+  EXPECT_NEAR(yz_end, 0.05, 1e-12);
+  EXPECT_NEAR(xz_end, 0.0, 1e-12);
 }
 
 }  // namespace

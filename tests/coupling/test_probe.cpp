@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// `fe2dem probe` on a continuum material point: Hencky elasticity in simple shear against
+// its closed form, segments composed as a periodic cell's stages, porous Cam Clay
+// consolidated to a pressure and then held at a lateral stress (the controls' targets
+// against the closed-form porous law), and the deck's errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "base/csv_table.h"
+#include "base/error.h"
+#include "coupling/probe.h"
+
+namespace fe2dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProbeRun {
+  CsvTable table;
+  nlohmann::json summary;
+  double at(std::size_t row, const std::string& col) const {
+    return std::stod(table.cell(table.rows().at(row), table.column(col)));
+  }
+};
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fe2dem_probe_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+ProbeRun run(const std::string& name, const std::string& text) {
+  const fs::path d = scratch(name);
+  std::ofstream(d / "probe.yaml") << text;
+  const ProbeDeck deck = load_probe_deck((d / "probe.yaml").string());
+  ProbeRun r{CsvTable(), run_probe(deck, d / "out", nullptr)};
+  r.table = CsvTable::read((d / "out" / "probe.csv").string());
+  return r;
+}
+
+constexpr double kE = 1e7, kNu = 0.25;
+
+// Simple shear F = I + gamma e_x (x) e_z of Hencky elasticity: b = F F^T has det 1 and
+// ln lambda_+ = 2 asinh(gamma / 2), so e = 1/2 ln b is deviatoric with
+// e_xz = 2 asinh(gamma/2) / sqrt(gamma^2 + 4) and e_xx = -e_zz = gamma e_xz / 2; the Cauchy
+// stress (J = 1) is 2 mu e.
+TEST(Probe, HenckyElasticityInSimpleShearMatchesItsClosedForm) {
+  const ProbeRun r = run("hencky", "material: {model: elastic, E: 1.0e7, nu: 0.25}\n"
+                                   "path: {kind: simple_shear, strain: 0.6, steps: 6}\n");
+  const double mu = kE / (2 * (1 + kNu));
+  ASSERT_EQ(r.table.rows().size(), 7u);
+  for (std::size_t k = 1; k <= 6; ++k) {
+    const double g = 0.1 * double(k), exz = 2 * std::asinh(g / 2) / std::sqrt(g * g + 4);
+    EXPECT_NEAR(r.at(k, "sxz"), 2 * mu * exz, 1e-9 * mu) << "gamma " << g;
+    EXPECT_NEAR(r.at(k, "sxx"), mu * g * exz, 1e-9 * mu) << "gamma " << g;
+    EXPECT_NEAR(r.at(k, "szz"), -mu * g * exz, 1e-9 * mu) << "gamma " << g;
+    EXPECT_NEAR(r.at(k, "p"), 0, 1e-9 * mu);
+    EXPECT_NEAR(r.at(k, "segment_shear_strain_xz"), g, 1e-14);
+  }
+  EXPECT_EQ(r.summary["point"], "elastic");
+  EXPECT_FALSE(r.summary.contains("particles"));
+}
+
+// Two segments compose as the stages of a periodic cell: after a uniaxial strain eps the
+// shear segment's F multiplies the compacted one, F_xz = gamma (1 - eps), and the
+// segment's own shear strain is gamma.
+TEST(Probe, SegmentsComposeAsACellsStages) {
+  const ProbeRun r = run("segments", "material: {model: elastic, E: 1.0e7, nu: 0.25}\n"
+                                     "path:\n  - {kind: oedometric, strain: 0.1, steps: 2}\n"
+                                     "  - {kind: simple_shear, strain: 0.2, steps: 4}\n");
+  ASSERT_EQ(r.table.rows().size(), 7u);
+  EXPECT_EQ(r.at(2, "segment"), 1);
+  EXPECT_NEAR(r.at(2, "eps_axial"), 0.1, 1e-14);
+  EXPECT_NEAR(r.at(2, "segment_axial_strain"), 0.1, 1e-14);
+  EXPECT_EQ(r.at(6, "segment"), 2);
+  EXPECT_NEAR(r.at(6, "F13"), 0.2 * 0.9, 1e-14);
+  EXPECT_NEAR(r.at(6, "F33"), 0.9, 1e-14);
+  EXPECT_NEAR(r.at(6, "segment_shear_strain_xz"), 0.2, 1e-14);
+  EXPECT_NEAR(r.at(6, "segment_axial_strain"), 0, 1e-14);
+  EXPECT_NEAR(r.at(6, "eps_vol"), 0.1, 1e-14);  // simple shear keeps the volume
+  EXPECT_EQ(r.summary["steps"], 6);
+}
+
+// Porous elasticity, Kirchhoff p = p_t ((J)^(-1/kappa_hat) - 1) on the hydrostatic axis, so
+// the Cauchy mean stress is p_t (J^(-1/kappa_hat) - 1) / J: the consolidated stretch must
+// give the asked pressure through it. Its yield surface starts at that pressure, so the
+// consolidation is elastic; the triaxial segment then holds the lateral stress.
+TEST(Probe, PorousCamClayIsConsolidatedAndHeldAtItsLateralStress) {
+  const ProbeRun r = run("porous", R"(material:
+  model: cam_clay
+  elasticity: {model: porous, kappa: 0.05, e0: 1.0, tensile_limit: 1.0e5, shear_modulus: 2.0e6}
+  M: 0.9
+  initial_yield_pressure: 2.0e5
+  hardening: {points: [[0, 1.0e4], [0.1, 1.0e6], [0.3, 1.0e8]]}
+consolidate: {pressure: 2.0e5, steps: 4}
+path: {kind: triaxial, strain: 0.05, steps: 5, lateral_stress: 2.0e5}
+)");
+  const nlohmann::json& c = r.summary["consolidation"];
+  const double J = std::pow(c["stretch"].get<double>(), 3), kappa_hat = 0.05 / 2;
+  EXPECT_NEAR(1e5 * (std::pow(J, -1 / kappa_hat) - 1) / J, 2e5, 1e-6);
+  EXPECT_NEAR(c["pressure_Pa"].get<double>(), 2e5, 1e-3);
+  EXPECT_NEAR(r.at(0, "p"), 2e5, 1e-3);
+  EXPECT_NEAR(r.at(0, "eps_vol"), 0, 1e-14);  // the path starts at the consolidated state
+  for (std::size_t k = 1; k <= 5; ++k) {
+    EXPECT_NEAR(-0.5 * (r.at(k, "sxx") + r.at(k, "syy")), 2e5, 1e-3) << k;
+    EXPECT_NEAR(r.at(k, "eps_axial"), 0.01 * double(k), 1e-14);
+  }
+  EXPECT_GT(r.at(5, "q"), 0.5 * 0.9 * r.at(5, "p"));  // it yields towards the critical state
+  EXPECT_GT(r.at(5, "plastic_volumetric_strain"), r.at(0, "plastic_volumetric_strain"));
+}
+
+TEST(Probe, ADeckWithTwoPointsOrAnRveCheckOnAMaterialIsRefused) {
+  const fs::path d = scratch("bad");
+  const auto refused = [&](const std::string& text, const std::string& needle) {
+    std::ofstream(d / "bad.yaml") << text;
+    try {
+      (void)load_probe_deck((d / "bad.yaml").string());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    }
+  };
+  const std::string path = "path: {kind: isotropic, strain: 0.01, steps: 1}\n";
+  refused("material: {model: elastic, E: 1.0e7, nu: 0.25}\nrve: {deck: x.yaml}\n" + path, "rve");
+  refused("material: {model: elastic, E: 1.0e7, nu: 0.25}\ntangent_check_every: 2\n" + path, "tangent_check_every");
+  refused("material: {model: elastic, E: 1.0e7, nu: 0.25}\nconsolidate: {pressure: -1}\n" + path, "consolidate.pressure");
+  refused("material: {include: none.yaml}\n" + path, "none.yaml");
+  refused("material: {model: elastic, E: 1.0e7, nu: 0.25}\npath: [{kind: shear, strain: 0.1, steps: 1}]\n", "path[0].kind");
+}
+
+}  // namespace
+}  // namespace fe2dem
