@@ -90,7 +90,7 @@ int compare(const std::vector<std::string>& args) {
     }
   }
   write_json(dir.path("summary.json"),
-             {{"fe2dem_version", FE2DEM_VERSION}, {"study_file", j.input}, {"title", spec.title},
+             {{"fe2dem_version", FE2DEM_VERSION}, {"study_file", j.input}, {"title", spec.title}, {"x_label", spec.x_label},
               {"reference", spec.models[spec.reference].name}, {"strains", spec.strains}, {"models", models},
               {"table", table}, {"jobs", jobs}, {"elapsed_s", seconds_since(t0)}});
   dir.commit();

@@ -75,4 +75,23 @@ int printed_decimals(const std::string& text) {
   return static_cast<int>(end - dot - 1);
 }
 
+std::vector<Mat3> deformation_history(const CsvTable& t) {
+  int col[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) col[i][j] = t.column("F" + std::to_string(i + 1) + std::to_string(j + 1));
+  FE2DEM_CHECK(t.rows().size() >= 2, t.file() << ": a deformation history needs at least two rows (the first is the reference)");
+  std::vector<Mat3> out;
+  for (const CsvTable::Row& r : t.rows()) {
+    Mat3 F;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) F(i, j) = t.number(r, col[i][j], -1e6, 1e6);
+    FE2DEM_CHECK(F.determinant() > 0,
+                 t.file() << ":" << r.line << ": the deformation gradient has det F = " << F.determinant() << " (expected > 0)");
+    out.push_back(F);
+  }
+  const Mat3 F0inv = out.front().inverse();
+  for (Mat3& F : out) F = F * F0inv;
+  return out;
+}
+
 }  // namespace fe2dem

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/types.h"
+
 namespace fe2dem {
 
 class CsvTable {
@@ -42,5 +44,12 @@ class CsvTable {
 /// Decimals printed after the point ("0.0888" -> 4, "2432" -> 0): a printed value's
 /// rounding interval is +-0.5 10^-decimals.
 int printed_decimals(const std::string& text);
+
+/// A deformation history: columns F11 F12 ... F33 of every row, each relative to the first
+/// row's (F_k F_0^-1, so the first is the identity); other columns are ignored (e.g. a
+/// macro run's history.csv after its rows of one point). Throws naming the file, line and
+/// column of a cell that is not a number or of a det F <= 0, or when there are fewer than
+/// two rows.
+std::vector<Mat3> deformation_history(const CsvTable& t);
 
 }  // namespace fe2dem

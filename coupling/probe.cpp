@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "base/clock.h"
+#include "base/csv_table.h"
 #include "base/error.h"
 #include "micro/io/checkpoint.h"
 #include "base/hdf5_file.h"
@@ -39,7 +40,14 @@ namespace {
 ProbeSegment read_segment(InputMap& p) {
   ProbeSegment seg;
   seg.kind = p.choice("kind", {"isotropic", "oedometric", "triaxial", "simple_shear", "table"}, "oedometric");
-  if (seg.kind == "table") {
+  if (seg.kind == "table" && p.one_of({"F", "file"}) == "file") {
+    // A deformation history (e.g. a macro run's history.csv of one point): every row a step.
+    std::filesystem::path f = p.string("file");
+    if (f.is_relative()) f = std::filesystem::path(p.file()).parent_path() / f;
+    if (!std::filesystem::exists(f)) p.fail("file", "a CSV file with columns F11 ... F33 (" + f.string() + " does not exist)");
+    seg.table = deformation_history(CsvTable::read(f.string()));
+    seg.steps = int(seg.table.size()) - 1;
+  } else if (seg.kind == "table") {
     seg.table.push_back(Mat3::Identity());
     for (const auto& row : p.rows("F", std::vector<Dim>(9, dims::none))) {
       Mat3 F;

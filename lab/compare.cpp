@@ -116,6 +116,7 @@ ComparisonSpec read_comparison(const std::string& file, const std::vector<std::s
   ComparisonSpec spec;
   spec.file = file;
   spec.title = root.string("title");
+  spec.x_label = root.string("x_label", "strain");
   const std::string reference = root.string("reference");
   if (root.has("strains"))
     for (const std::string& t : root.strings("strains")) {

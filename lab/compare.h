@@ -58,13 +58,14 @@ struct ComparisonModel {
 
 struct ComparisonSpec {
   std::string file, title;
+  std::string x_label = "strain";  ///< what the curves' abscissa is (the figure's axis)
   std::vector<ComparisonModel> models;
   std::size_t reference = 0;
   std::vector<double> strains;
   int jobs = 0;
 };
 
-/// Reads a comparison file (docs/compare.md): `title`, `reference` (a model's name),
+/// Reads a comparison file (docs/compare.md): `title`, `x_label`, `reference` (a model's name),
 /// `strains`, `models: [{name, command: dem | macro | probe, deck, set, curve: {file, strain,
 /// stress, scale, strain_scale, where: {column, value}, pressure}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
 /// change the file's own values. Throws fe2dem::Error naming file, line, key and value.

@@ -48,8 +48,9 @@ std::vector<std::string> columns(const System& s) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) c.push_back("H" + std::to_string(i) + std::to_string(j) + "_m");
     // Engineering shear strains of the stage, F_ij + F_ji of F = H H_stage^-1 (the F that
-    // a cell stage's target gives: simple shear puts gamma in F_xz).
-    for (const char* c2 : {"stage_shear_strain_yz", "stage_shear_strain_xz", "stage_shear_strain_xy"}) c.push_back(c2);
+    // a cell stage's target gives: simple shear puts gamma in F_xz), and the stage's time.
+    for (const char* c2 : {"stage_shear_strain_yz", "stage_shear_strain_xz", "stage_shear_strain_xy", "stage_time_s"})
+      c.push_back(c2);
   }
   return c;
 }
@@ -84,6 +85,7 @@ std::vector<double> row(const System& s, const Measurement& m, int stage, double
       for (int j = 0; j < 3; ++j) r.push_back(s.cell->H()(i, j));
     const Mat3 F = s.cell->H() * s.cell->H_stage().inverse();
     for (const auto& [i, j] : {std::pair{1, 2}, std::pair{0, 2}, std::pair{0, 1}}) r.push_back(F(i, j) + F(j, i));
+    r.push_back(m.time - s.cell->stage_t0());
   }
   return r;
 }

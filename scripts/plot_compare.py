@@ -47,7 +47,7 @@ def main(d):
     ax[1].set_yscale("log")
     ax[1].set_ylim(bottom=1e-3)
     for a in ax[:2]:
-        a.set_xlabel("strain")
+        a.set_xlabel(s.get("x_label", "strain"))
         a.set_ylabel("stress, compression positive (MPa)")
     if paths:
         ax[2].set_xlabel("pressure p (MPa)")

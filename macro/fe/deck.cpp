@@ -349,6 +349,17 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
                 " s at " + std::to_string(d.drum->vibration_frequency) + " Hz)");
   st.finish();
 
+  if (root.has("history"))
+    for (InputMap& h : root.map_list("history")) {
+      HistoryPoint hp;
+      hp.name = h.string("name");
+      const std::vector<double> at = h.numbers("at", std::size_t(ms.dim), dims::length);
+      for (int i = 0; i < ms.dim; ++i) hp.at[i] = at[std::size_t(i)];
+      for (const HistoryPoint& o : d.history)
+        if (o.name == hp.name) h.fail("name", "a name no other history point has ('" + hp.name + "' is used twice)");
+      h.finish();
+      d.history.push_back(hp);
+    }
   d.petsc_options = root.string("petsc_options", "");
   d.initial_volume_fraction =
       root.optional_number("initial_volume_fraction", dims::none, Range::open(0, 1));

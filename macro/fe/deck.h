@@ -119,6 +119,13 @@ struct StepControl {
   std::optional<double> force_tolerance;
 };
 
+/// A point whose history the run records (history.csv): the cell whose reference centroid
+/// is nearest to `at`.
+struct HistoryPoint {
+  std::string name;
+  Vec3 at = Vec3::Zero();
+};
+
 struct MacroDeck {
   std::string file, title;
   MeshSpec mesh;
@@ -130,6 +137,7 @@ struct MacroDeck {
   StepControl steps;
   std::string petsc_options;
   std::optional<double> initial_volume_fraction;
+  std::vector<HistoryPoint> history;
   nlohmann::json echo;
 };
 

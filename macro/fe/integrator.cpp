@@ -159,6 +159,7 @@ std::vector<ElementIntegrator::CellIntegral> ElementIntegrator::cell_integrals()
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       const double w = mesh_.weight(k);
       ci.tau += resp_[k].P * F_[k].transpose() * w;
+      ci.F += F_[k] * w;
       ci.volume += F_[k].determinant() * w;
       ci.volume0 += w;
       ci.plastic_volumetric_strain += resp_[k].plastic_volumetric_strain * w;

@@ -52,6 +52,7 @@ class ElementIntegrator {
   /// integrals of the plastic volumetric strain and of the stored elastic energy.
   struct CellIntegral {
     Mat3 tau = Mat3::Zero();
+    Mat3 F = Mat3::Zero();  ///< the integral of F over the reference cell
     double volume = 0, volume0 = 0, plastic_volumetric_strain = 0, stored_energy = 0;
     int points = 0, linearised = 0;  ///< Gauss points, and those answered by linearisation
   };

@@ -109,6 +109,17 @@ class MacroJob {
   std::vector<double> curve_rows_;  ///< every row so far (they travel in checkpoints)
   std::vector<double> drum_rows_;   ///< and every row of drum_contact.csv
   std::vector<double> newton_rows_;  ///< and of newton.csv
+  /// The history points' cells: the owning rank, its local cell and the reference centroid.
+  struct HistoryCell {
+    int rank = -1, cell = -1;
+    Vec3 centroid = Vec3::Zero();
+  };
+  std::vector<HistoryCell> history_;
+  std::unique_ptr<CsvWriter> history_csv_;
+  std::vector<double> history_rows_;  ///< and of history.csv
+  static constexpr std::size_t kHistoryColumns = 25;
+  void locate_history();
+  void record_history(long step, double t);
   nlohmann::json last_;
   double t_ = 0, dt_ = 0, next_output_ = 0, eps_t_ = 0, peak_compression_ = 0;
   long total_iterations_ = 0, cutbacks_ = 0, steps_ = 0, attempts_ = 0;
@@ -160,7 +171,14 @@ void MacroJob::open_outputs() {
       drum_contact_ = std::make_unique<CsvWriter>(
           stage_dir_ / "drum_contact.csv",
           std::vector<std::string>{"step", "time", "X", "x", "height", "pressure_Pa", "shear_Pa", "slip"});
+    if (!deck_.history.empty())
+      history_csv_ = std::make_unique<CsvWriter>(
+          stage_dir_ / "history.csv",
+          std::vector<std::string>{"step", "time", "point", "X", "Y", "Z", "F11", "F12", "F13", "F21", "F22", "F23",
+                                   "F31", "F32", "F33", "sxx", "syy", "szz", "syz", "sxz", "sxy", "p", "q",
+                                   "eps_vol", "eps_vol_plastic"});
   }
+  locate_history();
   fields_ = std::make_unique<FieldWriter>(*solid_, stage_dir_ / "fields.h5", stage_dir_ / "fields.xmf",
                                           deck_.initial_volume_fraction, comm_,
                                           deck_.material->linearises());
@@ -228,6 +246,7 @@ void MacroJob::record(long step, double t, double dt, int its) {
     curve_->flush();
   }
   curve_rows_.insert(curve_rows_.end(), row.begin(), row.end());
+  record_history(step, t);
   peak_compression_ = std::max(peak_compression_, -S(dim - 1, dim - 1));
   last_ = {{"time", t},
            {"sigma_Pa", {S(0, 0), S(1, 1), S(2, 2), S(1, 2), S(0, 2), S(0, 1)}},
@@ -241,6 +260,64 @@ void MacroJob::record(long step, double t, double dt, int its) {
       rj[deck_.boundary[b].name] = {reac[b][0], reac[b][1], reac[b][2]};
   last_["reactions_N"] = rj;
   if (deck_.drum) last_["drum"] = drum;
+}
+
+// Each history point's cell: the nearest reference centroid over all ranks (ties: the
+// lowest rank).
+void MacroJob::locate_history() {
+  const std::vector<Vec3> centroids = solid_->cell_centroids();
+  for (const HistoryPoint& h : deck_.history) {
+    struct {
+      double d;
+      int rank;
+    } mine{1e300, rank_}, best{};
+    int cell = -1;
+    for (std::size_t c = 0; c < centroids.size(); ++c) {
+      const double d = (centroids[c] - h.at).norm();
+      if (d < mine.d) mine.d = d, cell = int(c);
+    }
+    MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
+    HistoryCell hc;
+    hc.rank = best.rank;
+    hc.cell = best.rank == rank_ ? cell : -1;
+    if (hc.cell >= 0) hc.centroid = centroids[std::size_t(cell)];
+    MPI_Bcast(hc.centroid.data(), 3, MPI_DOUBLE, hc.rank, comm_);
+    history_.push_back(hc);
+  }
+}
+
+// The history points' rows of this step: the cells' mean F and stress, gathered on rank 0
+// in the deck's order.
+void MacroJob::record_history(long step, double t) {
+  if (history_.empty()) return;
+  std::vector<double> mine;
+  bool any = false;
+  for (const HistoryCell& h : history_) any = any || h.rank == rank_;
+  if (any) {
+    const Solid::CellFields f = solid_->cell_fields();
+    for (std::size_t k = 0; k < history_.size(); ++k) {
+      const HistoryCell& h = history_[k];
+      if (h.rank != rank_) continue;
+      const std::size_t c = std::size_t(h.cell);
+      const double* sg = &f.sigma[6 * c];  // xx xy xz yy yz zz
+      std::vector<double> r = {double(step), t, double(k), h.centroid[0], h.centroid[1], h.centroid[2]};
+      r.insert(r.end(), f.F.begin() + long(9 * c), f.F.begin() + long(9 * c + 9));
+      for (double v : {sg[0], sg[3], sg[5], sg[4], sg[2], sg[1], f.p[c], f.q[c], f.eps_vol[c], f.eps_vol_plastic[c]})
+        r.push_back(v);
+      mine.insert(mine.end(), r.begin(), r.end());
+    }
+  }
+  std::vector<double> all = gather(mine, comm_);
+  if (!history_csv_) return;
+  std::vector<std::vector<double>> rows;
+  for (std::size_t i = 0; i + kHistoryColumns <= all.size(); i += kHistoryColumns)
+    rows.emplace_back(all.begin() + long(i), all.begin() + long(i + kHistoryColumns));
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
+  for (const auto& r : rows) {
+    history_csv_->row(r);
+    history_rows_.insert(history_rows_.end(), r.begin(), r.end());
+  }
+  history_csv_->flush();
 }
 
 void MacroJob::log_pass() const {
@@ -308,6 +385,7 @@ void MacroJob::checkpoint(const std::string& name) {
     g->write("curve", curve_rows_, cols_.size());
     if (deck_.drum) g->write("drum_contact", drum_rows_, kDrumColumns);
     g->write("newton", newton_rows_, kNewtonColumns);
+    if (!deck_.history.empty()) g->write("history", history_rows_, kHistoryColumns);
     g->write_string("deck", deck_.echo.dump());
     if (!counters.is_null()) g->write_string("material_counters", counters.dump());
   }
@@ -344,6 +422,7 @@ void MacroJob::restart() {
     rows = g->read_doubles("curve", cols_.size());
     if (deck_.drum) drum_rows_ = g->read_doubles("drum_contact", kDrumColumns);
     if (g->has("newton")) newton_rows_ = g->read_doubles("newton", kNewtonColumns);  // older checkpoints: none
+    if (!deck_.history.empty() && g->has("history")) history_rows_ = g->read_doubles("history", kHistoryColumns);
     if (g->has("material_counters")) counters = g->read_string("material_counters");
   }
   int len = static_cast<int>(refused.size());
@@ -372,6 +451,7 @@ void MacroJob::restart() {
   replay(curve_.get(), curve_rows_, cols_.size());
   replay(newton_.get(), newton_rows_, kNewtonColumns);
   replay(drum_contact_.get(), drum_rows_, kDrumColumns);
+  replay(history_csv_.get(), history_rows_, kHistoryColumns);
   if (passes_) passes_->load(g.get());
   // The frames the interrupted run wrote up to its checkpoint, from beside the checkpoint.
   std::string why;
@@ -552,6 +632,14 @@ nlohmann::json MacroJob::summary_json(double wall) {
         {"linear_iterations", solid_->linear_iterations()}}}};
   if (const nlohmann::json m = deck_.material->summary(prototypes_, comm_); m.is_object()) summary.update(m);
   if (passes_) summary["passes"] = passes_->summary();
+  if (!history_.empty()) {
+    nlohmann::json h = nlohmann::json::array();
+    for (std::size_t k = 0; k < history_.size(); ++k) {
+      const Vec3& c = history_[k].centroid;
+      h.push_back({{"point", k}, {"name", deck_.history[k].name}, {"cell_centroid_m", {c[0], c[1], c[2]}}});
+    }
+    summary["history"] = h;
+  }
   return summary;
 }
 

@@ -113,8 +113,11 @@ class Solid {
     std::vector<double> centroid, volume0;  ///< reference centroid (3 per cell) and volume
     std::vector<double> stored_energy;      ///< the cell's elastic energy (J; J/m in 2D), NaN if unknown
     std::vector<double> linearised_fraction;  ///< of the cell's Gauss points (adaptive FE2)
+    std::vector<double> F;  ///< 9 per cell (row-major): the mean deformation gradient over the reference cell
   };
   CellFields cell_fields() const;
+  /// Reference centroids of the local cells.
+  std::vector<Vec3> cell_centroids() const;
   /// Local cells' vertex points (closure order).
   const std::vector<PetscInt>& cell_vertices() const { return mesh_->cell_vertices(); }
   int nodes_per_cell() const { return mesh_->nodes_per_cell(); }

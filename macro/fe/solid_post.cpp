@@ -32,8 +32,8 @@ Solid::Averages Solid::averages() const {
   return a;
 }
 
-Solid::CellFields Solid::cell_fields() const {
-  CellFields f;
+std::vector<Vec3> Solid::cell_centroids() const {
+  std::vector<Vec3> out;
   const VertexCoordinates coords(mesh_->dm());
   const std::vector<PetscInt>& cv = mesh_->cell_vertices();
   const int nv = mesh_->nodes_per_cell();
@@ -41,8 +41,14 @@ Solid::CellFields Solid::cell_fields() const {
     Vec3 x = Vec3::Zero();
     for (int k = 0; k < nv; ++k)
       for (int i = 0; i < mesh_->dim(); ++i) x[i] += coords(cv[std::size_t(c * nv + k)])[i] / nv;
-    f.centroid.insert(f.centroid.end(), {x[0], x[1], x[2]});
+    out.push_back(x);
   }
+  return out;
+}
+
+Solid::CellFields Solid::cell_fields() const {
+  CellFields f;
+  for (const Vec3& x : cell_centroids()) f.centroid.insert(f.centroid.end(), {x[0], x[1], x[2]});
   for (const ElementIntegrator::CellIntegral& c : integrator_->cell_integrals()) {
     f.volume0.push_back(c.volume0);
     const Mat3 sig = c.tau / c.volume;
@@ -55,6 +61,8 @@ Solid::CellFields Solid::cell_fields() const {
     f.eps_vol_plastic.push_back(c.plastic_volumetric_strain / c.volume0);
     f.stored_energy.push_back(c.stored_energy);
     f.linearised_fraction.push_back(c.points > 0 ? double(c.linearised) / c.points : 0.0);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) f.F.push_back(c.F(i, j) / c.volume0);
   }
   return f;
 }

@@ -42,12 +42,18 @@ bool PeriodicCell::needs_stress() const {
 
 const Mat3& PeriodicCell::advance(double t, double dt, const Mat3& stress) {
   Mat3 L = control_.velocity_gradient;
-  if (control_.target_F) {
-    // Linear path F(s) = I + (s / T) (F_target - I) relative to the stage start; the
-    // L that carries H from F(t) H_stage to F(t + dt) H_stage exactly.
+  if (control_.target_F || !control_.F_table.empty()) {
+    // Linear path F(s) = I + (s / T) (F_target - I) relative to the stage start, or the
+    // table's rows joined linearly; the L that carries H from F(t) H_stage to
+    // F(t + dt) H_stage exactly.
     const auto F_at = [&](double s) {
       const double f = std::clamp(s / control_.duration, 0.0, 1.0);
-      return Mat3(Mat3::Identity() + f * (*control_.target_F - Mat3::Identity()));
+      if (control_.target_F) return Mat3(Mat3::Identity() + f * (*control_.target_F - Mat3::Identity()));
+      const std::vector<Mat3>& tab = control_.F_table;
+      const double x = f * double(tab.size() - 1);
+      const std::size_t i = std::min(tab.size() - 2, std::size_t(x));
+      const double w = x - double(i);
+      return Mat3((1 - w) * tab[i] + w * tab[i + 1]);
     };
     const Mat3 Fa = F_at(t - t0_), Fb = F_at(t + dt - t0_);
     L = (Fb * Fa.inverse() - Mat3::Identity()) / dt;

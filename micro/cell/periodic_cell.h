@@ -8,6 +8,7 @@
 // Particles stream affinely with the cell (x' = L x + u, u the fluctuating velocity).
 #include <array>
 #include <optional>
+#include <vector>
 
 #include "base/types.h"
 
@@ -17,7 +18,10 @@ namespace fe2dem {
 struct CellControl {
   Mat3 velocity_gradient = Mat3::Zero();  ///< prescribed L, 1/s (used where not servoed)
   std::optional<Mat3> target_F;           ///< F reached at the stage end (relative to its start)
-  double duration = 0;                    ///< stage duration, s (for target_F)
+  /// Or a deformation history: F (relative to the stage start; the identity first) at equal
+  /// fractions of the stage, followed piecewise linearly.
+  std::vector<Mat3> F_table;
+  double duration = 0;                    ///< stage duration, s (for target_F and F_table)
   std::array<std::array<bool, 3>, 3> servo{};  ///< components under stress control
   Mat3 target_stress = Mat3::Zero();      ///< Cauchy, tension positive, Pa
   double servo_rate = 0;                  ///< largest strain rate of a servoed component, 1/s

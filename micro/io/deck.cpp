@@ -127,16 +127,19 @@ void read_stage_species(InputMap& m, ContactLaw& particle, ContactLaw& wall) {
   m.finish();
 }
 
+std::filesystem::path readable_file(InputMap& m, const std::string& key, const std::string& what);
+
 CellControl read_cell(InputMap& m, double duration) {
   CellControl c;
   c.duration = duration;
-  if (m.has("velocity_gradient") && m.has("F"))
-    m.fail_here("give either velocity_gradient or F, not both");
+  if (int(m.has("velocity_gradient")) + int(m.has("F")) + int(m.has("F_table")) > 1)
+    m.fail_here("give one of velocity_gradient, F and F_table");
   if (m.has("velocity_gradient")) c.velocity_gradient = m.matrix("velocity_gradient", dims::rate);
   if (m.has("F")) {
     c.target_F = m.matrix("F", dims::none);
     if (c.target_F->determinant() <= 0) m.fail("F", "a deformation gradient with det F > 0");
   }
+  if (m.has("F_table")) c.F_table = deformation_history(CsvTable::read(readable_file(m, "F_table", "CSV file").string()));
   if (auto s = m.optional_map("stress")) {
     // Components under servo control: Cauchy stress, tension positive (xx, yy, ...).
     const char* names[3][3] = {{"xx", "xy", "xz"}, {"yx", "yy", "yz"}, {"zx", "zy", "zz"}};

@@ -113,6 +113,33 @@ path: {kind: triaxial, strain: 0.05, steps: 5, lateral_stress: 2.0e5}
   EXPECT_GT(r.at(5, "plastic_volumetric_strain"), r.at(0, "plastic_volumetric_strain"));
 }
 
+// A table segment from a CSV file (a macro run's history.csv of one point, say): every row
+// a step, F relative to the first row.
+TEST(Probe, ATableSegmentFromAFileIsRelativeToItsFirstRow) {
+  const fs::path d = scratch("table_file");
+  std::ofstream(d / "h.csv") << "step,F11,F12,F13,F21,F22,F23,F31,F32,F33,p\n"
+                                "0,1,0,0,0,1,0,0,0,0.9,1\n1,1,0,0.09,0,1,0,0,0,0.9,1\n2,1,0,0.09,0,1,0,0,0,0.81,1\n";
+  std::ofstream(d / "probe.yaml") << "material: {model: elastic, E: 1.0e7, nu: 0.25}\n"
+                                     "path: {kind: table, file: h.csv}\n";
+  run_probe(load_probe_deck((d / "probe.yaml").string()), d / "out", nullptr);
+  const CsvTable t = CsvTable::read((d / "out/probe.csv").string());
+  ASSERT_EQ(t.rows().size(), 3u);
+  const auto at = [&](std::size_t r, const char* c) { return std::stod(t.cell(t.rows()[r], t.column(c))); };
+  EXPECT_NEAR(at(1, "F13"), 0.1, 1e-14);
+  EXPECT_NEAR(at(1, "F33"), 1, 1e-14);
+  EXPECT_NEAR(at(2, "F13"), 0.1, 1e-14);
+  EXPECT_NEAR(at(2, "F33"), 0.9, 1e-14);
+  std::ofstream(d / "bad.csv") << "F11,F12,F13,F21,F22,F23,F31,F32,F33\n1,0,0,0,1,0,0,0,1\n1,0,0,0,1,0,0,0,-1\n";
+  std::ofstream(d / "probe.yaml") << "material: {model: elastic, E: 1.0e7, nu: 0.25}\n"
+                                     "path: {kind: table, file: bad.csv}\n";
+  try {
+    (void)load_probe_deck((d / "probe.yaml").string());
+    ADD_FAILURE() << "a history with det F < 0 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Probe, ADeckWithTwoPointsOrAnRveCheckOnAMaterialIsRefused) {
   const fs::path d = scratch("bad");
   const auto refused = [&](const std::string& text, const std::string& needle) {

@@ -37,14 +37,14 @@ fs::path run_ranks(int n, const std::string& example, const std::string& sets) {
   return out;
 }
 
-/// Compares the curves of two runs: every column but the iteration counts to `rtol` of
-/// the run's largest force / stress (or of the value itself).
-void expect_same_curves(const fs::path& a, const fs::path& b, double rtol) {
+/// Compares the curves of two runs (`file`: curve.csv or history.csv): every column but the
+/// iteration counts to `rtol` of the run's largest force / stress (or of the value itself).
+void expect_same_curves(const fs::path& a, const fs::path& b, double rtol, const std::string& file = "curve.csv") {
   std::ifstream sb(b / "summary.json");
   ASSERT_TRUE(sb.good());
   EXPECT_EQ(nlohmann::json::parse(sb)["mesh"]["ranks"].get<int>(), 2);
-  const fe2dem::CsvTable ta = fe2dem::CsvTable::read((a / "curve.csv").string());
-  const fe2dem::CsvTable tb = fe2dem::CsvTable::read((b / "curve.csv").string());
+  const fe2dem::CsvTable ta = fe2dem::CsvTable::read((a / file).string());
+  const fe2dem::CsvTable tb = fe2dem::CsvTable::read((b / file).string());
   ASSERT_EQ(ta.header(), tb.header());
   ASSERT_EQ(ta.rows().size(), tb.rows().size());
   // Scales: the largest force and the largest stress of the run (components that vanish by
@@ -61,7 +61,7 @@ void expect_same_curves(const fs::path& a, const fs::path& b, double rtol) {
       if (is_force(ta.header()[j])) fmax = std::max(fmax, v);
       if (is_stress(ta.header()[j])) smax = std::max(smax, v);
     }
-  ASSERT_GT(fmax, 0);
+  if (file == "curve.csv") ASSERT_GT(fmax, 0);
   ASSERT_GT(smax, 0);
   for (std::size_t j = 0; j < ta.header().size(); ++j) {
     const std::string& c = ta.header()[j];
@@ -77,9 +77,12 @@ void expect_same_curves(const fs::path& a, const fs::path& b, double rtol) {
 }
 
 TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
-  const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5";
+  // History points at opposite corners: their cells on different ranks.
+  const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 "
+                           "--set 'history=[{name: a, at: [0, 0, 0]}, {name: b, at: [9, 9, 9]}]'";
   const fs::path a = run_ranks(1, "macro_tilted_platen", sets), b = run_ranks(2, "macro_tilted_platen", sets);
   expect_same_curves(a, b, 1e-8);
+  expect_same_curves(a, b, 1e-8, "history.csv");
   fs::remove_all(a);
   fs::remove_all(b);
 }

@@ -11,6 +11,7 @@
 
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
+#include "base/csv_table.h"
 #include "base/error.h"
 #include "base/hdf5_file.h"
 #include "tests/macro/fe/macro_helpers.h"
@@ -33,7 +34,8 @@ nlohmann::json run(const std::vector<std::string>& sets, const fs::path& out,
 TEST(MacroRun, RestartContinuesBitForBit) {
   const fs::path d = test::scratch("restart");
   const std::vector<std::string> sets = {"mesh.box.cells=[3,3,2]", "steps.end_time=0.6",
-                                         "steps.checkpoint_every=4"};
+                                         "steps.checkpoint_every=4",
+                                         "history=[{name: corner, at: [0, 0, 0]}, {name: far, at: [9, 9, 9]}]"};
   run(sets, d / "full");
   ASSERT_TRUE(fs::exists(d / "full/checkpoint_000004.h5"));
   // A killed run's staging folder in the restarted run's DIR goes once the run commits.
@@ -43,6 +45,7 @@ TEST(MacroRun, RestartContinuesBitForBit) {
   run(sets, d / "restarted", d / "full/checkpoint_000004.h5");
   EXPECT_EQ(test::slurp(d / "full/curve.csv"), test::slurp(d / "restarted/curve.csv"));
   EXPECT_EQ(test::slurp(d / "full/newton.csv"), test::slurp(d / "restarted/newton.csv"));  // the whole record
+  EXPECT_EQ(test::slurp(d / "full/history.csv"), test::slurp(d / "restarted/history.csv"));
   EXPECT_FALSE(fs::exists(stale));
   // Another deck cannot continue it (the key and both values named); a later end time can.
   try {
@@ -78,6 +81,40 @@ TEST(MacroRun, CutBacksRecoverFromFailedSolves) {
   const nlohmann::json r = run(small, d / "small");
   const double pa = s["final"]["p_Pa"].get<double>(), pb = r["final"]["p_Pa"].get<double>();
   EXPECT_NEAR(pa, pb, 0.01 * pb);
+}
+
+// History points: the cell whose reference centroid is nearest, its mean F and stress at
+// every step. In the thesis's mold (two cells, the top pressed down and released) each
+// cell's F is diag(1, 1, 1 + u_top / h) and its stress that of the curve.
+TEST(MacroRun, HistoryPointsRecordTheirCellsDeformationAndStress) {
+  const fs::path d = test::scratch("history");
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  const nlohmann::json s = run_macro(
+      load_macro_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/thesis/camclay_one_element.yaml",
+                      {"mesh.box.cells=[1,1,2]", "steps.end_time=1.5",
+                       "history=[{name: upper, at: [0.02, 0.03, 0.09]}, {name: lower, at: [0.05, 0.05, 0.01]}]"}),
+      opt, PETSC_COMM_WORLD);
+  ASSERT_EQ(s["history"].size(), 2u);
+  EXPECT_EQ(s["history"][0]["name"], "upper");
+  EXPECT_NEAR(s["history"][0]["cell_centroid_m"][2].get<double>(), 0.075, 1e-12);
+  EXPECT_NEAR(s["history"][1]["cell_centroid_m"][2].get<double>(), 0.025, 1e-12);
+  const CsvTable curve = CsvTable::read((d / "out/curve.csv").string());
+  const CsvTable hist = CsvTable::read((d / "out/history.csv").string());
+  ASSERT_EQ(hist.rows().size(), 2 * curve.rows().size());
+  const auto num = [](const CsvTable& t, std::size_t r, const std::string& c) {
+    return std::stod(t.cell(t.rows()[r], t.column(c)));
+  };
+  for (std::size_t r = 0; r < curve.rows().size(); ++r)
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::size_t h = 2 * r + k;
+      EXPECT_EQ(num(hist, h, "point"), double(k));
+      EXPECT_EQ(num(hist, h, "step"), num(curve, r, "step"));
+      EXPECT_NEAR(num(hist, h, "F33"), 1 + num(curve, r, "top_uz") / 0.1, 1e-12);
+      for (const char* c : {"F11", "F22"}) EXPECT_NEAR(num(hist, h, c), 1, 1e-12) << c;
+      for (const char* c : {"F12", "F13", "F23", "F31"}) EXPECT_NEAR(num(hist, h, c), 0, 1e-12) << c;
+      EXPECT_NEAR(num(hist, h, "szz"), num(curve, r, "szz"), 1e-6 * std::abs(num(curve, r, "szz")) + 1e-6);
+    }
 }
 
 void expect_refused(const std::string& text, const std::string& needle) {
@@ -119,6 +156,10 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
   // An included material file must exist, and stand alone.
   expect_refused(mesh + "material: {include: nowhere.yaml}\n" + bc + steps, "material.include");
 
+  const std::string elastic = "material: {model: elastic, E: 1, nu: 0}\n";
+  expect_refused(mesh + elastic + bc + steps + "history: [{name: a, at: [0, 0, 0]}, {name: a, at: [1, 1, 1]}]\n",
+                 "used twice");
+  expect_refused(mesh + elastic + bc + steps + "history: [{name: a, at: [0, 0]}]\n", "history[0].at");
   expect_refused("mesh: {gmsh: {file: nowhere.msh}}\nmaterial: {model: elastic, E: 1, nu: 0}\n" + bc + steps,
                  "nowhere.msh");
   expect_refused(mesh + "material: {model: elastic, E: 1, nu: 0}\nboundary:\n  - {name: b, where: {w: min}, displacement: {z: 0}}\n" + steps,

@@ -391,8 +391,9 @@ using test::DeckTest;
 // An override one past the end of a list appends an entry (a stage here); further is
 // refused with the list's length. A periodic run records each stage's engineering shear
 // strains from its cell: at the end of a simple-shear stage its gamma, and in the next
-// stage the strains since that stage's start.
-TEST_F(DeckTest, AnAppendedStageShearsThePeriodicCellByItsTarget) {
+// stage the strains since that stage's start. A stage can follow a deformation history
+// from a CSV file instead of a target.
+TEST_F(DeckTest, PeriodicStagesFollowATargetOrAHistoryAndRecordTheirShear) {
   const std::string deck = write("p.yaml", R"(units: {system: thesis, time_unit: 1.0}
 species:
   particle:
@@ -432,6 +433,29 @@ run: {dt: 1.0e-4, record_every: 10}
   EXPECT_NEAR(xz_end_of_shear, 0.1, 1e-12);
   EXPECT_NEAR(yz_end, 0.05, 1e-12);
   EXPECT_NEAR(xz_end, 0.0, 1e-12);
+
+  // A deformation history from a file (F relative to its first row, which here is a
+  // pre-stretch), followed piecewise linearly over the stage: a shear out and back, then a
+  // compaction; the shear strain at the middle row and at the end, the height at the end.
+  write("path.csv", "# a history\ntime,F11,F12,F13,F21,F22,F23,F31,F32,F33\n"
+                    "0,1,0,0,0,1,0,0,0,1.1\n1,1,0,0.11,0,1,0,0,0,1.1\n2,1,0,0,0,1,0,0,0,1.045\n");
+  const nlohmann::json h =
+      run(deck, "table", "", {"stages[1].cell={F_table: path.csv}", "stages[1].duration=0.02"});
+  const CsvTable th = CsvTable::read((dir_ / "table" / "timeseries.csv").string());
+  const int tc = th.column("time_s"), hz = th.column("H22_m");
+  double t0 = NAN, t1 = NAN, h0 = NAN, gamma_mid = NAN, gamma_end = NAN, h_end = NAN;
+  for (const auto& r : th.rows()) {
+    if (std::stoi(th.cell(r, st)) == 0) t0 = std::stod(th.cell(r, tc)), h0 = std::stod(th.cell(r, hz));
+    if (std::stoi(th.cell(r, st)) != 1) continue;
+    const double t = std::stod(th.cell(r, tc));
+    if (std::isnan(t1)) t1 = t;
+    if (std::abs(t - t0 - 0.01) < 1e-9) gamma_mid = std::stod(th.cell(r, xz));
+    gamma_end = std::stod(th.cell(r, xz)), h_end = std::stod(th.cell(r, hz));
+  }
+  EXPECT_NEAR(gamma_mid, 0.1, 1e-9);  // F13 = 0.11 / 1.1 relative to the first row
+  EXPECT_NEAR(gamma_end, 0.0, 1e-12);
+  EXPECT_NEAR(h_end / h0, 0.95, 1e-12);
+  EXPECT_EQ(h["stages"].size(), 2u);
 }
 
 }  // namespace
