@@ -155,7 +155,6 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   OutputDir out(out_dir);
   std::unique_ptr<MaterialPoint> point;
   bool prepared_here = false;
-  std::string what;
   if (deck.rve) {
     const RveSpec& spec = *deck.rve;
     prepared_here = !spec.sample;
@@ -168,7 +167,8 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   }
   // The DEM RVE's own records (network, DEM steps), also for `material: {model: dem_rve}`.
   DemRve* rve = dynamic_cast<DemRve*>(point.get());
-  what = rve ? "DEM RVE, tangent " + std::string(tangent_name(rve->settings().tangent)) : deck.material->name();
+  const std::string what =
+      rve ? "DEM RVE, tangent " + std::string(tangent_name(rve->settings().tangent)) : deck.material->name();
   const ProbePath& path = deck.path;
   if (log) {
     *log << "[probe] " << deck.file << ": " << what << "; " << path.segments.size() << " segment(s):";
