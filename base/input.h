@@ -54,8 +54,8 @@ void refuse_duplicate_keys(const YAML::Node& n, const std::string& file);
 class InputMap {
  public:
   /// Parses `file`, then applies overrides "a.b[2].c=VALUE" (VALUE is YAML; "a.b[N]=VALUE"
-  /// with N the list's length appends an entry) and then the typed ones; throws fe2dem::Error on unreadable or malformed YAML or an override that
-  /// does not fit.
+  /// with N the list's length appends an entry) and then the typed ones; throws
+  /// fe2dem::Error on unreadable or malformed YAML or an override that does not fit.
   static InputMap load(const std::string& file, const std::vector<std::string>& overrides = {},
                        const std::vector<InputOverride>& typed = {});
   InputMap(YAML::Node node, std::string file, std::string path, nlohmann::json* echo);
