@@ -228,7 +228,10 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
                                    const std::filesystem::path& porous_hardening_csv) {
   require_rows(r, 4, "the hydrostatic");
   const auto eps = r.column("stage_volumetric_strain");
-  const auto p = r.column("mean_wall_stress_Pa");
+  // The walls' mean stress; in a periodic cell the particles' (Love-Weber) pressure.
+  const auto& cols = r.columns();
+  const bool walls = std::find(cols.begin(), cols.end(), "mean_wall_stress_Pa") != cols.end();
+  const auto p = r.column(walls ? "mean_wall_stress_Pa" : "pressure_Pa");
   const std::size_t n = eps.size(), peak = argmax(eps);
   const double p0 = p.front();
 
@@ -271,7 +274,6 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
                          {"tensile_limit_at_search_bound", f.at_bound},
                          {"rms_ln_volume", f.rms_ln_volume},
                          {"unloading_rows", f.rows}};
-    const auto& cols = r.columns();
     if (std::find(cols.begin(), cols.end(), "volume_fraction") != cols.end()) {
       const double e0 = 1 / r.column("volume_fraction").front() - 1;
       pj["e0"] = e0;

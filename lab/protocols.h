@@ -21,7 +21,8 @@ namespace fe2dem {
 /// the named results for summary.json.
 nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::path& csv);
 
-/// Hydrostatic compression by the six walls. Writes `csv` (p vs eps_vol and the plastic
+/// Hydrostatic compression by the six walls (their mean stress), or of a periodic cell (the
+/// particles' Love-Weber pressure). Writes `csv` (p vs eps_vol and the plastic
 /// part) and `hardening_csv` (Table 7 form: point, eps_vol_pl, p_c_Pa, plus eps_vol) with
 /// `points` rows equally spaced in plastic volumetric strain on the loading branch. With an
 /// unloading branch it also fits porous elasticity to it (fit_porous_unloading) and, when

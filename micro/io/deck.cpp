@@ -463,8 +463,8 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
     }
     spec.analysis = st.choice("analysis", {"none", "compaction", "hydrostatic", "triaxial"}, "none");
     if (spec.analysis == "none") spec.analysis.clear();
-    if (!spec.analysis.empty() && !s.walls)
-      st.fail("analysis", "none for a periodic cell (the analyses read wall stresses)");
+    if (!spec.analysis.empty() && spec.analysis != "hydrostatic" && !s.walls)
+      st.fail("analysis", "none or hydrostatic for a periodic cell (compaction and triaxial read wall stresses)");
     if (spec.analysis == "hydrostatic")
       spec.hardening_points = static_cast<int>(st.integer("hardening_points", 2, 1000, 11));
     if (auto w = st.optional_map("walls")) {
