@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -514,6 +515,15 @@ std::vector<std::vector<double>> InputMap::rows(const std::string& key,
 
 bool InputMap::is_scalar(const std::string& key) const { return child(key).IsScalar(); }
 bool InputMap::is_list(const std::string& key) const { return child(key).IsSequence(); }
+
+std::filesystem::path InputMap::readable_file(const std::string& key, const std::string& what) {
+  std::filesystem::path path = string(key);
+  if (path.is_relative()) path = std::filesystem::path(file()).parent_path() / path;
+  if (!std::ifstream(path))
+    fail(key, "a readable " + what + " (" + path.string() +
+                  " cannot be opened; a relative path is taken from the deck's folder)");
+  return path;
+}
 
 Mat3 InputMap::matrix(const std::string& key, Dim d) {
   const YAML::Node c = child(key);

@@ -6,6 +6,7 @@
 // included) is echoed into a JSON tree, so a run can record the deck as it understood it.
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -93,6 +94,10 @@ class InputMap {
   bool is_scalar(const std::string& key) const;
   /// Whether `key` holds a list.
   bool is_list(const std::string& key) const;
+  /// The file `key` names, a relative path taken from the folder of the file the key is
+  /// in; refused naming the key and the path looked at when it cannot be opened (`what`:
+  /// "CSV file", "sample file", ...).
+  std::filesystem::path readable_file(const std::string& key, const std::string& what);
   /// A 3x3 matrix given as [[a,b,c],[d,e,f],[g,h,i]].
   Mat3 matrix(const std::string& key, Dim d);
   /// The name of the only key present among `keys` (error when none or several).

@@ -42,10 +42,7 @@ ProbeSegment read_segment(InputMap& p) {
   seg.kind = p.choice("kind", {"isotropic", "oedometric", "triaxial", "simple_shear", "table"}, "oedometric");
   if (seg.kind == "table" && p.one_of({"F", "file"}) == "file") {
     // A deformation history (e.g. a macro run's history.csv of one point): every row a step.
-    std::filesystem::path f = p.string("file");
-    if (f.is_relative()) f = std::filesystem::path(p.file()).parent_path() / f;
-    if (!std::filesystem::exists(f)) p.fail("file", "a CSV file with columns F11 ... F33 (" + f.string() + " does not exist)");
-    seg.table = deformation_history(CsvTable::read(f.string()));
+    seg.table = deformation_history(CsvTable::read(p.readable_file("file", "CSV file (columns F11 ... F33)").string()));
     seg.steps = int(seg.table.size()) - 1;
   } else if (seg.kind == "table") {
     seg.table.push_back(Mat3::Identity());

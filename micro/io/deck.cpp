@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <numbers>
@@ -127,8 +126,6 @@ void read_stage_species(InputMap& m, ContactLaw& particle, ContactLaw& wall) {
   m.finish();
 }
 
-std::filesystem::path readable_file(InputMap& m, const std::string& key, const std::string& what);
-
 CellControl read_cell(InputMap& m, double duration) {
   CellControl c;
   c.duration = duration;
@@ -139,7 +136,7 @@ CellControl read_cell(InputMap& m, double duration) {
     c.target_F = m.matrix("F", dims::none);
     if (c.target_F->determinant() <= 0) m.fail("F", "a deformation gradient with det F > 0");
   }
-  if (m.has("F_table")) c.F_table = deformation_history(CsvTable::read(readable_file(m, "F_table", "CSV file").string()));
+  if (m.has("F_table")) c.F_table = deformation_history(CsvTable::read(m.readable_file("F_table", "CSV file").string()));
   if (auto s = m.optional_map("stress")) {
     // Components under servo control: Cauchy stress, tension positive (xx, yy, ...).
     const char* names[3][3] = {{"xx", "xy", "xz"}, {"yx", "yy", "yz"}, {"zx", "zy", "zz"}};
@@ -242,17 +239,6 @@ void generate_sample(InputMap& g, System& s, std::uint64_t& seed_out) {
   }
 }
 
-// The file a key names, a relative path taken from the deck's folder; refused naming the
-// key and the path looked at when it cannot be opened.
-std::filesystem::path readable_file(InputMap& m, const std::string& key, const std::string& what) {
-  std::filesystem::path path = m.string(key);
-  if (path.is_relative()) path = std::filesystem::path(m.file()).parent_path() / path;
-  if (!std::ifstream(path))
-    m.fail(key, "a readable " + what + " (" + path.string() +
-                    " cannot be opened; a relative path is taken from the deck's folder)");
-  return path;
-}
-
 // A packing whose particles lie on top of each other (radii or positions in other units,
 // a file written twice over) would make the neighbour list quadratic in their number: the
 // pairs within contact reach are counted from a binning (linear in the particles) and the
@@ -307,7 +293,7 @@ void check_pair_count(InputMap& sample, const Particles& P, const std::string& f
 // file has the velocity columns vx_m_s,vy_m_s,vz_m_s and/or the angular-velocity columns
 // wx_rad_s,wy_rad_s,wz_rad_s (each triple all or none).
 void read_particles_csv(InputMap& sample, System& s) {
-  const std::filesystem::path path = readable_file(sample, "particles", "CSV file");
+  const std::filesystem::path path = sample.readable_file("particles", "CSV file");
   const CsvTable t = CsvTable::read(path.string());
   const int ix[4] = {t.column("x_m"), t.column("y_m"), t.column("z_m"), t.column("radius_m")};
   // An optional triple of columns: the indices, or none when the header has none of them.
@@ -388,7 +374,7 @@ Deck load_deck(const std::string& file, const std::vector<std::string>& override
   const std::string kind = boundary.one_of({"walls", "periodic"});
   auto bmap = boundary.map(kind);
   if (source == "from") {
-    d.sample_from = readable_file(sample, "from", "sample file").string();
+    d.sample_from = sample.readable_file("from", "sample file").string();
     if (bmap.has("box") || bmap.has("H"))
       bmap.fail_here("the geometry comes from the sample file '" + *d.sample_from +
                      "'; remove box/H here");
