@@ -2,7 +2,7 @@
 // `fe2dem compare STUDY.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`: one load
 // path in several models (dem or macro runs as child processes, apps/cases.h), their
 // curves compared with a reference model's (lab/compare.h): DIR/comparison.csv,
-// DIR/curves.csv and DIR/summary.json.
+// DIR/curves.csv, DIR/summary.json and, for load-unload cycles, DIR/comparison_branches.csv.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -55,14 +55,43 @@ int compare(const std::vector<std::string>& args) {
                       {"overrides", m.run.overrides}, {"folder", "cases/" + runs[k].name},
                       {"curve", {{"file", m.curve.file}, {"strain", m.curve.strain}, {"stress", m.curve.stress},
                                  {"scale", m.curve.scale}, {"strain_scale", m.curve.strain_scale},
-                                 {"pressure", m.curve.pressure},
+                                 {"pressure", m.curve.pressure}, {"rebase", m.curve.rebase},
                                  {"where", m.curve.where_column.empty()
                                                ? nlohmann::json()
                                                : nlohmann::json{{"column", m.curve.where_column},
-                                                                {"value", m.curve.where_value}}}}},
+                                                                {m.curve.where_from ? "from" : "value",
+                                                                 m.curve.where_value}}}}},
                       {"elapsed_s", done[k].seconds}});
   }
-  const nlohmann::json table = compare_curves(names, curves, spec.reference, spec.strains);
+  nlohmann::json table;
+  if (spec.cycles_reversal <= 0) {
+    table = compare_curves(names, curves, spec.reference, spec.strains);
+  } else {
+    // Cycles: the loading metrics on the first branch (the virgin loading), then the branches.
+    const nlohmann::json cyc = compare_cycles(names, curves, spec.reference, spec.cycles_reversal);
+    std::vector<Curve> first = curves;
+    for (std::size_t k = 0; k < first.size(); ++k) {
+      const std::size_t end = cyc[k]["turning_rows"][1].get<std::size_t>() + 1;
+      first[k].strain.resize(end);
+      first[k].stress.resize(end);
+      if (!first[k].pressure.empty()) first[k].pressure.resize(end);
+    }
+    table = compare_curves(names, first, spec.reference, spec.strains);
+    for (std::size_t k = 0; k < table.size(); ++k) table[k]["branches"] = cyc[k]["branches"];
+    // One row per branch of every model (the loops' columns on the reloadings that close one).
+    std::ofstream csv(dir.path("comparison_branches.csv"));
+    csv << "model,branch,direction,stress_from_MPa,stress_to_MPa,strain_from,strain_to,strain_change,"
+           "secant_modulus_MPa,loop_work_kJ_per_m3,ratchet_strain,strain_change_vs_reference,"
+           "rms_shape_over_reference_change\n";
+    for (const auto& r : table)
+      for (const auto& b : r["branches"])
+        csv << r["name"].get<std::string>() << "," << b["branch"].get<int>() << ","
+            << b["direction"].get<std::string>() << "," << cell(b["stress_from_Pa"], 1e-6) << ","
+            << cell(b["stress_to_Pa"], 1e-6) << "," << cell(b["strain_from"]) << "," << cell(b["strain_to"]) << ","
+            << cell(b["strain_change"]) << "," << cell(b["secant_modulus_Pa"], 1e-6) << ","
+            << cell(b["loop_work_J_per_m3"], 1e-3) << "," << cell(b["ratchet_strain"]) << ","
+            << cell(b["strain_change_vs_reference"]) << "," << cell(b["rms_shape_over_reference_change"]) << "\n";
+  }
   const bool ratios = std::any_of(curves.begin(), curves.end(), [](const Curve& c) { return !c.pressure.empty(); });
   {
     // The curves as compared (what the figure draws).
@@ -91,7 +120,9 @@ int compare(const std::vector<std::string>& args) {
   }
   write_json(dir.path("summary.json"),
              {{"fe2dem_version", FE2DEM_VERSION}, {"study_file", j.input}, {"title", spec.title}, {"x_label", spec.x_label},
-              {"reference", spec.models[spec.reference].name}, {"strains", spec.strains}, {"models", models},
+              {"reference", spec.models[spec.reference].name}, {"strains", spec.strains},
+              {"cycles_reversal", spec.cycles_reversal > 0 ? nlohmann::json(spec.cycles_reversal) : nlohmann::json()},
+              {"models", models},
               {"table", table}, {"jobs", jobs}, {"elapsed_s", seconds_since(t0)}});
   dir.commit();
   if (!j.quiet) {
@@ -107,8 +138,20 @@ int compare(const std::vector<std::string>& args) {
       if (ratios) std::printf(" %9s", cell(r.value("stress_over_pressure_at_strain_max", nlohmann::json())).c_str());
       std::printf("\n");
     }
-    std::printf("[compare] stresses in MPa; table %s/comparison.csv, curves.csv, summary.json (%.0f s)\n", j.out.c_str(),
-                seconds_since(t0));
+    if (spec.cycles_reversal > 0) {
+      std::printf("[compare] branches (strain change; loop work kJ/m3, ratchet strain on the reloadings):\n");
+      for (const auto& r : table) {
+        std::printf("%-34s", r["name"].get<std::string>().c_str());
+        for (const auto& b : r["branches"]) {
+          std::printf(" %s", cell(b["strain_change"]).c_str());
+          if (b["ratchet_strain"].is_number())
+            std::printf(" (%s, %s)", cell(b["loop_work_J_per_m3"], 1e-3).c_str(), cell(b["ratchet_strain"]).c_str());
+        }
+        std::printf("\n");
+      }
+    }
+    std::printf("[compare] stresses in MPa; table %s/comparison.csv%s, curves.csv, summary.json (%.0f s)\n",
+                j.out.c_str(), spec.cycles_reversal > 0 ? ", comparison_branches.csv" : "", seconds_since(t0));
   }
   return 0;
 }

@@ -18,7 +18,7 @@ Mat3 ProbeSegment::F(int k) const {
   const double s = strain * double(k) / double(steps);
   Mat3 F = Mat3::Identity();
   if (kind == "isotropic") {
-    F *= 1 - s;
+    if (pressure == 0) F *= 1 - s;  // under pressure control the stretch is solved for
   } else if (kind == "oedometric" || kind == "triaxial") {
     F(2, 2) = 1 - s;
   } else if (kind == "simple_shear") {
@@ -54,7 +54,10 @@ ProbeSegment read_segment(InputMap& p) {
     }
     seg.steps = int(seg.table.size()) - 1;
   } else {
-    seg.strain = p.number("strain", dims::none, Range::open(-0.9, 0.9));
+    if (seg.kind == "isotropic" && p.one_of({"strain", "pressure"}) == "pressure")
+      seg.pressure = p.number("pressure", dims::stress, Range::positive());
+    else
+      seg.strain = p.number("strain", dims::none, Range::open(-0.9, 0.9));
     seg.steps = int(p.integer("steps", 1, 100000));
   }
   if (seg.kind == "triaxial")
@@ -225,40 +228,48 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
     return slope;
   };
 
+  // Isotropic stress control: F = lambda F_base with the mean Cauchy stress at `target`;
+  // Newton on lambda from its current value, dp/dlambda = -(1 / (3 lambda)) sum_ab c_aa,bb
+  // (the spatial tangent at G = (dlambda / lambda) I). Returns the iterations.
+  const auto isotropic_control = [&](double target, double scale, const Mat3& F_base, double& lambda,
+                                     const std::string& where) {
+    for (int its = 0;; ++its) {
+      const Mat3 Fk = lambda * F_base;
+      r = timed_trial(Fk);
+      const double p = -cauchy(r.P, Fk).trace() / 3;
+      if (std::abs(p - target) <= control_tol * scale) return its;
+      FE2DEM_CHECK(its < max_control_its, deck.file << ": " << where << ": the mean stress did not reach " << target
+                                                    << " Pa in " << max_control_its << " iterations (it is " << p
+                                                    << " Pa)");
+      const auto slope_from = [&](const Mat9& dPdF, const Mat3& Fl) {
+        const Mat9 cs = spatial_tangent(r.P, dPdF, Fl);
+        double sum = 0;
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) sum += cs(voigt9(a, a), voigt9(b, b));
+        return -sum / (3 * lambda);
+      };
+      const double slope = slope_of(slope_from, Fk, -1);
+      FE2DEM_CHECK(slope < 0, deck.file << ": " << where << ": the bulk stiffness is not positive (dp/dlambda = "
+                                        << slope << " Pa) at " << p << " Pa");
+      lambda -= (p - target) / slope;
+    }
+  };
+
   // Isotropic consolidation: F = lambda I with the mean Cauchy stress at each target.
   Mat3 F = Mat3::Identity();
   nlohmann::json consolidation = nullptr;
   if (deck.consolidate) {
     const ProbeConsolidation& c = *deck.consolidate;
-    // dp/dlambda = -(1 / (3 lambda)) sum_ab c_aa,bb: the spatial tangent at G = (dlambda / lambda) I.
-    const auto dp_dlambda = [&](const Mat9& dPdF, const Mat3& Fk) {
-      const Mat9 cs = spatial_tangent(r.P, dPdF, Fk);
-      double sum = 0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) sum += cs(voigt9(a, a), voigt9(b, b));
-      return -sum / (3 * Fk(0, 0));
-    };
-    double lambda = 1, p = 0;
+    double lambda = 1;
     int iterations = 0;
     for (int k = 1; k <= c.steps; ++k) {
-      const double target = c.pressure * double(k) / double(c.steps);
-      for (int its = 0;; ++its) {
-        const Mat3 Fk = lambda * Mat3::Identity();
-        r = timed_trial(Fk);
-        p = -cauchy(r.P, Fk).trace() / 3;
-        if (std::abs(p - target) <= control_tol * c.pressure) break;
-        FE2DEM_CHECK(its < max_control_its, deck.file << ": consolidate: the mean stress did not reach " << target
-                                                      << " Pa in " << max_control_its << " iterations at increment "
-                                                      << k << " of " << c.steps << " (it is " << p << " Pa)");
-        const double slope = slope_of(dp_dlambda, Fk, -1);
-        FE2DEM_CHECK(slope < 0, deck.file << ": consolidate: the bulk stiffness is not positive (dp/dlambda = "
-                                          << slope << " Pa) at " << p << " Pa");
-        lambda -= (p - target) / slope;
-        ++iterations;
-      }
+      iterations += isotropic_control(c.pressure * double(k) / double(c.steps), c.pressure, Mat3::Identity(), lambda,
+                                      "consolidate: increment " + std::to_string(k) + " of " +
+                                          std::to_string(c.steps));
       point->commit();
     }
     F = lambda * Mat3::Identity();
+    const double p = -cauchy(r.P, F).trace() / 3;
     consolidation = {{"pressure_Pa", p}, {"stretch", lambda}, {"volumetric_strain", 1 - std::pow(lambda, 3)},
                      {"increments", c.steps}, {"iterations", iterations}};
     if (log)
@@ -332,6 +343,8 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const ProbeSegment& seg = path.segments[si];
     const Mat3 F_start = F;
+    const double p_start = -cauchy(r.P, F).trace() / 3;
+    double lambda = 1;  // isotropic pressure control: F = lambda F_start
     for (int k = 1; k <= seg.steps; ++k) {
       ++step;
       int control_its = 0;
@@ -358,6 +371,12 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
         if (control_its == max_control_its && log)
           *log << "[probe] warning: step " << step << ": lateral stress control stopped after " << max_control_its
                << " iterations" << std::endl;
+      } else if (seg.kind == "isotropic" && seg.pressure > 0) {
+        // The mean stress from the segment start's to `pressure` in equal increments.
+        const double target = p_start + (seg.pressure - p_start) * double(k) / double(seg.steps);
+        control_its = isotropic_control(target, std::max(seg.pressure, p_start), F_start, lambda,
+                                        "path[" + std::to_string(si) + "] step " + std::to_string(k));
+        Fk = lambda * F_start;
       } else {
         r = timed_trial(Fk);
       }

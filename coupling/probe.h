@@ -3,8 +3,9 @@
 // `fe2dem probe INPUT.yaml --out DIR`: one material point driven along a deformation path
 // (docs/fe2.md, "RVE stress probing"): a DEM RVE (`rve:`) or any registered material
 // (`material:`, e.g. a calibrated Cam Clay), optionally consolidated first under an
-// isotropic stress, then one or several segments, each isotropic compression, uniaxial
-// strain (oedometric), triaxial with a constant lateral stress (mixed control: the lateral
+// isotropic stress, then one or several segments, each isotropic compression (to a strain,
+// or under stress control to a mean stress: load-unload cycles), uniaxial strain
+// (oedometric), triaxial with a constant lateral stress (mixed control: the lateral
 // stretches are solved for with the point's own tangent), simple shear or an F table.
 // Records stress, p, q and the tangent (6x6 Voigt and 9x9 dP/dF) at every step, and for a
 // DEM RVE its fabric, coordination and contact regimes; optionally checks an RVE's tangent
@@ -29,6 +30,9 @@ struct ProbeSegment {
   double strain = 0;       ///< final strain: compression positive (axial, or per axis), shear gamma
   int steps = 10;
   double lateral_stress = 0;  ///< triaxial: compressive lateral Cauchy stress, Pa
+  /// isotropic under stress control (instead of `strain`): the compressive mean Cauchy
+  /// stress reached at the segment's end, linearly from its start's, Pa (0: strain control)
+  double pressure = 0;
   std::vector<Mat3> table;    ///< table: the segment's F at each step (identity first)
   /// The segment's F at its step k for the kinematic kinds (triaxial: the axial part; the
   /// lateral stretch comes from the solve).

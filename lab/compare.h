@@ -34,6 +34,10 @@ struct CurveSpec {
   std::string where_column;
   double where_value = 0;
   std::string pressure;  ///< optional: a column of the mean stress (Pa, compression positive)
+  bool where_from = false;  ///< the rows whose where_column is at least where_value (several stages)
+  /// Strains of the form 1 - ratio (1 - V/V0, 1 - h/h0) made relative to the first row
+  /// read: 1 - (1 - e) / (1 - e_first), e.g. a run's volumetric strain from a stage's start.
+  bool rebase = false;
 };
 
 /// Reads a curve; throws fe2dem::Error naming the file and a missing column, or when fewer
@@ -50,6 +54,22 @@ Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec);
 nlohmann::json compare_curves(const std::vector<std::string>& names, const std::vector<Curve>& curves,
                               std::size_t reference, const std::vector<double>& strains);
 
+/// Load-unload cycles, per model: the branches between the stress's turning points (an
+/// extreme counts once the stress has come back from it by `reversal` times the curve's
+/// stress range, so a servo's ripple is not a cycle); per branch its stresses and strains
+/// at both ends, the strain change and the secant modulus; per loop (an unloading and the
+/// reloading after it back to the stress the unloading started from, within the reversal
+/// tolerance, and cut there) the work put in,
+/// the integral of stress d strain around it (J/m3 for stresses in Pa; zero for an elastic
+/// loop), and the strain it leaves (ratcheting); against the reference's branch of the
+/// same number, the relative strain change and the RMS of the difference between the
+/// strains from the branches' starts at the reference's stresses, over the reference's
+/// change. A model with another number of branches is compared on those they share.
+/// Per model: {name, turning_rows (the curve's rows where its branches start and end),
+/// branches: [...]}.
+nlohmann::json compare_cycles(const std::vector<std::string>& names, const std::vector<Curve>& curves,
+                              std::size_t reference, double reversal);
+
 struct ComparisonModel {
   std::string name;
   SweepCase run;  ///< its run (command dem or macro, deck, overrides)
@@ -62,13 +82,15 @@ struct ComparisonSpec {
   std::vector<ComparisonModel> models;
   std::size_t reference = 0;
   std::vector<double> strains;
+  double cycles_reversal = 0;  ///< `cycles: {reversal}`: compare_cycles too (0: not)
   int jobs = 0;
 };
 
 /// Reads a comparison file (docs/compare.md): `title`, `x_label`, `reference` (a model's name),
-/// `strains`, `models: [{name, command: dem | macro | probe, deck, set, curve: {file, strain,
-/// stress, scale, strain_scale, where: {column, value}, pressure}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides`
-/// change the file's own values. Throws fe2dem::Error naming file, line, key and value.
+/// `strains`, `cycles: {reversal}`, `models: [{name, command: dem | macro | probe, deck, set,
+/// curve: {file, strain, stress, scale, strain_scale, where: {column, value | from}, rebase,
+/// pressure}}]`, `set` (every run), `jobs`; decks relative to the file; `overrides` change
+/// the file's own values. Throws fe2dem::Error naming file, line, key and value.
 ComparisonSpec read_comparison(const std::string& file, const std::vector<std::string>& overrides = {});
 
 }  // namespace fe2dem

@@ -2,7 +2,9 @@
 """Figure of a `fe2dem compare` run, DIR/comparison.png: every model's stress against the
 strain along the study's path (linear and log stress; DIR/curves.csv, the curves as
 compared), the reference thicker; where the curves have a pressure, a third panel with the
-stress paths (stress against pressure) and the stress ratio at the largest strain.
+stress paths (stress against pressure) and the stress ratio at the largest strain; for
+load-unload cycles (`cycles:` in the study), the curves on a linear axis only, beside the
+strain at each branch's end (the turning points: how much each cycle leaves).
 Usage: plot_compare.py DIR"""
 import csv
 import json
@@ -27,7 +29,12 @@ def main(d):
             if r["pressure_Pa"]:
                 c["pressure"].append(float(r["pressure_Pa"]) / 1e6)
     paths = any(c["pressure"] for c in curves.values())
-    fig, ax = plt.subplots(1, 3 if paths else 2, figsize=(17 if paths else 12, 4.8))
+    cycles = any("branches" in row for row in s["table"])
+    # Panels: the curves; on a log stress axis (not for cycles, whose stresses span one
+    # decade); the stress paths or the cycles' turning points.
+    n = 1 + (not cycles) + (paths or cycles)
+    fig, ax = plt.subplots(1, n, figsize=(6 * n - (n == 3), 4.8))
+    curve_axes = ax[:1] if cycles else ax[:2]
     others = iter(plt.rcParams["axes.prop_cycle"].by_key()["color"])
     for row in s["table"]:
         name = row["name"]
@@ -39,17 +46,25 @@ def main(d):
             label += f" (residual {row['residual_strain']:.3f})"
         if row.get("stress_over_pressure_at_strain_max") is not None:
             label += f" (ratio {row['stress_over_pressure_at_strain_max']:.2f})"
-        for a in ax[:2]:
+        for a in curve_axes:
             a.plot(c["strain"], c["stress"], label=label, **style)
-        if paths and c["pressure"]:
+        if cycles:
+            ends = [b["strain_to"] for b in row["branches"]]
+            ax[-1].plot(range(1, len(ends) + 1), ends, "o-", **style)
+        elif paths and c["pressure"]:
             ax[2].plot(c["pressure"], c["stress"], **style)
             ax[2].plot(c["pressure"][-1:], c["stress"][-1:], "o", color=style["color"])
-    ax[1].set_yscale("log")
-    ax[1].set_ylim(bottom=1e-3)
-    for a in ax[:2]:
+    if not cycles:
+        ax[1].set_yscale("log")
+        ax[1].set_ylim(bottom=1e-3)
+    for a in curve_axes:
         a.set_xlabel(s.get("x_label", "strain"))
         a.set_ylabel("stress, compression positive (MPa)")
-    if paths:
+    if cycles:
+        ax[-1].set_xlabel("branch (odd: loading, even: unloading)")
+        ax[-1].set_ylabel("strain at the branch's end")
+        ax[-1].set_title("turning points (DIR/comparison_branches.csv)", fontsize=10)
+    elif paths:
         ax[2].set_xlabel("pressure p (MPa)")
         ax[2].set_ylabel("stress (MPa)")
         ax[2].set_title("stress paths (dot: the largest strain)", fontsize=10)

@@ -2,7 +2,8 @@
 // `fe2dem probe` on a continuum material point: Hencky elasticity in simple shear against
 // its closed form, segments composed as a periodic cell's stages, porous Cam Clay
 // consolidated to a pressure and then held at a lateral stress (the controls' targets
-// against the closed-form porous law), and the deck's errors.
+// against the closed-form porous law), isotropic load-unload cycles under stress control,
+// and the deck's errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,6 +112,44 @@ path: {kind: triaxial, strain: 0.05, steps: 5, lateral_stress: 2.0e5}
   }
   EXPECT_GT(r.at(5, "q"), 0.5 * 0.9 * r.at(5, "p"));  // it yields towards the critical state
   EXPECT_GT(r.at(5, "plastic_volumetric_strain"), r.at(0, "plastic_volumetric_strain"));
+}
+
+// Isotropic load-unload cycles under stress control on the same porous Cam Clay: every step
+// at its mean stress (linear in the step within a segment); the unloading from 8e5 to 2e5 Pa
+// elastic, J_trough / J_peak = ((1 + tau_trough / p_t) / (1 + tau_peak / p_t))^-kappa_hat in
+// the Kirchhoff pressure tau = J p; the reloading to the same peak back on the same J (a
+// yield surface remembers its peak: no strain accumulates from one cycle to the next).
+TEST(Probe, IsotropicCyclesUnderStressControlFollowThePorousLawAndDoNotRatchet) {
+  const ProbeRun r = run("cycles", R"(material:
+  model: cam_clay
+  elasticity: {model: porous, kappa: 0.05, e0: 1.0, tensile_limit: 1.0e5, shear_modulus: 2.0e6}
+  M: 0.9
+  initial_yield_pressure: 2.0e5
+  hardening: {points: [[0, 1.0e4], [0.1, 1.0e6], [0.3, 1.0e8]]}
+consolidate: {pressure: 2.0e5, steps: 2}
+path:
+  - {kind: isotropic, pressure: 8.0e5, steps: 3}
+  - {kind: isotropic, pressure: 2.0e5, steps: 3}
+  - {kind: isotropic, pressure: 8.0e5, steps: 3}
+  - {kind: isotropic, pressure: 2.0e5, steps: 3}
+)");
+  ASSERT_EQ(r.table.rows().size(), 13u);
+  for (std::size_t k = 1; k <= 12; ++k) {
+    const int i = int(k - 1) % 3 + 1, seg = int(k - 1) / 3;  // step i of segment seg
+    const double from = seg % 2 ? 8e5 : 2e5, to = seg % 2 ? 2e5 : 8e5;
+    EXPECT_NEAR(r.at(k, "p"), from + (to - from) * i / 3, 1e-3) << k;
+    EXPECT_NEAR(r.at(k, "q"), 0, 1e-6) << k;
+  }
+  const double kappa_hat = 0.05 / 2, pt = 1e5;
+  // J from the undeformed state: the consolidation's times the path's.
+  const double Jc = std::pow(r.summary["consolidation"]["stretch"].get<double>(), 3);
+  const auto J = [&](std::size_t k) { return Jc * (1 - r.at(k, "eps_vol")); };
+  const double tau_peak = 8e5 * J(3), tau_trough = 2e5 * J(6);
+  EXPECT_NEAR(J(6) / J(3), std::pow((1 + tau_trough / pt) / (1 + tau_peak / pt), -kappa_hat), 1e-9);
+  EXPECT_GT(r.at(3, "plastic_volumetric_strain"), r.at(0, "plastic_volumetric_strain") + 0.01);
+  EXPECT_NEAR(r.at(6, "plastic_volumetric_strain"), r.at(3, "plastic_volumetric_strain"), 1e-12);
+  EXPECT_NEAR(J(9), J(3), 1e-9);
+  EXPECT_NEAR(J(12), J(6), 1e-9);
 }
 
 // A table segment from a CSV file (a macro run's history.csv of one point, say): every row

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Curve comparison (lab/compare.h) on curves with known answers: loading sigma = A e^2 to
 // e = 0.2, linear unloading at slope S; a model 10 % stiffer on loading, on another grid,
-// unloading at 2 S; and the comparison file's errors.
+// unloading at 2 S; curves of several stages with rebased strains; piecewise-linear
+// load-unload cycles against the known loop work and ratchet; and the comparison file's errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,6 +103,81 @@ TEST(Compare, ACurveIsReadOnTheRowsOfOneStageWithItsPressure) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("where stage = 8"), std::string::npos) << e.what();
   }
+}
+
+TEST(Compare, SeveralStagesAreReadFromTheFirstOnesStartWithRebasedStrains) {
+  // Stages 6 and 7 of a run whose volumetric strain is from its own start: from stage 6's
+  // first row, 1 - V/V6 = 1 - (1 - e) / (1 - e6).
+  const auto csv = std::filesystem::temp_directory_path() / "fe2dem_compare_stages.csv";
+  std::ofstream(csv) << "stage,e,s\n5,0.1,1\n6,0.2,2\n6,0.28,3\n7,0.36,4\n";
+  CurveSpec spec;
+  spec.file = csv.filename().string();
+  spec.strain = "e";
+  spec.stress = {"s"};
+  spec.where_column = "stage";
+  spec.where_value = 6;
+  spec.where_from = true;
+  spec.rebase = true;
+  const Curve c = read_curve(csv, spec);
+  ASSERT_EQ(c.strain.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.strain[0], 0);
+  EXPECT_NEAR(c.strain[1], 0.1, 1e-15);
+  EXPECT_NEAR(c.strain[2], 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(c.stress[2], 4);
+}
+
+// Piecewise-linear cycles (stresses in MPa, every 1e-5 of strain): loading at 100 to 1,
+// unloading at 400 to 0.2, reloading at `reload` to 1, unloading at 400 to 0.2, then a
+// ripple of +-0.01 about 0.2 (below the 5 % reversal: no branch). On straight segments the
+// trapezoid rule is exact: the loop's work is 0.6 MPa x (0.8 / reload - 0.8 / 400) and its
+// ratchet strain 0.8 / reload - 0.8 / 400.
+Curve cycles(double reload) {
+  Curve c;
+  const auto segment = [&](double slope, double to) {
+    const double from = c.stress.back(), e0 = c.strain.back();
+    const int n = int(std::lround(std::abs(to - from) / slope / 1e-5));
+    for (int i = 1; i <= n; ++i) {
+      c.stress.push_back(from + (to - from) * i / n);
+      c.strain.push_back(e0 + (to - from) / slope * i / n);
+    }
+  };
+  c.strain = {0};
+  c.stress = {0};
+  segment(100, 1);
+  segment(400, 0.2);
+  segment(reload, 1);
+  segment(400, 0.2);
+  for (int i = 0; i < 40; ++i) {
+    c.stress.push_back(0.2 + 0.01 * std::sin(0.5 * i));
+    c.strain.push_back(c.strain.back());
+  }
+  return c;
+}
+
+TEST(Compare, CyclesAreSplitAtTheirTurningPointsWithLoopWorkAndRatchet) {
+  const nlohmann::json t = compare_cycles({"ref", "elastic"}, {cycles(200), cycles(400)}, 0, 0.05);
+  ASSERT_EQ(t.size(), 2u);
+  const nlohmann::json& r = t[0]["branches"];
+  const nlohmann::json& m = t[1]["branches"];
+  ASSERT_EQ(r.size(), 4u);
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(r[1]["direction"], "unloading");
+  EXPECT_NEAR(r[0]["strain_change"].get<double>(), 0.01, 1e-12);
+  EXPECT_NEAR(r[1]["secant_modulus_Pa"].get<double>(), 400, 1e-9);
+  EXPECT_NEAR(r[2]["secant_modulus_Pa"].get<double>(), 200, 1e-9);
+  EXPECT_TRUE(r[1]["ratchet_strain"].is_null());  // an unloading closes no loop
+  EXPECT_NEAR(r[2]["ratchet_strain"].get<double>(), 0.004 - 0.002, 1e-12);
+  EXPECT_NEAR(r[2]["loop_work_J_per_m3"].get<double>(), 0.6 * 0.002, 1e-12);
+  EXPECT_NEAR(m[2]["ratchet_strain"].get<double>(), 0, 1e-12);  // an elastic loop
+  EXPECT_NEAR(m[2]["loop_work_J_per_m3"].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(m[2]["strain_change_vs_reference"].get<double>(), -0.5, 1e-9);
+  EXPECT_NEAR(m[1]["strain_change_vs_reference"].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(m[1]["rms_shape_over_reference_change"].get<double>(), 0, 1e-9);
+  // The reloading's shape: (s - 0.2) / 400 - (s - 0.2) / 200 at the reference's records.
+  const std::size_t n = 400;  // 0.8 / 200 / 1e-5 steps
+  double s2 = 0;
+  for (std::size_t i = 0; i <= n; ++i) s2 += std::pow(0.8 * double(i) / double(n) / 400, 2);
+  EXPECT_NEAR(m[2]["rms_shape_over_reference_change"].get<double>(), std::sqrt(s2 / double(n + 1)) / 0.004, 1e-9);
 }
 
 TEST(Compare, AStudyFileIsValidated) {
