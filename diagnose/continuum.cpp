@@ -2,7 +2,6 @@
 #include "diagnose/continuum.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -11,6 +10,7 @@
 #include "base/csv_table.h"
 #include "base/error.h"
 #include "base/input.h"
+#include "lab/compare.h"
 #include "macro/material/cam_clay_material.h"
 
 namespace fe2dem {
@@ -20,10 +20,11 @@ namespace {
 /// One branch of a measured curve: its records kept where the strain moves on (a wall that
 /// pauses or jitters by a rounding would make the interpolation ill-posed).
 struct Branch {
+  bool unloading = false;
   std::vector<double> e;
   std::vector<std::vector<double>> v;  ///< per channel
   /// Channel values at strain x, interpolated linearly (held beyond the ends).
-  std::vector<double> at(double x, bool unloading) const {
+  std::vector<double> at(double x) const {
     std::size_t j = 1;
     while (j + 1 < e.size() && (unloading ? e[j] > x : e[j] < x)) ++j;
     const double w = std::clamp((x - e[j - 1]) / (e[j] - e[j - 1]), 0.0, 1.0);
@@ -37,18 +38,24 @@ struct Branch {
 struct CurveColumns {
   std::string strain, branch, stage_column;
   double stage_value = 0;
+  bool stress_abscissa = false;  ///< the `strain` column is a mean stress (isotropic_stress)
   std::vector<std::vector<std::string>> channels;  ///< per channel: columns averaged
 };
 
-/// A measured curve's loading and unloading branches (the branch column, else after the
-/// largest strain); the loading branch starts at zero strain, the unloading one where
-/// loading ended.
+/// A strain reversal smaller than this share of the curve's strain range is no new branch.
+constexpr double kBranchReversal = 0.02;
+
+/// A measured curve's branches: where the branch column changes (loading/unloading or
+/// 0/1), else where the strain turns (by more than kBranchReversal of its range: a single
+/// loading and unloading, or load-unload cycles); the first branch starts at zero strain
+/// (at its first record where the abscissa is a stress), each later one where the one
+/// before ended.
 /// `carried` (an index into cc.channels, or -1) is the stress the platens carry: the
-/// unloading branch ends where it first turns tensile, and `dropped` counts the records
-/// after (a test whose platens stick to the sample and pull on it, as the DEM's adhesive
-/// walls do, goes on where a platen that cannot pull - the model's - has left).
-std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns& cc, const std::string& path,
-                                    int carried, int& dropped) {
+/// curve ends where it first turns tensile on an unloading branch, and `dropped` counts
+/// the records after (a test whose platens stick to the sample and pull on it, as the
+/// DEM's adhesive walls do, goes on where a platen that cannot pull - the model's - has left).
+std::vector<Branch> read_branches(const std::string& file, const CurveColumns& cc, const std::string& path,
+                                  int carried, int& dropped, bool& released) {
   const CsvTable t = CsvTable::read(file);
   const int strain_col = t.column(cc.strain);
   const int branch_col = cc.branch.empty() ? -1 : t.column(cc.branch);
@@ -59,17 +66,17 @@ std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns&
     for (const std::string& n : names) cols.back().push_back(t.column(n));
   }
   std::vector<double> e;
-  std::vector<int> branch;
+  std::vector<int> unloading;
   std::vector<std::vector<double>> vals(cols.size());
   for (const CsvTable::Row& r : t.rows()) {
     if (stage_col >= 0 && t.number(r, stage_col, -1e300, 1e300) != cc.stage_value) continue;
-    e.push_back(t.number(r, strain_col, -1, 1));
+    e.push_back(cc.stress_abscissa ? t.number(r, strain_col, -1e300, 1e300) : t.number(r, strain_col, -1, 1));
     if (branch_col >= 0) {
       const std::string& b = t.cell(r, branch_col);
       FE2DEM_CHECK(b == "0" || b == "1" || b == "loading" || b == "unloading",
                    file << ":" << r.line << ": column '" << t.header()[branch_col] << "' is '" << b
                         << "'; expected loading, unloading, 0 or 1");
-      branch.push_back(b == "1" || b == "unloading");
+      unloading.push_back(b == "1" || b == "unloading");
     }
     for (std::size_t k = 0; k < cols.size(); ++k) {
       double s = 0;
@@ -79,42 +86,59 @@ std::array<Branch, 2> read_branches(const std::string& file, const CurveColumns&
   }
   FE2DEM_CHECK(e.size() >= 3, file << ": path '" << path << "' has " << e.size()
                                    << " records; expected at least 3 (a stage filter that matches none?)");
-  if (branch_col < 0) {
-    const std::size_t top = std::max_element(e.begin(), e.end()) - e.begin();
-    for (std::size_t i = 0; i < e.size(); ++i) branch.push_back(i > top);
+  // The first record of each branch after the first.
+  std::vector<std::size_t> starts;
+  if (branch_col >= 0) {
+    for (std::size_t i = 1; i < e.size(); ++i)
+      if (unloading[i] != unloading[i - 1]) starts.push_back(i);
+  } else {
+    const auto [lo, hi] = std::minmax_element(e.begin(), e.end());
+    const std::vector<std::size_t> tp = turning_points(e, kBranchReversal * (*hi - *lo));
+    for (std::size_t j = 1; j + 1 < tp.size(); ++j) starts.push_back(tp[j] + 1);
+    unloading.assign(e.size(), 0);
+    for (std::size_t j = 0; j + 1 < tp.size(); ++j)
+      if (e[tp[j + 1]] < e[tp[j]])
+        for (std::size_t i = j ? tp[j] + 1 : 0; i <= tp[j + 1]; ++i) unloading[i] = 1;
   }
-  std::array<Branch, 2> out;
-  for (int unl = 0; unl < 2; ++unl) {
-    Branch& b = out[unl];
-    b.v.assign(cols.size(), {});
-    const auto add = [&](double x, std::size_t i) {
-      if (!b.e.empty() && (unl ? x >= b.e.back() : x <= b.e.back())) return;
-      b.e.push_back(x);
-      for (std::size_t k = 0; k < cols.size(); ++k) b.v[k].push_back(vals[k][i]);
-    };
-    bool released = false;
-    for (std::size_t i = 0; i < e.size(); ++i) {
-      if (branch[i] != unl) continue;
-      if (released) {
-        ++dropped;
-        continue;
-      }
-      if (unl && b.e.empty() && i > 0) add(e[i - 1], i - 1);  // where loading ended
-      if (!unl && b.e.empty() && e[i] > 0) add(0.0, i);       // the path starts at zero strain
-      add(e[i], i);
-      released = unl && carried >= 0 && vals[carried][i] <= 0;
+  std::vector<Branch> out;
+  released = false;
+  for (std::size_t i = 0; i < e.size(); ++i) {
+    if (released) {
+      ++dropped;
+      continue;
     }
+    if (out.empty() || std::find(starts.begin(), starts.end(), i) != starts.end()) {
+      out.emplace_back();
+      out.back().unloading = unloading[i];
+      out.back().v.assign(cols.size(), {});
+    }
+    Branch& b = out.back();
+    const auto add = [&](double x, std::size_t j) {
+      if (!b.e.empty() && (b.unloading ? x >= b.e.back() : x <= b.e.back())) return;
+      b.e.push_back(x);
+      for (std::size_t k = 0; k < cols.size(); ++k) b.v[k].push_back(vals[k][j]);
+    };
+    if (b.e.empty() && out.size() > 1) add(e[i - 1], i - 1);                      // where the last one ended
+    if (b.e.empty() && out.size() == 1 && !b.unloading && e[i] > 0 && !cc.stress_abscissa)
+      add(0.0, i);  // the path starts at zero strain
+    add(e[i], i);
+    released = b.unloading && carried >= 0 && vals[carried][i] <= 0;
   }
-  FE2DEM_CHECK(out[0].e.size() >= 2, file << ": path '" << path << "' has no loading branch (strain never increases)");
+  FE2DEM_CHECK(!out[0].unloading && out[0].e.size() >= 2,
+               file << ": path '" << path << "' has no loading branch (strain never increases)");
   return out;
 }
 
 ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int points, double stress_floor) {
   ContinuumPath p;
   p.name = m.string("name");
-  const std::string kind = m.choice("kind", {"uniaxial_strain", "isotropic", "triaxial"}, "uniaxial_strain");
+  const std::string kind =
+      m.choice("kind", {"uniaxial_strain", "isotropic", "isotropic_stress", "triaxial"}, "uniaxial_strain");
   p.kind = path_kind(kind);
-  if (p.kind == PathKind::triaxial) p.confinement = m.number("confinement", dims::stress, Range::positive());
+  if (p.kind == PathKind::triaxial)
+    p.confinement = m.number("confinement", dims::stress, Range::positive());
+  else  // a mold or walls path from a sample prepared at this pressure
+    p.confinement = m.number("confinement", dims::stress, Range::non_negative(), 0.0);
   InputMap c = m.map("curve");
   // One file, or several: replicates of the test (e.g. packing seeds), averaged record by
   // record on the first one's strains; their spread is the measurement's own scatter.
@@ -127,6 +151,7 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
   p.files = files;
   CurveColumns cc;
   cc.strain = c.string("strain");
+  cc.stress_abscissa = p.kind == PathKind::isotropic_stress;
   cc.branch = c.string("branch", "");
   if (auto s = c.optional_map("stage")) {
     cc.stage_column = s->string("column");
@@ -155,26 +180,39 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
   for (std::size_t c = 0; c < p.channels.size(); ++c)
     if ((p.kind == PathKind::uniaxial_strain && p.channels[c] == "axial") || (p.kind == PathKind::isotropic && p.channels[c] == "p"))
       carried = static_cast<int>(c);
-  std::vector<std::array<Branch, 2>> reps;
-  for (const std::string& f : files) reps.push_back(read_branches(f, cc, p.name, carried, p.dropped_in_tension));
-  // The records: `points` loading strains evenly up to the first replicate's largest, half
-  // as many unloading ones down to its last.
+  std::vector<std::vector<Branch>> reps;
+  std::vector<char> released(files.size(), 0);
+  for (std::size_t r = 0; r < files.size(); ++r) {
+    bool rel = false;
+    reps.push_back(read_branches(files[r], cc, p.name, carried, p.dropped_in_tension, rel));
+    released[r] = rel;
+  }
+  // The records: on each branch of the first replicate, `points` strains evenly over a
+  // loading one, half as many over an unloading one. A replicate released earlier (its
+  // platens left) has fewer branches: past its release the stress they carry is zero.
   std::vector<std::vector<std::vector<double>>> per_rep(reps.size());  // replicate, channel, record
-  for (int unl = 0; unl < 2; ++unl) {
-    const Branch& b0 = reps[0][unl];
+  for (std::size_t bi = 0; bi < reps[0].size(); ++bi) {
+    const Branch& b0 = reps[0][bi];
     if (b0.e.size() < 2) continue;
-    const int n = unl ? std::max(2, points / 2) : points;
+    const int n = b0.unloading ? std::max(2, points / 2) : points;
     for (int k = 1; k <= n; ++k) {
       const double x = b0.e.front() + (b0.e.back() - b0.e.front()) * k / n;
       p.strain.push_back(x);
-      p.unloading.push_back(unl);
+      p.unloading.push_back(b0.unloading);
       for (std::size_t r = 0; r < reps.size(); ++r) {
-        const std::vector<double> v = reps[r][unl].e.size() >= 2 ? reps[r][unl].at(x, unl)
-                                                                 : std::vector<double>(cc.channels.size(), 0.0);
+        const bool has = bi < reps[r].size() && reps[r][bi].e.size() >= 2;
+        FE2DEM_CHECK(has || released[r], p.files[r] << ": path '" << p.name << "' has " << reps[r].size()
+                                                     << " branches where " << p.files[0] << " has " << reps[0].size()
+                                                     << "; expected replicates of one test");
+        FE2DEM_CHECK(!has || reps[r][bi].unloading == b0.unloading,
+                     p.files[r] << ": path '" << p.name << "': branch " << bi + 1 << " is "
+                                << (b0.unloading ? "loading" : "unloading") << " where it is "
+                                << (b0.unloading ? "unloading" : "loading") << " in " << p.files[0]
+                                << "; expected replicates of one test");
+        const std::vector<double> v = has ? reps[r][bi].at(x) : std::vector<double>(cc.channels.size(), 0.0);
         per_rep[r].resize(v.size());
-        // Past a replicate's own release the stress its platens carry is zero (they left).
         for (std::size_t ch = 0; ch < v.size(); ++ch)
-          per_rep[r][ch].push_back(unl && static_cast<int>(ch) == carried ? std::max(v[ch], 0.0) : v[ch]);
+          per_rep[r][ch].push_back(b0.unloading && static_cast<int>(ch) == carried ? std::max(v[ch], 0.0) : v[ch]);
       }
     }
   }
@@ -349,9 +387,9 @@ CamClayParams ContinuumCandidate::material(const std::vector<double>& v, const C
   std::vector<double> pc = m.hardening.stresses();
   for (double& x : pc) x *= scale;
   m.hardening = HardeningTable(m.hardening.strains(), pc, "hardening");
-  // The initial state: yielded to the preparation pressure (the triaxial's confinement;
-  // the table's start for a loose sample), times the overconsolidation.
-  const double p_y = std::max(path.kind == PathKind::triaxial ? path.confinement : 0.0, pc.front()) * ocr;
+  // The initial state: yielded to the preparation pressure (the path's confinement; the
+  // table's start for a loose sample), times the overconsolidation.
+  const double p_y = std::max(path.confinement, pc.front()) * ocr;
   m.initial_plastic_strain = p_y > pc.front() ? m.hardening.strain_at(std::min(p_y, pc.back()), "initial state") : 0;
   m.validate(name);
   return m;

@@ -56,14 +56,16 @@ double decreasing_root(const std::function<double(double)>& g, double x0, double
 PathKind path_kind(const std::string& name) {
   if (name == "uniaxial_strain") return PathKind::uniaxial_strain;
   if (name == "isotropic") return PathKind::isotropic;
+  if (name == "isotropic_stress") return PathKind::isotropic_stress;
   if (name == "triaxial") return PathKind::triaxial;
-  FE2DEM_FAIL("unknown path kind '" << name << "'; expected uniaxial_strain, isotropic or triaxial");
+  FE2DEM_FAIL("unknown path kind '" << name << "'; expected uniaxial_strain, isotropic, isotropic_stress or triaxial");
 }
 
 const char* path_kind_name(PathKind k) {
   switch (k) {
     case PathKind::uniaxial_strain: return "uniaxial_strain";
     case PathKind::isotropic: return "isotropic";
+    case PathKind::isotropic_stress: return "isotropic_stress";
     case PathKind::triaxial: return "triaxial";
   }
   return "";
@@ -73,6 +75,7 @@ std::vector<std::string> path_channels(PathKind k) {
   switch (k) {
     case PathKind::uniaxial_strain: return {"axial", "lateral"};
     case PathKind::isotropic: return {"p"};
+    case PathKind::isotropic_stress: return {"volumetric_strain"};
     case PathKind::triaxial: return {"q", "volumetric_strain"};
   }
   return {};
@@ -94,12 +97,13 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
   constexpr int kMaxHalvings = 12;
   std::size_t k = 0;
   try {
-    if (kind == PathKind::triaxial) {
-      FE2DEM_CHECK(confinement > 0, "a triaxial path needs a positive confinement");
-      // Consolidation: isotropic compression in volumetric steps of at most max_increment
-      // until p passes the confinement, then the stretch that gives it exactly.
-      const auto p_at = [&](double s) { return -cauchy(mp->trial(s * Mat3::Identity(), 1), s * Mat3::Identity()).trace() / 3; };
-      double s = 1, p = 0, de = max_increment;
+    // Consolidation (a triaxial path, or another one given a confinement: a sample
+    // prepared at that pressure): isotropic compression in volumetric steps of at most
+    // max_increment until p passes the confinement, then the stretch that gives it exactly.
+    double s = 1;
+    if (confinement > 0) {
+      const auto p_at = [&](double x) { return -cauchy(mp->trial(x * Mat3::Identity(), 1), x * Mat3::Identity()).trace() / 3; };
+      double p = 0, de = max_increment;
       for (int it = 0; it < 100000; ++it) {
         const double s_next = std::cbrt(std::pow(s, 3) - de);
         double p_next;
@@ -122,6 +126,34 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
       }
       mp->trial(s * Mat3::Identity(), 1);
       mp->commit();
+    }
+    if (kind == PathKind::isotropic_stress) {
+      // Each record's mean stress by the isotropic stretch, from the last one's; a stress
+      // the material refuses in one step is reached in two halves (in p).
+      const double J0 = s * s * s;
+      double p = confinement > 0 ? confinement : -cauchy(mp->trial(Mat3::Identity(), 1), Mat3::Identity()).trace() / 3;
+      const auto p_at = [&](double x) { return -cauchy(mp->trial(x * Mat3::Identity(), 1), x * Mat3::Identity()).trace() / 3; };
+      std::function<void(double, int)> reach = [&](double target, int depth) {
+        try {
+          const double ptol = 1e-9 * std::max(std::abs(target), 1.0);
+          s = decreasing_root([&](double x) { return p_at(x) - target; }, s, p - target, 1e-4 * s, ptol);
+          mp->trial(s * Mat3::Identity(), 1);
+          mp->commit();
+          p = target;
+        } catch (const Error&) {
+          if (depth >= kMaxHalvings) throw;
+          reach(0.5 * (p + target), depth + 1);
+          reach(target, depth + 1);
+        }
+      };
+      for (; k < n; ++k) {
+        reach(strain[k], 0);
+        out.volumetric_strain[k] = out.channels[0][k] = 1 - s * s * s / J0;
+      }
+      return out;
+    }
+    if (kind == PathKind::triaxial) {
+      FE2DEM_CHECK(confinement > 0, "a triaxial path needs a positive confinement");
       const double J0 = s * s * s;
       double lambda = s, dlambda = 0;  // the last step's change of the lateral stretch
       Mat3 F = Mat3::Identity(), sig = Mat3::Zero();
@@ -159,10 +191,11 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
       }
       return out;
     }
-    // Mold and walls: kinematic, the platens leaving the sample where its stress vanishes.
+    // Mold and walls: kinematic from the consolidated state (the identity without a
+    // confinement), the platens leaving the sample where its stress vanishes.
     const auto F_of = [&](double e) -> Mat3 {
-      if (kind == PathKind::isotropic) return std::cbrt(1 - e) * Mat3::Identity();
-      return Eigen::Vector3d(1, 1, 1 - e).asDiagonal();
+      if (kind == PathKind::isotropic) return s * std::cbrt(1 - e) * Mat3::Identity();
+      return Eigen::Vector3d(s, s, s * (1 - e)).asDiagonal();
     };
     Mat3 sig = Mat3::Zero();
     double e = 0;  // the committed strain
@@ -197,12 +230,12 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
           sig.setZero();
         } else {
           const auto g = [&](double fz) {
-            const Mat3 Fz = Eigen::Vector3d(1, 1, fz).asDiagonal();
+            const Mat3 Fz = Eigen::Vector3d(s, s, fz).asDiagonal();
             return -cauchy(mp->trial(Fz, 1), Fz)(2, 2);
           };
-          const double f0 = 1 - e;
+          const double f0 = s * (1 - e);
           const double fz = decreasing_root(g, f0, g(f0), 1e-6 + max_increment, 1e-10 * std::max(1.0, std::abs(sig(2, 2))));
-          const Mat3 Fz = Eigen::Vector3d(1, 1, fz).asDiagonal();
+          const Mat3 Fz = Eigen::Vector3d(s, s, fz).asDiagonal();
           sig = cauchy(mp->trial(Fz, 1), Fz);
           mp->commit();
         }

@@ -5,11 +5,16 @@
 //   uniaxial_strain  a rigid mold: F = diag(1, 1, 1 - eps), eps the axial (= volumetric)
 //                    strain; outputs the axial and lateral compressive Cauchy stresses;
 //   isotropic        F = (1 - eps)^(1/3) I, eps the volumetric strain 1 - V/V0; outputs p;
+//   isotropic_stress the same under stress control (a cell servo's cycles): the record's
+//                    abscissa is the mean Cauchy stress p, the isotropic stretch found for
+//                    it; outputs the volumetric strain (from the consolidated state);
 //   triaxial         consolidated isotropically to the confinement, then F_zz = F0 (1 - eps)
 //                    with the lateral Cauchy stress held at -confinement (F_xx = F_yy found by
 //                    a bracketed secant search); outputs q = sigma_lateral - sigma_axial
 //                    (compression positive) and the volumetric strain since the consolidation
 //                    (compaction positive: the dilatancy).
+// A mold or walls path given a confinement starts there too: consolidated isotropically to
+// it (a sample prepared at that pressure), its strain from the consolidated state.
 // Strains are compression positive, stresses compression positive. On unloading the
 // platens leave the sample where the stress they carry vanishes (a platen cannot pull), as
 // the DEM's walls and the FE model's unilateral platen do: walls on every side leave it
@@ -24,15 +29,16 @@
 
 namespace fe2dem {
 
-enum class PathKind { uniaxial_strain, isotropic, triaxial };
+enum class PathKind { uniaxial_strain, isotropic, isotropic_stress, triaxial };
 
-/// "uniaxial_strain", "isotropic", "triaxial"; throws fe2dem::Error on another name.
+/// "uniaxial_strain", "isotropic", "isotropic_stress", "triaxial"; throws fe2dem::Error on
+/// another name.
 PathKind path_kind(const std::string& name);
 const char* path_kind_name(PathKind k);
 
 struct PathResponse {
-  /// Per record: uniaxial_strain: axial stress, lateral stress; isotropic: p; triaxial: q,
-  /// volumetric strain.
+  /// Per record: uniaxial_strain: axial stress, lateral stress; isotropic: p;
+  /// isotropic_stress: volumetric strain; triaxial: q, volumetric strain.
   std::vector<std::vector<double>> channels;
   std::vector<double> volumetric_strain;  ///< per record (triaxial: since the consolidation)
   bool ok = true;
@@ -45,9 +51,11 @@ std::vector<std::string> path_channels(PathKind k);
 bool is_strain_channel(const std::string& name);
 
 /// Drives a copy of `point` (its committed state is the sample's initial state) through the
-/// strains `strain` (record by record, in the order given: loading, then unloading).
-/// `confinement` (Pa) is the triaxial's lateral stress. A failure ends the path with
-/// ok = false and the remaining records NaN.
+/// strains `strain` (record by record, in the order given: loading, then unloading; for
+/// isotropic_stress the mean stresses, Pa).
+/// `confinement` (Pa) is the triaxial's lateral stress, and for the other kinds the
+/// isotropic stress they start from (0: the material's own initial state). A failure ends
+/// the path with ok = false and the remaining records NaN.
 PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::vector<double>& strain,
                         double confinement = 0, double max_increment = 1e-3);
 

@@ -119,10 +119,6 @@ nlohmann::json compare_curves(const std::vector<std::string>& names, const std::
   return out;
 }
 
-namespace {
-
-/// Rows where the stress turns (the first and last rows included), with the hysteresis
-/// `tol`: an extreme counts once the stress has left it by more than tol.
 std::vector<std::size_t> turning_points(const std::vector<double>& s, double tol) {
   std::vector<std::size_t> tp = {0};
   std::size_t ext = 0;
@@ -141,6 +137,8 @@ std::vector<std::size_t> turning_points(const std::vector<double>& s, double tol
   if (tp.back() != s.size() - 1) tp.push_back(s.size() - 1);
   return tp;
 }
+
+namespace {
 
 /// The strain where the stress first reaches `stress` on rows a..b (in either direction).
 double strain_at_stress(const Curve& c, std::size_t a, std::size_t b, double stress) {

@@ -54,6 +54,10 @@ Curve read_curve(const std::filesystem::path& csv, const CurveSpec& spec);
 nlohmann::json compare_curves(const std::vector<std::string>& names, const std::vector<Curve>& curves,
                               std::size_t reference, const std::vector<double>& strains);
 
+/// The indices where a series turns (its first and last included): an extreme counts once
+/// the series has come back from it by more than `tol` (a ripple smaller than tol is none).
+std::vector<std::size_t> turning_points(const std::vector<double>& s, double tol);
+
 /// Load-unload cycles, per model: the branches between the stress's turning points (an
 /// extreme counts once the stress has come back from it by `reversal` times the curve's
 /// stress range, so a servo's ripple is not a cycle); per branch its stresses and strains

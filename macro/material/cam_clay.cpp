@@ -57,8 +57,12 @@ PorousTerms porous_terms(const PorousElasticity& pe, double nu, double ev) {
   const double kh = pe.kappa_hat(), pt = pe.tensile_limit;
   PorousTerms t;
   t.P = pt * std::exp(-ev / kh);
-  t.psi_v = kh * (t.P - pt) + pt * ev;
-  t.dpsi_v = -(t.P - pt);
+  // P - p_t by expm1: where p_t is much larger than the stress (a small tensile limit's
+  // opposite), exp(...) - 1 would keep few of its digits and the return mapping's
+  // tolerance on the yield function could not be met near zero stress.
+  const double P_minus_pt = pt * std::expm1(-ev / kh);
+  t.psi_v = kh * P_minus_pt + pt * ev;
+  t.dpsi_v = -P_minus_pt;
   t.d2psi_v = t.P / kh;
   if (pe.shear_modulus > 0) {
     t.G = pe.shear_modulus;

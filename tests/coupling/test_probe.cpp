@@ -86,18 +86,21 @@ TEST(Probe, SegmentsComposeAsACellsStages) {
   EXPECT_EQ(r.summary["steps"], 6);
 }
 
-// Porous elasticity, Kirchhoff p = p_t ((J)^(-1/kappa_hat) - 1) on the hydrostatic axis, so
-// the Cauchy mean stress is p_t (J^(-1/kappa_hat) - 1) / J: the consolidated stretch must
-// give the asked pressure through it. Its yield surface starts at that pressure, so the
-// consolidation is elastic; the triaxial segment then holds the lateral stress.
-TEST(Probe, PorousCamClayIsConsolidatedAndHeldAtItsLateralStress) {
-  const ProbeRun r = run("porous", R"(material:
+// A porous Cam Clay (kappa_hat = 0.025, p_t = 1e5 Pa) whose yield surface starts at 2e5 Pa.
+constexpr const char* kPorousCamClay = R"(material:
   model: cam_clay
   elasticity: {model: porous, kappa: 0.05, e0: 1.0, tensile_limit: 1.0e5, shear_modulus: 2.0e6}
   M: 0.9
   initial_yield_pressure: 2.0e5
   hardening: {points: [[0, 1.0e4], [0.1, 1.0e6], [0.3, 1.0e8]]}
-consolidate: {pressure: 2.0e5, steps: 4}
+)";
+
+// Porous elasticity, Kirchhoff p = p_t ((J)^(-1/kappa_hat) - 1) on the hydrostatic axis, so
+// the Cauchy mean stress is p_t (J^(-1/kappa_hat) - 1) / J: the consolidated stretch must
+// give the asked pressure through it. Its yield surface starts at that pressure, so the
+// consolidation is elastic; the triaxial segment then holds the lateral stress.
+TEST(Probe, PorousCamClayIsConsolidatedAndHeldAtItsLateralStress) {
+  const ProbeRun r = run("porous", std::string(kPorousCamClay) + R"(consolidate: {pressure: 2.0e5, steps: 4}
 path: {kind: triaxial, strain: 0.05, steps: 5, lateral_stress: 2.0e5}
 )");
   const nlohmann::json& c = r.summary["consolidation"];
@@ -120,13 +123,7 @@ path: {kind: triaxial, strain: 0.05, steps: 5, lateral_stress: 2.0e5}
 // the Kirchhoff pressure tau = J p; the reloading to the same peak back on the same J (a
 // yield surface remembers its peak: no strain accumulates from one cycle to the next).
 TEST(Probe, IsotropicCyclesUnderStressControlFollowThePorousLawAndDoNotRatchet) {
-  const ProbeRun r = run("cycles", R"(material:
-  model: cam_clay
-  elasticity: {model: porous, kappa: 0.05, e0: 1.0, tensile_limit: 1.0e5, shear_modulus: 2.0e6}
-  M: 0.9
-  initial_yield_pressure: 2.0e5
-  hardening: {points: [[0, 1.0e4], [0.1, 1.0e6], [0.3, 1.0e8]]}
-consolidate: {pressure: 2.0e5, steps: 2}
+  const ProbeRun r = run("cycles", std::string(kPorousCamClay) + R"(consolidate: {pressure: 2.0e5, steps: 2}
 path:
   - {kind: isotropic, pressure: 8.0e5, steps: 3}
   - {kind: isotropic, pressure: 2.0e5, steps: 3}

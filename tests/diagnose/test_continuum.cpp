@@ -54,6 +54,31 @@ TEST(MaterialPaths, IsotropicPorousElasticityIsItsClosedForm) {
   }
 }
 
+TEST(MaterialPaths, AConfinedIsotropicPathStartsFromTheConsolidatedState) {
+  // Elastic throughout: consolidated to p0 = 6e5 Pa at J0 with p0 J0 = p_t (J0^(-1/kappa_hat)
+  // - 1), then strains from there, J = J0 (1 - e), out and back in (a cycle).
+  auto p = std::make_shared<CamClayParams>(*calibrated());
+  p->initial_plastic_strain = p->hardening.strain_at(3e7, "test");
+  const HenckyCamClay point(p);
+  const std::vector<double> e = {0.0, 0.004, 0.008, 0.002, -0.001, 0.006};
+  const PathResponse r = drive_path(point, PathKind::isotropic, e, 6e5);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double pt = p->porous->tensile_limit, kh = p->porous->kappa_hat();
+  EXPECT_NEAR(r.channels[0][0], 6e5, 1e-3);
+  // J0 from the consolidation: solve p_t (J^(-1/kh) - 1) / J = 6e5 by bisection.
+  double lo = 0.5, hi = 1;
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (pt * (std::pow(m, -1 / kh) - 1) / m > 6e5 ? lo : hi) = m;
+  }
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double J = lo * (1 - e[k]);
+    const double expected = pt * (std::pow(J, -1 / kh) - 1) / J;
+    EXPECT_NEAR(r.channels[0][k], expected, 1e-6 * expected) << "record " << k;
+    EXPECT_NEAR(r.volumetric_strain[k], e[k], 1e-14) << "record " << k;
+  }
+}
+
 TEST(MaterialPaths, IsotropicLoadingFollowsTheHardeningTable) {
   // On the hydrostatic axis Cam Clay yields at p = p_c: the Kirchhoff pressure equals the
   // table at the plastic strain left when the porous law's elastic strain is taken off.
@@ -259,6 +284,53 @@ TEST(ContinuumDiagnosis, ReplicatesAreAveragedAndTheirScatterIsInTheResidualsMea
   EXPECT_NEAR(p.measured[0][7], 1.1 * 3e5, 1e-6);  // the loading's end, the two averaged
   EXPECT_NEAR(p.strain.back(), 0.1, 1e-12);          // unloading stops at the first tensile record
   EXPECT_EQ(p.dropped_in_tension, 2 * 2);            // 0.05 and 0.02 in each file
+}
+
+TEST(ContinuumDiagnosis, LoadUnloadCyclesAreSplitIntoTheirBranches) {
+  // Strain 0 -> 0.03 -> 0.01 -> 0.04 -> 0.02 with a jitter of 1e-4 (below 2 % of the range:
+  // no branch): four branches, 8 records on a loading one and 4 on an unloading one, each
+  // from where the last ended; a replicate with another number of branches is refused.
+  const fs::path dir = fs::temp_directory_path() / "fe2dem_continuum_cycles";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "a.csv");
+    f << "e,s\n";
+    double e = 0;
+    const auto go = [&](double to) {
+      for (int i = 1; i <= 20; ++i) {
+        const double x = e + (to - e) * i / 20 + (i % 2 ? 1e-4 : 0);
+        f << x << "," << 1e7 * x + 1e5 << "\n";
+      }
+      e = to;
+    };
+    f << "0,1e5\n";
+    for (double to : {0.03, 0.01, 0.04, 0.02}) go(to);
+  }
+  std::ofstream(dir / "b.csv") << "e,s\n0,1e5\n0.03,4e5\n0.01,2e5\n";
+  const auto dataset = [&](const std::string& files) {
+    std::ofstream(dir / "d.yaml") << "name: cycles\nmaterial: " << kMaterial
+                                  << "\npaths:\n  - {name: cell, kind: isotropic, confinement: 1e5, curve: {file: "
+                                  << files << ", strain: e, channels: {p: s}}}\ndiagnosis: {points_per_branch: 8}\n";
+    return read_continuum_dataset((dir / "d.yaml").string());
+  };
+  const ContinuumDataset d = dataset("a.csv");
+  const ContinuumPath& p = d.paths[0];
+  EXPECT_EQ(p.confinement, 1e5);
+  ASSERT_EQ(p.strain.size(), 8u + 4u + 8u + 4u);
+  const std::vector<double> ends = {0.03, 0.01, 0.04, 0.02};
+  for (std::size_t b = 0, k = 0; b < 4; ++b) {
+    const std::size_t n = b % 2 ? 4 : 8;
+    for (std::size_t i = 0; i < n; ++i, ++k) EXPECT_EQ(p.unloading[k], b % 2 == 1) << "record " << k;
+    EXPECT_NEAR(p.strain[k - 1], ends[b], 2e-4) << "branch " << b;
+    EXPECT_NEAR(p.measured[0][k - 1], 1e7 * p.strain[k - 1] + 1e5, 1e7 * 2e-4) << "branch " << b;
+  }
+  try {
+    dataset("[a.csv, b.csv]");
+    ADD_FAILURE() << "replicates with 4 and 2 branches accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("b.csv: path 'cell' has 2 branches"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ContinuumDiagnosis, BadInputNamesTheFileAndKey) {

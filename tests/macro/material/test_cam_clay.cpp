@@ -342,6 +342,30 @@ TEST(CamClay, HydrostaticCompressionReturnsTheHardeningTable) {
   }
 }
 
+TEST(CamClay, PorousElasticityWithALargeTensileLimitYieldsNearZeroStress) {
+  // p_t = 1.6e8 Pa over a surface of 5 kPa (a calibration's nearly linear porous law): the
+  // stress p_t (exp(-e_v/kappa_hat) - 1) at elastic strains of 1e-5 keeps its digits (by
+  // expm1), so the return mapping meets its tolerance there, and on the hydrostatic axis
+  // the Kirchhoff pressure is the table's p_c at every step.
+  auto p = params(1, 0.3, 0.87, 1.0, 1.0);
+  p->youngs_modulus = 0;
+  p->porous = PorousElasticity{1.088, 0.787, 1.6256e8, 1.24e8};
+  p->tensile_strength = 2739;
+  p->hardening = HardeningTable({0, 0.0264, 0.0528, 0.0793}, {5.4e3, 1.593e5, 4.043e5, 1.055e6}, "periodic");
+  p->validate("test");
+  HenckyCamClay m(p);
+  for (int step = 1; step <= 50; ++step) {
+    const double ev = 1e-3 * step;
+    const Mat3 F = std::exp(-ev / 3) * Mat3::Identity();
+    MaterialResponse r;
+    ASSERT_NO_THROW(r = m.trial(F, 1)) << "step " << step;
+    m.commit();
+    ASSERT_TRUE(r.plastic) << "step " << step;
+    const double pk = pressure(kirchhoff(r, F));
+    EXPECT_NEAR(pk, p->hardening.p_c(r.plastic_volumetric_strain), 1e-9 * pk) << "step " << step;
+  }
+}
+
 TEST(CamClay, AnInitialYieldPressureStartsTheSurfaceThere) {
   // The preconsolidation pressure 6e5 Pa on Table 7 (read in the model's measures): the
   // initial plastic strain is the linear inverse on the segment 0.028-0.061; an isotropic
