@@ -133,12 +133,14 @@ ContinuumPath read_path(InputMap& m, const std::filesystem::path& dir, int point
   ContinuumPath p;
   p.name = m.string("name");
   const std::string kind =
-      m.choice("kind", {"uniaxial_strain", "isotropic", "isotropic_stress", "triaxial"}, "uniaxial_strain");
+      m.choice("kind", {"uniaxial_strain", "isotropic", "isotropic_stress", "simple_shear", "triaxial"},
+               "uniaxial_strain");
   p.kind = path_kind(kind);
   if (p.kind == PathKind::triaxial)
     p.confinement = m.number("confinement", dims::stress, Range::positive());
-  else  // a mold or walls path from a sample prepared at this pressure
+  else  // a path from a sample prepared at this pressure
     p.confinement = m.number("confinement", dims::stress, Range::non_negative(), 0.0);
+  if (p.kind == PathKind::simple_shear) p.compaction = m.number("compaction", dims::none, Range::open(-0.9, 0.9), 0.0);
   InputMap c = m.map("curve");
   // One file, or several: replicates of the test (e.g. packing seeds), averaged record by
   // record on the first one's strains; their spread is the measurement's own scatter.
@@ -355,12 +357,16 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
     out.push_back(lin);
   }
 
-  // Every path kind here is axisymmetric compression (r/q = 1, so g = 1 whatever K is).
+  // K acts where the third invariant's ratio r/q is not 1: a simple shear (axisymmetric
+  // compression has r/q = 1, so g = 1 whatever K is).
   ContinuumCandidate k = extension("flow_stress_ratio",
-                                   "the flow stress differs between triaxial tension and compression (Abaqus's K)",
+                                   "the flow stress differs between triaxial tension and compression (Abaqus's K): "
+                                   "in simple shear, between the two, the deviatoric section is smaller than the "
+                                   "triaxial critical state says, and the stress ratio the packing reaches lower",
                                    {"K", "1", "flow stress in tension over compression", 0.9, 0.778, 1, false, 1});
-  k.not_applicable = "every path is axisymmetric compression (the third invariant's ratio r/q is 1 throughout), "
-                     "where K has no effect: a triaxial extension or a simple shear would inform it";
+  if (std::none_of(d.paths.begin(), d.paths.end(), [](const ContinuumPath& p) { return p.kind == PathKind::simple_shear; }))
+    k.not_applicable = "every path is axisymmetric compression (the third invariant's ratio r/q is 1 throughout), "
+                       "where K has no effect: a triaxial extension or a simple shear would inform it";
   out.push_back(k);
   return out;
 }
@@ -401,7 +407,7 @@ std::vector<PathResponse> run_continuum(const ContinuumCandidate& c, const std::
   for (const ContinuumPath& p : d.paths) {
     try {
       const HenckyCamClay point(std::make_shared<const CamClayParams>(c.material(v, d, p)));
-      out.push_back(drive_path(point, p.kind, p.strain, p.confinement));
+      out.push_back(drive_path(point, p.kind, p.strain, p.confinement, 1e-3, p.compaction));
     } catch (const Error& e) {
       PathResponse r;
       r.ok = false;

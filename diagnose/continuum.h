@@ -33,7 +33,8 @@ struct ContinuumPath {
   std::string name;
   std::vector<std::string> files;  ///< the CSVs it came from: one, or replicates averaged
   PathKind kind = PathKind::uniaxial_strain;
-  double confinement = 0;  ///< triaxial: lateral stress (Pa)
+  double confinement = 0;  ///< triaxial: lateral stress; other kinds: the preparation pressure (Pa)
+  double compaction = 0;   ///< simple_shear: the uniaxial strain before the shear
   std::vector<double> strain;
   std::vector<bool> unloading;
   std::vector<std::string> channels;          ///< path_channels(kind) that were measured

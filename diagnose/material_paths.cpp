@@ -57,8 +57,10 @@ PathKind path_kind(const std::string& name) {
   if (name == "uniaxial_strain") return PathKind::uniaxial_strain;
   if (name == "isotropic") return PathKind::isotropic;
   if (name == "isotropic_stress") return PathKind::isotropic_stress;
+  if (name == "simple_shear") return PathKind::simple_shear;
   if (name == "triaxial") return PathKind::triaxial;
-  FE2DEM_FAIL("unknown path kind '" << name << "'; expected uniaxial_strain, isotropic, isotropic_stress or triaxial");
+  FE2DEM_FAIL("unknown path kind '" << name
+                                    << "'; expected uniaxial_strain, isotropic, isotropic_stress, simple_shear or triaxial");
 }
 
 const char* path_kind_name(PathKind k) {
@@ -66,6 +68,7 @@ const char* path_kind_name(PathKind k) {
     case PathKind::uniaxial_strain: return "uniaxial_strain";
     case PathKind::isotropic: return "isotropic";
     case PathKind::isotropic_stress: return "isotropic_stress";
+    case PathKind::simple_shear: return "simple_shear";
     case PathKind::triaxial: return "triaxial";
   }
   return "";
@@ -76,6 +79,7 @@ std::vector<std::string> path_channels(PathKind k) {
     case PathKind::uniaxial_strain: return {"axial", "lateral"};
     case PathKind::isotropic: return {"p"};
     case PathKind::isotropic_stress: return {"volumetric_strain"};
+    case PathKind::simple_shear: return {"shear", "p"};
     case PathKind::triaxial: return {"q", "volumetric_strain"};
   }
   return {};
@@ -84,7 +88,7 @@ std::vector<std::string> path_channels(PathKind k) {
 bool is_strain_channel(const std::string& name) { return name == "volumetric_strain"; }
 
 PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::vector<double>& strain,
-                        double confinement, double max_increment) {
+                        double confinement, double max_increment, double compaction) {
   FE2DEM_CHECK(max_increment > 0, "drive_path: max_increment must be positive");
   const std::size_t n = strain.size(), nc = path_channels(kind).size();
   PathResponse out;
@@ -149,6 +153,44 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
       for (; k < n; ++k) {
         reach(strain[k], 0);
         out.volumetric_strain[k] = out.channels[0][k] = 1 - s * s * s / J0;
+      }
+      return out;
+    }
+    if (kind == PathKind::simple_shear) {
+      // Kinematic along F(t) from t = a (committed) to b in sub-steps of at most
+      // max_increment, a sub-step the material refuses done as two halves.
+      std::function<Mat3(double)> F_at;
+      MaterialResponse last;
+      std::function<void(double, double, int)> go = [&](double a, double b, int depth) {
+        try {
+          last = mp->trial(F_at(b), 1);
+          mp->commit();
+        } catch (const Error&) {
+          if (depth >= kMaxHalvings) throw;
+          go(a, 0.5 * (a + b), depth + 1);
+          go(0.5 * (a + b), b, depth + 1);
+        }
+      };
+      const auto walk = [&](double a, double b) {
+        const int sub = std::max(1, static_cast<int>(std::ceil(std::abs(b - a) / max_increment)));
+        for (int j = 1; j <= sub; ++j) go(a + (b - a) * (j - 1) / sub, a + (b - a) * j / sub, 0);
+      };
+      F_at = [&](double t) -> Mat3 { return Eigen::Vector3d(s, s, s * (1 - t)).asDiagonal(); };
+      walk(0, compaction);
+      const Mat3 F0 = F_at(compaction);
+      F_at = [&](double g) -> Mat3 {
+        Mat3 F = F0;
+        F(0, 2) = g * F0(2, 2);
+        return F;
+      };
+      double g = 0;
+      for (; k < n; ++k) {
+        walk(g, strain[k]);
+        g = strain[k];
+        const Mat3 F = F_at(g), sg = cauchy(last, F);
+        out.channels[0][k] = sg(0, 2);
+        out.channels[1][k] = -sg.trace() / 3;
+        out.volumetric_strain[k] = 1 - F.determinant() / (s * s * s);
       }
       return out;
     }

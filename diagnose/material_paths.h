@@ -8,6 +8,9 @@
 //   isotropic_stress the same under stress control (a cell servo's cycles): the record's
 //                    abscissa is the mean Cauchy stress p, the isotropic stretch found for
 //                    it; outputs the volumetric strain (from the consolidated state);
+//   simple_shear     uniaxial strain to `compaction` (F_zz = 1 - c), then simple shear at
+//                    that height, F_xz = gamma (1 - c), eps = gamma: the probe's and the DEM
+//                    cell's composition; outputs the shear stress sigma_xz and p;
 //   triaxial         consolidated isotropically to the confinement, then F_zz = F0 (1 - eps)
 //                    with the lateral Cauchy stress held at -confinement (F_xx = F_yy found by
 //                    a bracketed secant search); outputs q = sigma_lateral - sigma_axial
@@ -29,16 +32,17 @@
 
 namespace fe2dem {
 
-enum class PathKind { uniaxial_strain, isotropic, isotropic_stress, triaxial };
+enum class PathKind { uniaxial_strain, isotropic, isotropic_stress, simple_shear, triaxial };
 
-/// "uniaxial_strain", "isotropic", "isotropic_stress", "triaxial"; throws fe2dem::Error on
-/// another name.
+/// "uniaxial_strain", "isotropic", "isotropic_stress", "simple_shear", "triaxial"; throws
+/// fe2dem::Error on another name.
 PathKind path_kind(const std::string& name);
 const char* path_kind_name(PathKind k);
 
 struct PathResponse {
   /// Per record: uniaxial_strain: axial stress, lateral stress; isotropic: p;
-  /// isotropic_stress: volumetric strain; triaxial: q, volumetric strain.
+  /// isotropic_stress: volumetric strain; simple_shear: shear stress, p; triaxial: q,
+  /// volumetric strain.
   std::vector<std::vector<double>> channels;
   std::vector<double> volumetric_strain;  ///< per record (triaxial: since the consolidation)
   bool ok = true;
@@ -54,9 +58,10 @@ bool is_strain_channel(const std::string& name);
 /// strains `strain` (record by record, in the order given: loading, then unloading; for
 /// isotropic_stress the mean stresses, Pa).
 /// `confinement` (Pa) is the triaxial's lateral stress, and for the other kinds the
-/// isotropic stress they start from (0: the material's own initial state). A failure ends
-/// the path with ok = false and the remaining records NaN.
+/// isotropic stress they start from (0: the material's own initial state); `compaction`
+/// the simple shear's uniaxial strain before it. A failure ends the path with ok = false
+/// and the remaining records NaN.
 PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::vector<double>& strain,
-                        double confinement = 0, double max_increment = 1e-3);
+                        double confinement = 0, double max_increment = 1e-3, double compaction = 0);
 
 }  // namespace fe2dem

@@ -96,6 +96,40 @@ TEST(MaterialPaths, IsotropicLoadingFollowsTheHardeningTable) {
   }
 }
 
+TEST(MaterialPaths, SimpleShearOfLinearElasticityIsHenckysClosedForm) {
+  // Elastic throughout (a linear law, consolidated to p0 = 1.5e7 Pa at the middle of a 3e7 Pa
+  // surface, q inside it): F = J0^(1/3) (I + gamma e_x (x) e_z) gives the Kirchhoff
+  // shear 2 mu e_xz, e_xz = 2 asinh(gamma/2) / sqrt(gamma^2 + 4), so sigma_xz = 2 mu e_xz / J0,
+  // and p stays p0 = -K ln J0 / J0. After a uniaxial strain c the shear is F_xz = gamma
+  // (1 - c) at that height: the volume stays 1 - c.
+  auto p = std::make_shared<CamClayParams>(*calibrated());
+  p->porous.reset();
+  p->youngs_modulus = 1e8;
+  p->nu = 0.25;
+  p->initial_plastic_strain = p->hardening.strain_at(3e7, "test");
+  p->validate("test");
+  const HenckyCamClay point(p);
+  const std::vector<double> g = {0.02, 0.05, 0.08};  // q up to about half of the surface's M a
+  const double p0 = 1.5e7;
+  const PathResponse r = drive_path(point, PathKind::simple_shear, g, p0);
+  ASSERT_TRUE(r.ok) << r.error;
+  const double mu = 1e8 / (2 * 1.25), K = 1e8 / (3 * 0.5);
+  double lo = 0.5, hi = 1;  // J0 from -K ln J / J = p0
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (-K * std::log(m) / m > p0 ? lo : hi) = m;
+  }
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double exz = 2 * std::asinh(g[k] / 2) / std::sqrt(g[k] * g[k] + 4);
+    EXPECT_NEAR(r.channels[0][k], 2 * mu * exz / lo, 1e-9 * mu) << "gamma " << g[k];
+    EXPECT_NEAR(r.channels[1][k], p0, 1e-9 * mu) << "gamma " << g[k];
+  }
+  const PathResponse c = drive_path(point, PathKind::simple_shear, g, p0, 1e-3, 0.05);
+  ASSERT_TRUE(c.ok) << c.error;
+  for (std::size_t k = 0; k < g.size(); ++k) EXPECT_NEAR(c.volumetric_strain[k], 0.05, 1e-12);
+  EXPECT_GT(c.channels[1][0], p0);  // the compaction's pressure stays
+}
+
 TEST(MaterialPaths, TriaxialHoldsTheConfinementAndEndsAtTheCriticalState) {
   // Drained at constant lateral stress s3: the critical state q = M p, p = s3 + q/3 gives
   // q = 3 M s3 / (3 - M) (Cauchy and Kirchhoff alike at constant volume).
