@@ -18,7 +18,7 @@ Mat3 ProbeSegment::F(int k) const {
   const double s = strain * double(k) / double(steps);
   Mat3 F = Mat3::Identity();
   if (kind == "isotropic") {
-    if (pressure == 0) F *= 1 - s;  // under pressure control the stretch is solved for
+    F *= 1 - s;  // under pressure control strain is 0: the stretch is solved for
   } else if (kind == "oedometric" || kind == "triaxial") {
     F(2, 2) = 1 - s;
   } else if (kind == "simple_shear") {

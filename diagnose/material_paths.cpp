@@ -101,12 +101,13 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
   constexpr int kMaxHalvings = 12;
   std::size_t k = 0;
   try {
+    // The mean Cauchy stress of a trial at the isotropic stretch x.
+    const auto p_at = [&](double x) { return -cauchy(mp->trial(x * Mat3::Identity(), 1), x * Mat3::Identity()).trace() / 3; };
     // Consolidation (a triaxial path, or another one given a confinement: a sample
     // prepared at that pressure): isotropic compression in volumetric steps of at most
     // max_increment until p passes the confinement, then the stretch that gives it exactly.
     double s = 1;
     if (confinement > 0) {
-      const auto p_at = [&](double x) { return -cauchy(mp->trial(x * Mat3::Identity(), 1), x * Mat3::Identity()).trace() / 3; };
       double p = 0, de = max_increment;
       for (int it = 0; it < 100000; ++it) {
         const double s_next = std::cbrt(std::pow(s, 3) - de);
@@ -135,8 +136,7 @@ PathResponse drive_path(const MaterialPoint& point, PathKind kind, const std::ve
       // Each record's mean stress by the isotropic stretch, from the last one's; a stress
       // the material refuses in one step is reached in two halves (in p).
       const double J0 = s * s * s;
-      double p = confinement > 0 ? confinement : -cauchy(mp->trial(Mat3::Identity(), 1), Mat3::Identity()).trace() / 3;
-      const auto p_at = [&](double x) { return -cauchy(mp->trial(x * Mat3::Identity(), 1), x * Mat3::Identity()).trace() / 3; };
+      double p = confinement > 0 ? confinement : p_at(1);
       std::function<void(double, int)> reach = [&](double target, int depth) {
         try {
           const double ptol = 1e-9 * std::max(std::abs(target), 1.0);
