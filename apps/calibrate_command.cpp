@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `fe2dem calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`:
 // the thesis's chapter-6 workflow as one command. The DEM virtual tests of one material
-// (a hydrostatic test and triaxial tests at several confinements, each over several
-// seeds) run as child processes (apps/cases.h); their analyses make a Cam Clay material
+// (a hydrostatic test, triaxial tests at several confinements and, optionally, stress
+// probes of its RVE for the yield surface, each over several seeds) run as child processes (apps/cases.h); their analyses make a Cam Clay material
 // (lab/calibration.h) that a macro deck includes: DIR/camclay.yaml.
 #include <cstdio>
 #include <fstream>
@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "base/format.h"
 #include "base/output.h"
+#include "base/csv_table.h"
 #include "lab/calibration.h"
 
 namespace fe2dem::cli {
@@ -49,11 +50,14 @@ int calibrate(const std::vector<std::string>& args) {
   const int jobs = job_count(jo == j.options.end() ? nullptr : &jo->second, spec.jobs, "calibrate");
   std::vector<SweepCase> all = spec.hydrostatic;
   for (const auto& row : spec.triaxial) all.insert(all.end(), row.begin(), row.end());
+  for (const auto& row : spec.yield_probes) all.insert(all.end(), row.begin(), row.end());
   validate_cases(all, "dem", "calibrate " + j.input);
   OutputDir dir(j.out);
   if (!j.quiet)
-    std::printf("[calibrate] %s: %zu seeds x (1 hydrostatic + %zu triaxial) = %zu DEM runs, %d at a time -> %s\n",
-                j.input.c_str(), spec.seeds.size(), spec.confinements.size(), all.size(), jobs, j.out.c_str());
+    std::printf("[calibrate] %s: %zu seeds x (1 hydrostatic + %zu triaxial + %zu yield probes) = %zu DEM runs, %d at a "
+                "time -> %s\n",
+                j.input.c_str(), spec.seeds.size(), spec.confinements.size(), spec.yield_targets.size(), all.size(), jobs,
+                j.out.c_str());
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<CaseRun> runs = run_cases(all, "dem", dir, jobs, j.quiet ? "" : "calibrate");
@@ -73,6 +77,13 @@ int calibrate(const std::vector<std::string>& args) {
     }
     cr.pressures.push_back(s3 / double(row.size()));  // the confinement the servo held (Pa)
   }
+  cr.yield_targets = spec.yield_targets;
+  for (const auto& row : spec.yield_probes) {
+    cr.yield_probes.emplace_back();
+    for (const SweepCase& c : row)
+      cr.yield_probes.back().push_back(
+          probe_curve(CsvTable::read(dir.path("cases/" + c.name + "/probe.csv").string()), spec.yield_segment));
+  }
   nlohmann::json cal = calibrate_cam_clay(cr, spec.options);
 
   // Provenance: the runs, their seeds, sizes and overrides.
@@ -88,7 +99,10 @@ int calibrate(const std::vector<std::string>& args) {
     y << "# Cam Clay calibrated by `fe2dem calibrate " << j.input << "` (fe2dem " << FE2DEM_VERSION << ")\n"
       << "# from " << all.size() << " DEM runs: the hydrostatic test " << spec.hydrostatic.front().deck << " and the\n"
       << "# triaxial test " << spec.triaxial.front().front().deck << " at " << spec.confinements.size()
-      << " confinements, seeds";
+      << " confinements";
+    if (!spec.yield_probes.empty())
+      y << ", and " << spec.yield_targets.size() << " stress probes " << spec.yield_probes.front().front().deck;
+    y << ", seeds";
     for (const std::string& s : spec.seeds) y << " " << s;
     y << "; " << n_particles << " particles (hydrostatic run 1).\n"
       << "# kappa = " << number_text(cal["porous_elasticity"]["kappa"]["mean"]) << " +- "
@@ -96,7 +110,16 @@ int calibrate(const std::vector<std::string>& args) {
       << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["mean"]) << " +- "
       << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa, M = "
       << number_text(cal["critical_state"]["M"]["mean"]) << " +- " << number_text(cal["critical_state"]["M"]["sd"])
-      << " (mean +- sd over the seeds); beta and K not identified (1).\n"
+      << " (mean +- sd over the seeds)";
+    const nlohmann::json ys = cal.value("yield_surface", nlohmann::json::object());
+    for (const char* k : {"beta", "K"}) {
+      y << "; " << k << " = ";
+      if (ys.contains(k))
+        y << number_text(ys[k]["mean"]) << " +- " << number_text(ys[k]["sd"]) << " (stress probes)";
+      else
+        y << "1 (not identified)";
+    }
+    y << ".\n"
       << "# Details: summary.json beside this file. Use: material: {include: camclay.yaml}\n";
     const nlohmann::json& m = cal["material"];
     const nlohmann::json& el = m["elasticity"];
@@ -104,7 +127,7 @@ int calibrate(const std::vector<std::string>& args) {
     y << "material:\n  model: cam_clay\n"
       << "  elasticity: {model: porous, kappa: " << num(el["kappa"]) << ", e0: " << num(el["e0"])
       << ", tensile_limit: " << num(el["tensile_limit"]) << ", shear_modulus: " << num(el["shear_modulus"]) << "}\n"
-      << "  M: " << num(m["M"]) << "\n  beta: 1.0\n  K: 1.0\n"
+      << "  M: " << num(m["M"]) << "\n  beta: " << num(m["beta"]) << "\n  K: " << num(m["K"]) << "\n"
       << "  tensile_strength: " << num(m["tensile_strength"]) << "\n"
       << "  hardening:\n    measures: log_kirchhoff\n    points:  # eps_vol_pl, p_c (Pa): the seeds' mean\n";
     for (const auto& r : m["hardening"]["points"]) y << "      - [" << num(r[0]) << ", " << num(r[1]) << "]\n";
@@ -131,6 +154,17 @@ int calibrate(const std::vector<std::string>& args) {
                  t["M_critical_state"], t["M_critical_state_love_weber"]});
       }
   }
+  if (cal.contains("yield_surface")) {
+    CsvWriter out(dir.path("yield_points.csv"), {"probe", "seed", "target_p_Pa", "target_q_Pa", "found", "p_Pa", "q_Pa",
+                                                 "compliance_ratio"});
+    const nlohmann::json& probes = cal["yield_surface"]["probes"];
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      for (std::size_t s = 0; s < probes[i]["seeds"].size(); ++s) {
+        const nlohmann::json& y = probes[i]["seeds"][s];
+        out.row({double(i + 1), double(s + 1), probes[i]["target_p_Pa"], probes[i]["target_q_Pa"],
+                 y["found"].get<bool>() ? 1.0 : 0.0, y["p_Pa"], y["q_Pa"], y["compliance_ratio"]});
+      }
+  }
   cal["fe2dem_version"] = FE2DEM_VERSION;
   cal["calibration_file"] = j.input;
   cal["runs"] = prov;
@@ -147,8 +181,15 @@ int calibrate(const std::vector<std::string>& args) {
                 pm(cal["porous_elasticity"]["kappa"]).c_str(), pm(cal["porous_elasticity"]["e0"]).c_str(),
                 pm(cal["porous_elasticity"]["tensile_limit_Pa"]).c_str(), pm(cal["critical_state"]["M"]).c_str(),
                 pm(cal["critical_state"]["cohesion_Pa"]).c_str(), cal["elapsed_s"].get<double>());
-    std::printf("[calibrate] material %s/camclay.yaml; tables hardening.csv, critical_state.csv; summary.json\n",
-                j.out.c_str());
+    if (cal.contains("yield_surface")) {
+      const nlohmann::json& ys = cal["yield_surface"];
+      std::printf("[calibrate] yield surface from %zu probes: beta = %s, K = %s, p_c = %s Pa\n", spec.yield_targets.size(),
+                  ys.contains("beta") ? pm(ys["beta"]).c_str() : "not identified",
+                  ys.contains("K") ? pm(ys["K"]).c_str() : "not identified",
+                  ys.contains("p_c_Pa") ? pm(ys["p_c_Pa"]).c_str() : "-");
+    }
+    std::printf("[calibrate] material %s/camclay.yaml; tables hardening.csv, critical_state.csv%s; summary.json\n",
+                j.out.c_str(), cal.contains("yield_surface") ? ", yield_points.csv" : "");
   }
   return 0;
 }

@@ -19,6 +19,8 @@ Mat3 ProbeSegment::F(int k) const {
   Mat3 F = Mat3::Identity();
   if (kind == "isotropic") {
     F *= 1 - s;  // under pressure control strain is 0: the stretch is solved for
+  } else if (kind == "stress") {
+    // the stretches are solved for
   } else if (kind == "oedometric" || kind == "triaxial") {
     F(2, 2) = 1 - s;
   } else if (kind == "simple_shear") {
@@ -39,7 +41,7 @@ namespace {
 
 ProbeSegment read_segment(InputMap& p) {
   ProbeSegment seg;
-  seg.kind = p.choice("kind", {"isotropic", "oedometric", "triaxial", "simple_shear", "table"}, "oedometric");
+  seg.kind = p.choice("kind", {"isotropic", "oedometric", "triaxial", "stress", "simple_shear", "table"}, "oedometric");
   if (seg.kind == "table" && p.one_of({"F", "file"}) == "file") {
     // A deformation history (e.g. a macro run's history.csv of one point): every row a step.
     seg.table = deformation_history(CsvTable::read(p.readable_file("file", "CSV file (columns F11 ... F33)").string()));
@@ -53,6 +55,10 @@ ProbeSegment read_segment(InputMap& p) {
       seg.table.push_back(F);
     }
     seg.steps = int(seg.table.size()) - 1;
+  } else if (seg.kind == "stress") {
+    seg.p = p.number("p", dims::stress, Range::positive());
+    seg.q = p.number("q", dims::stress);
+    seg.steps = int(p.integer("steps", 1, 100000));
   } else {
     if (seg.kind == "isotropic" && p.one_of({"strain", "pressure"}) == "pressure")
       seg.pressure = p.number("pressure", dims::stress, Range::positive());
@@ -199,6 +205,7 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
 
   MaterialResponse r;
   long unsettled = 0;
+  long unconverged_controls = 0;  // steps whose stress control stopped at max_control_its
   double max_check = 0;
   // Cost of the trials: count, time and, for an RVE, DEM steps.
   long trials = 0;
@@ -252,6 +259,59 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
       FE2DEM_CHECK(slope < 0, deck.file << ": " << where << ": the bulk stiffness is not positive (dp/dlambda = "
                                         << slope << " Pa) at " << p << " Pa");
       lambda -= (p - target) / slope;
+    }
+  };
+
+  // Axisymmetric stress control: F = diag(l, l, a) F_base with the mean lateral Cauchy
+  // stress and the axial one at their targets. Newton on (l, a), predicted from the last
+  // converged response, its 2x2 Jacobian from the spatial tangent (G = diag(dl/l, dl/l,
+  // da/a)) and then Broyden-updated from the trials: a yielding network's condensed
+  // tangent is too stiff for Newton to converge on it alone. Where the tangent's Jacobian is
+  // not positive definite (a sliding network's condensed tangent can be indefinite), the
+  // affine one; steps of at most 1 % in a stretch. Returns the trials made; warns and keeps
+  // the last trial when the stresses miss their targets after max_control_its.
+  const auto axisymmetric_control = [&](double s_lat, double s_ax, double scale, const Mat3& F_base, double& l,
+                                        double& a, const std::string& where) {
+    const auto residual = [&] {
+      const Mat3 s = cauchy(r.P, Vec3(l, l, a).asDiagonal() * F_base);
+      return Eigen::Vector2d(0.5 * (s(0, 0) + s(1, 1)) - s_lat, s(2, 2) - s_ax);
+    };
+    const auto jacobian = [&](const Mat9& dPdF) {
+      const Mat9 c = spatial_tangent(r.P, dPdF, Vec3(l, l, a).asDiagonal() * F_base);
+      const auto C = [&](int i, int j) { return c(voigt9(i, i), voigt9(j, j)); };
+      Eigen::Matrix2d J;
+      J << 0.5 * (C(0, 0) + C(0, 1) + C(1, 0) + C(1, 1)) / l, 0.5 * (C(0, 2) + C(1, 2)) / a,
+          (C(2, 0) + C(2, 1)) / l, C(2, 2) / a;
+      return J;
+    };
+    const auto admissible = [](const Eigen::Matrix2d& J) {
+      return J(0, 0) > 0 && J(1, 1) > 0 && J.determinant() > 0;
+    };
+    Eigen::Matrix2d J = jacobian(r.dPdF);
+    if (!admissible(J) && rve) J = jacobian(rve->tangent(DemRveSettings::Tangent::Affine));
+    FE2DEM_CHECK(admissible(J), deck.file << ": " << where << ": the axisymmetric stiffness is not positive definite (J = ["
+                                          << J(0, 0) << " " << J(0, 1) << "; " << J(1, 0) << " " << J(1, 1) << "] Pa)");
+    Eigen::Vector2d res = residual();
+    for (int its = 0;; ++its) {
+      if (its > 0 && res.cwiseAbs().maxCoeff() <= control_tol * scale) return its;
+      if (its == max_control_its) {
+        ++unconverged_controls;
+        if (log)
+          *log << "[probe] warning: " << where << ": the stresses missed their targets by (" << res(0) << ", "
+               << res(1) << ") Pa (lateral, axial) after " << its << " trials; kept" << std::endl;
+        return its;
+      }
+      Eigen::Vector2d dx = -J.partialPivLu().solve(res);
+      // At most 1 % of stretch per iteration: near the critical state the axial stiffness
+      // collapses and a full step would throw the cell far past its target.
+      if (dx.cwiseAbs().maxCoeff() > 0.01) dx *= 0.01 / dx.cwiseAbs().maxCoeff();
+      l += dx(0);
+      a += dx(1);
+      r = timed_trial(Vec3(l, l, a).asDiagonal() * F_base);
+      const Eigen::Vector2d res_new = residual();
+      const Eigen::Matrix2d Jb = J + (res_new - res - J * dx) * dx.transpose() / dx.squaredNorm();
+      if (admissible(Jb)) J = Jb;
+      res = res_new;
     }
   };
 
@@ -345,6 +405,17 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
     const Mat3 F_start = F;
     const double p_start = -cauchy(r.P, F).trace() / 3;
     double lambda = 1;  // isotropic pressure control: F = lambda F_start
+    // stress control: F = diag(l, l, a) F_start, from the start's axisymmetric stress
+    double stretch_lateral = 1, stretch_axial = 1;
+    const Mat3 s_start = cauchy(r.P, F);
+    const double q_start = 0.5 * (s_start(0, 0) + s_start(1, 1)) - s_start(2, 2);
+    if (seg.kind == "stress") {
+      const double lat_gap = std::abs(s_start(0, 0) - s_start(1, 1));
+      const double shear = s_start(1, 2) * s_start(1, 2) + s_start(0, 2) * s_start(0, 2) + s_start(0, 1) * s_start(0, 1);
+      if (log && (lat_gap > 0.05 * std::max(p_start, 1.0) || std::sqrt(shear) > 0.05 * std::max(p_start, 1.0)))
+        *log << "[probe] warning: path[" << si << "] starts from a stress that is not axisymmetric about z "
+             << "(sxx - syy = " << s_start(0, 0) - s_start(1, 1) << " Pa); the control holds the lateral mean" << std::endl;
+    }
     for (int k = 1; k <= seg.steps; ++k) {
       ++step;
       int control_its = 0;
@@ -368,9 +439,19 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
           Fk(0, 0) = Fk(1, 1) = Fk(0, 0) - res / slope;
           ++control_its;
         }
+        if (control_its == max_control_its) ++unconverged_controls;
         if (control_its == max_control_its && log)
           *log << "[probe] warning: step " << step << ": lateral stress control stopped after " << max_control_its
                << " iterations" << std::endl;
+      } else if (seg.kind == "stress") {
+        // (p, q) from the segment start's to the segment's, linearly.
+        const double w = double(k) / double(seg.steps);
+        const double pk = p_start + (seg.p - p_start) * w, qk = q_start + (seg.q - q_start) * w;
+        control_its = axisymmetric_control(-(pk - qk / 3), -(pk + 2 * qk / 3),
+                                           std::max({seg.p, p_start, std::abs(seg.q), std::abs(q_start)}), F_start,
+                                           stretch_lateral, stretch_axial,
+                                           "path[" + std::to_string(si) + "] step " + std::to_string(k));
+        Fk = Vec3(stretch_lateral, stretch_lateral, stretch_axial).asDiagonal() * F_start;
       } else if (seg.kind == "isotropic" && seg.pressure > 0) {
         // The mean stress from the segment start's to `pressure` in equal increments.
         const double target = p_start + (seg.pressure - p_start) * double(k) / double(seg.steps);
@@ -404,6 +485,7 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
                             {"steps", path.steps()},
                             {"segments", path.segments.size()},
                             {"consolidation", consolidation},
+                            {"unconverged_stress_controls", unconverged_controls},
                             {"trials", trials_json},
                             {"wall_s", seconds_since(t_start)}};
   if (rve) {

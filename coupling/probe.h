@@ -6,7 +6,9 @@
 // isotropic stress, then one or several segments, each isotropic compression (to a strain,
 // or under stress control to a mean stress: load-unload cycles), uniaxial strain
 // (oedometric), triaxial with a constant lateral stress (mixed control: the lateral
-// stretches are solved for with the point's own tangent), simple shear or an F table.
+// stretches are solved for with the point's own tangent), an axisymmetric stress path to a
+// mean stress p and deviator q (stress probes: both stretches solved for), simple shear or
+// an F table.
 // Records stress, p, q and the tangent (6x6 Voigt and 9x9 dP/dF) at every step, and for a
 // DEM RVE its fabric, coordination and contact regimes; optionally checks an RVE's tangent
 // against finite differences.
@@ -26,13 +28,17 @@ namespace fe2dem {
 /// One segment of a path. Segments compose as the stages of a DEM deck's periodic cell do:
 /// the total F is the segment's F times the F where the segment started.
 struct ProbeSegment {
-  std::string kind;        ///< isotropic | oedometric | triaxial | simple_shear | table
+  std::string kind;        ///< isotropic | oedometric | triaxial | stress | simple_shear | table
   double strain = 0;       ///< final strain: compression positive (axial, or per axis), shear gamma
   int steps = 10;
   double lateral_stress = 0;  ///< triaxial: compressive lateral Cauchy stress, Pa
   /// isotropic under stress control (instead of `strain`): the compressive mean Cauchy
   /// stress reached at the segment's end, linearly from its start's, Pa (0: strain control)
   double pressure = 0;
+  /// stress: the compressive mean Cauchy stress and the deviator q = sigma_lateral -
+  /// sigma_zz (> 0 in triaxial compression, < 0 in extension) at the segment's end, reached
+  /// linearly in (p, q) from its start's, with F = diag(l, l, a) F_start, Pa
+  double p = 0, q = 0;
   std::vector<Mat3> table;    ///< table: the segment's F at each step (identity first)
   /// The segment's F at its step k for the kinematic kinds (triaxial: the axial part; the
   /// lateral stretch comes from the solve).

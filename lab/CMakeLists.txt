@@ -6,6 +6,7 @@ add_library(fe2dem_lab
   units_check.cpp
   protocols.cpp
   calibration.cpp
+  yield_surface.cpp
   compare.cpp
   sweep.cpp
 )

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "base/format.h"
 #include "base/input.h"
 
 namespace fe2dem {
@@ -78,6 +79,24 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
   if (keys.empty() || spec.confinements.empty())
     FE2DEM_FAIL(t.file() << ": triaxial: expected at least one of confinement_keys and of confinements");
   t.finish();
+  std::string ydeck, yseed;
+  std::vector<std::string> yset;
+  if (auto y = root.optional_map("yield_points")) {
+    ydeck = deck_path(*y, base);
+    if (y->has("set")) yset = y->strings("set");
+    yseed = y->string("seed_override", seed_key + "={seed}");
+    if (yseed.find("{seed}") == std::string::npos || yseed.find('=') == std::string::npos)
+      y->fail("seed_override", "an override KEY=VALUE with {seed} where the seed goes, e.g. "
+                               "'rve.set[0]=sample.generate.seed={seed}'");
+    spec.yield_segment = int(y->integer("segment", 1, 1000));
+    for (const auto& row : y->rows("targets", {dims::stress, dims::stress})) {
+      if (!(row[0] > 0)) y->fail("targets", "rows [p, q] with p > 0 (Pa; q > 0 in compression, < 0 in extension)");
+      spec.yield_targets.emplace_back(row[0], row[1]);
+    }
+    if (spec.yield_targets.size() < 2)
+      y->fail("targets", "at least two probe targets [p, q] (a surface needs two yield points)");
+    y->finish();
+  }
   spec.options.nu = root.number("nu", dims::none, Range::open(-1, 0.5), 0.3);
   spec.options.points = static_cast<int>(root.integer("hardening_points", 2, 1000, 11));
   spec.jobs = static_cast<int>(root.integer("jobs", 0, 1024, 0));
@@ -105,6 +124,26 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
     for (const std::string& s : spec.seeds)
       spec.triaxial.back().push_back(
           make("triaxial_" + folder_safe(c) + "_seed" + folder_safe(s), tdeck, tset, s, c));
+  }
+  for (std::size_t i = 0; i < spec.yield_targets.size(); ++i) {
+    spec.yield_probes.emplace_back();
+    for (const std::string& sd : spec.seeds) {
+      SweepCase c;
+      c.name = "yield_" + std::to_string(i + 1) + "_seed" + folder_safe(sd);
+      c.deck = ydeck;
+      c.command = "probe";
+      c.overrides = yset;
+      std::string seed = yseed;
+      seed.replace(seed.find("{seed}"), 6, sd);
+      c.overrides.push_back(seed);
+      const std::string seg = "path[" + std::to_string(spec.yield_segment - 1) + "]";
+      c.overrides.push_back(seg + ".p=" + format_number(spec.yield_targets[i].first, 10));
+      c.overrides.push_back(seg + ".q=" + format_number(spec.yield_targets[i].second, 10));
+      c.parameters["seed"] = sd;
+      c.parameters["target_p_Pa"] = spec.yield_targets[i].first;
+      c.parameters["target_q_Pa"] = spec.yield_targets[i].second;
+      spec.yield_probes.back().push_back(c);
+    }
   }
   return spec;
 }
@@ -222,10 +261,87 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
       {"M_peak_walls", scatter(M_peak_all)},
       {"fit", np > 1 ? "q = M p + c per seed over the confinements (Love-Weber p, q; weights 1/p^2)"
                      : "q / p at the one confinement (Love-Weber)"}};
-  out["not_identified"] = {
-      "beta (the wet side's shape: needs yield points beyond the critical state, e.g. probe paths)",
-      "K (the deviatoric section: needs triaxial extension)",
-      "nu (stated, not measured)"};
+  // The yield surface: per seed, its probes' yield points and that seed's M and X.
+  double beta = 1, K_ratio = 1;  // Abaqus's K (K above is the bulk moduli)
+  bool beta_ok = false, K_ok = false;
+  if (!runs.yield_probes.empty()) {
+    FE2DEM_CHECK(runs.yield_targets.size() == runs.yield_probes.size(),
+                 "calibration: one target per list of yield probes");
+    nlohmann::json probes = nlohmann::json::array();
+    std::vector<std::vector<YieldPoint>> per_seed(seeds);
+    for (std::size_t i = 0; i < runs.yield_probes.size(); ++i) {
+      FE2DEM_CHECK(runs.yield_probes[i].size() == seeds, "calibration: " << runs.yield_probes[i].size()
+                                                                          << " yield probes towards target " << i + 1
+                                                                          << ", expected one per seed (" << seeds << ")");
+      nlohmann::json seeds_json = nlohmann::json::array();
+      std::vector<double> py, qy;
+      for (std::size_t s = 0; s < seeds; ++s) {
+        const YieldPoint y = bilinear_yield_point(runs.yield_probes[i][s]);
+        seeds_json.push_back({{"found", y.found}, {"p_Pa", y.p}, {"q_Pa", y.q}, {"distance_Pa", y.distance},
+                              {"compliance_ratio", y.compliance_ratio}, {"rms_strain", y.rms}, {"why", y.why}});
+        if (!y.found) continue;
+        per_seed[s].push_back(y);
+        py.push_back(y.p);
+        qy.push_back(y.q);
+      }
+      nlohmann::json pr = {{"target_p_Pa", runs.yield_targets[i].first},
+                           {"target_q_Pa", runs.yield_targets[i].second},
+                           {"seeds", seeds_json},
+                           {"found", py.size()}};
+      if (!py.empty()) pr["p_Pa"] = scatter(py), pr["q_Pa"] = scatter(qy);
+      probes.push_back(pr);
+    }
+    std::vector<double> betas, Ks, pcs_fit, rmss;
+    int beta_bound = 0, K_bound = 0, beta_id = 0, K_id = 0;
+    nlohmann::json fits = nlohmann::json::array();
+    for (std::size_t s = 0; s < seeds; ++s) {
+      if (per_seed[s].size() < 2) {
+        fits.push_back({{"seed", s + 1}, {"fitted", false}, {"why", "fewer than two yield points found"}});
+        continue;
+      }
+      const double Xs = M[s] > 0 ? std::max(0.0, c[s] / M[s]) : 0.0;
+      const YieldSurfaceFit f = fit_yield_surface(per_seed[s], M[s], Xs);
+      betas.push_back(f.beta);
+      Ks.push_back(f.K);
+      pcs_fit.push_back(f.p_c);
+      rmss.push_back(f.rms);
+      beta_bound += f.beta_at_bound, K_bound += f.K_at_bound, beta_id += f.beta_identified, K_id += f.K_identified;
+      fits.push_back({{"seed", s + 1}, {"fitted", true}, {"points", per_seed[s].size()}, {"M", M[s]}, {"X_Pa", Xs},
+                      {"a_Pa", f.a}, {"beta", f.beta}, {"K", f.K}, {"p_c_Pa", f.p_c}, {"rms", f.rms},
+                      {"beta_identified", f.beta_identified}, {"K_identified", f.K_identified},
+                      {"beta_at_bound", f.beta_at_bound}, {"K_at_bound", f.K_at_bound}});
+    }
+    nlohmann::json ys = {{"method", "bilinear yield point per probe (lab/yield_surface.h); per seed the Abaqus "
+                                    "surface on the triaxial meridians fitted to its points, with its M and X"},
+                         {"probes", probes},
+                         {"fits", fits},
+                         {"seeds_fitted", betas.size()}};
+    // A parameter is identified when every fitted seed's points identify it.
+    beta_ok = !betas.empty() && beta_id == int(betas.size());
+    K_ok = !Ks.empty() && K_id == int(Ks.size());
+    if (!betas.empty()) {
+      ys["p_c_Pa"] = scatter(pcs_fit);
+      ys["rms"] = scatter(rmss);
+    }
+    if (beta_ok) {
+      ys["beta"] = scatter(betas);
+      ys["beta_seeds_at_bound"] = beta_bound;
+      beta = ys["beta"]["mean"].get<double>();
+    }
+    if (K_ok) {
+      ys["K"] = scatter(Ks);
+      ys["K_seeds_at_bound"] = K_bound;
+      K_ratio = ys["K"]["mean"].get<double>();
+    }
+    out["yield_surface"] = ys;
+  }
+  out["not_identified"] = nlohmann::json::array();
+  if (!beta_ok)
+    out["not_identified"].push_back(
+        "beta (the wet side's shape: needs yield points of stress probes with 0 < q/p < M, `yield_points`)");
+  if (!K_ok)
+    out["not_identified"].push_back("K (the deviatoric section: needs a stress probe in triaxial extension, q < 0)");
+  out["not_identified"].push_back("nu (stated, not measured)");
 
   // The material: means of the above.
   const nlohmann::json& hard = out["hardening"];
@@ -250,8 +366,8 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
         {"tensile_limit", pt_mean},
         {"shear_modulus", G}}},
       {"M", M_mean},
-      {"beta", 1.0},
-      {"K", 1.0},
+      {"beta", beta},
+      {"K", K_ratio},
       {"tensile_strength", X},
       {"hardening", {{"measures", "log_kirchhoff"}, {"points", points}}}};
   return out;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lab/sweep.h"
+#include "lab/yield_surface.h"
 
 namespace fe2dem {
 
@@ -18,6 +19,9 @@ struct CalibrationRuns {
   std::vector<nlohmann::json> hydrostatic;            ///< per seed: a `hydrostatic` analysis
   std::vector<double> pressures;                      ///< the triaxial tests' confinements (Pa)
   std::vector<std::vector<nlohmann::json>> triaxial;  ///< [pressure][seed]: a `triaxial` analysis
+  /// [probe][seed]: the stress probes of the yield points (none: beta and K not identified)
+  std::vector<std::vector<ProbeCurve>> yield_probes;
+  std::vector<std::pair<double, double>> yield_targets;  ///< [probe]: its (p, q) target, Pa
 };
 
 struct CalibrationOptions {
@@ -32,14 +36,20 @@ struct CalibrationSpec {
   std::vector<std::string> confinements;         ///< the confinement keys' values, as YAML text
   std::vector<SweepCase> hydrostatic;            ///< one per seed
   std::vector<std::vector<SweepCase>> triaxial;  ///< [confinement][seed]
+  std::vector<std::vector<SweepCase>> yield_probes;       ///< [target][seed]: `fe2dem probe` runs
+  std::vector<std::pair<double, double>> yield_targets;  ///< [target]: (p, q), Pa
+  int yield_segment = 0;                                 ///< the probe segment of probe.csv (1-based)
   CalibrationOptions options;
   int jobs = 0;  ///< 0: the number of cores
 };
 
 /// Reads a calibration file: `hydrostatic: {deck, set}`, `triaxial: {deck, set,
-/// confinement_keys, confinements}`, `seeds: {key, values}` (at least one), `set` (every
-/// run, after the test's own), `nu`, `hardening_points`, `jobs`; decks relative to the
-/// file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
+/// confinement_keys, confinements}`, optionally `yield_points: {deck, set, seed_override,
+/// segment, targets}` (a probe deck whose path segment `segment` is a `kind: stress` probe,
+/// run once per target (p, q) in Pa and seed; `seed_override` is the override that sets the
+/// seed, `{seed}` standing for its value; the common `set` is not applied to it),
+/// `seeds: {key, values}` (at least one), `set` (every DEM run, after the test's own), `nu`,
+/// `hardening_points`, `jobs`; decks relative to the file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
 /// for a deck. A run's overrides: its test's `set`, the common `set`, then its seed and
 /// confinement. Throws fe2dem::Error naming file, line, key and value.
 CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides = {});
@@ -55,8 +65,12 @@ nlohmann::json scatter(const std::vector<double>& values);
 /// walls as the thesis took it), `not_identified` and `material` (the Cam Clay map a macro
 /// deck reads: porous elasticity with a constant shear modulus, nu's at the geometric mean
 /// of the table's pressures — the constant-nu law softens in drained shear, docs/macro.md —
-/// M and tensile strength c/M from the line, beta = K = 1, the mean hardening table). Throws fe2dem::Error when a run lacks what it needs (no
-/// unloading branch, a triaxial without its critical state).
+/// M and tensile strength c/M from the line, the mean hardening table, and beta and K: from
+/// `yield_surface` where the probes identify them, else 1). `yield_surface`: per probe and
+/// seed the bilinear yield point; per seed the surface fitted to its points with that seed's
+/// M and X; beta, K, p_c with their scatter, and what the points identify. Throws
+/// fe2dem::Error when a run lacks what it needs (no unloading branch, a triaxial without its
+/// critical state).
 nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const CalibrationOptions& opt);
 
 }  // namespace fe2dem

@@ -2,7 +2,8 @@
 """Figure of a `fe2dem calibrate` run, DIR/calibration.png: the hardening table (the seeds'
 mean with a +-1 sd band and each seed, log scale), the critical state (the particles' p, q
 at each confinement and seed, with the fitted line q = M p + c), and the hydrostatic tests'
-unloading branches with the fitted porous elasticity.  Usage: plot_calibration.py DIR"""
+unloading branches with the fitted porous elasticity, and with yield probes the yield points
+and each seed's fitted surface on the triaxial meridians.  Usage: plot_calibration.py DIR"""
 import json
 import math
 import os
@@ -20,7 +21,8 @@ from plot_dem import read  # noqa: E402
 def main(d):
     with open(os.path.join(d, "summary.json")) as f:
         s = json.load(f)
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
+    ys = s.get("yield_surface")
+    fig, ax = plt.subplots(1, 4 if ys else 3, figsize=(20 if ys else 15, 4.6))
     h = s["hardening"]
     e, m, sd = h["eps_vol_pl"], h["p_c_Pa_mean"], h["p_c_Pa_sd"]
     ax[0].fill_between(e, [max(a - b, 1) for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)],
@@ -71,10 +73,42 @@ def main(d):
     ax[2].set_ylabel("ln V/V0")
     ax[2].set_title(f"hydrostatic unloading; porous fit kappa = {pe['kappa']['mean']:.3g} +- {pe['kappa']['sd']:.2g}", fontsize=10)
     ax[2].legend(fontsize="small")
+    if ys:
+        yield_panel(ax[3], ys)
     fig.tight_layout()
     out = os.path.join(d, "calibration.png")
     fig.savefig(out, dpi=120)
     print(out)
+
+
+def yield_panel(ax, ys):
+    """The probes' yield points (one marker per seed) and each seed's fitted surface:
+    sqrt((p + X - a)^2 / b^2 + t^2 / M^2) = a, t = q (compression), |q| / K (extension)."""
+    for i, pr in enumerate(ys["probes"]):
+        pts = [y for y in pr["seeds"] if y["found"]]
+        ax.plot([y["p_Pa"] / 1e6 for y in pts], [y["q_Pa"] / 1e6 for y in pts], "o", color=f"C{i}",
+                label=f"towards ({pr['target_p_Pa'] / 1e6:.3g}, {pr['target_q_Pa'] / 1e6:.3g}) MPa: "
+                      f"{pr['found']} of {len(pr['seeds'])}")
+        ax.plot([pr["target_p_Pa"] / 1e6], [pr["target_q_Pa"] / 1e6], "x", color=f"C{i}")
+    for f in (f for f in ys["fits"] if f["fitted"]):
+        a, b, K, M, X = f["a_Pa"], f["beta"], f["K"], f["M"], f["X_Pa"]
+        for sign, g in ((1, 1), (-1, K)):
+            ps, qs = [], []
+            for k in range(201):
+                th = math.pi * k / 200  # from the isotropic yield point round to the tensile one
+                p = a + a * math.cos(th) * (b if math.cos(th) > 0 else 1) - X
+                ps.append(p / 1e6)
+                qs.append(sign * g * M * a * math.sin(th) / 1e6)
+            ax.plot(ps, qs, "k-", lw=0.6)
+    ax.axhline(0, color="0.7", lw=0.5)
+    ax.set_xlabel("p (MPa)")
+    ax.set_ylabel("q = sigma_lateral - sigma_axial (MPa)")
+    title = "yield points; fitted surfaces"
+    for k in ("beta", "K"):
+        if k in ys:
+            title += f", {k} = {ys[k]['mean']:.3g} +- {ys[k]['sd']:.2g}"
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize="x-small")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ add_executable(fe2dem_tests
   lab/test_mix_design.cpp
   lab/test_protocols.cpp
   lab/test_calibration.cpp
+  lab/test_yield_surface.cpp
   lab/test_compare.cpp
   lab/test_thesis_lab.cpp
   lab/test_units_check.cpp

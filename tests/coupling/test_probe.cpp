@@ -3,7 +3,7 @@
 // its closed form, segments composed as a periodic cell's stages, porous Cam Clay
 // consolidated to a pressure and then held at a lateral stress (the controls' targets
 // against the closed-form porous law), isotropic load-unload cycles under stress control,
-// and the deck's errors.
+// axisymmetric stress probes of Hencky elasticity, and the deck's errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -147,6 +147,30 @@ path:
   EXPECT_NEAR(r.at(6, "plastic_volumetric_strain"), r.at(3, "plastic_volumetric_strain"), 1e-12);
   EXPECT_NEAR(J(9), J(3), 1e-9);
   EXPECT_NEAR(J(12), J(6), 1e-9);
+}
+
+// Axisymmetric stress probes of Hencky elasticity (bulk modulus Kb, shear modulus mu): from
+// the unstressed state to (p, q) = (2e5, 1e5) Pa, then to (1e5, -5e4) (extension), three
+// steps each: every step at its (p, q) target (linear in the step), F = diag(l, l, a), and
+// the stretches Hencky's, J p = -Kb ln J and J q = 2 mu (ln l - ln a).
+TEST(Probe, StressProbesReachTheirTargetsWithHenckysStretches) {
+  const ProbeRun r = run("stress", "material: {model: elastic, E: 1.0e7, nu: 0.25}\n"
+                                   "path:\n  - {kind: stress, p: 2.0e5, q: 1.0e5, steps: 3}\n"
+                                   "  - {kind: stress, p: 1.0e5, q: -5.0e4, steps: 3}\n");
+  const double Kb = kE / (3 * (1 - 2 * kNu)), mu = kE / (2 * (1 + kNu));
+  ASSERT_EQ(r.table.rows().size(), 7u);
+  for (std::size_t k = 1; k <= 6; ++k) {
+    const double p = k <= 3 ? 2e5 * double(k) / 3 : 2e5 - 1e5 * double(k - 3) / 3;
+    const double q = k <= 3 ? 1e5 * double(k) / 3 : 1e5 - 1.5e5 * double(k - 3) / 3;
+    EXPECT_NEAR(r.at(k, "p"), p, 1e-3) << k;
+    EXPECT_NEAR(0.5 * (r.at(k, "sxx") + r.at(k, "syy")) - r.at(k, "szz"), q, 1e-3) << k;
+    EXPECT_NEAR(r.at(k, "sxx"), r.at(k, "syy"), 1e-6) << k;
+    EXPECT_EQ(r.at(k, "F12"), 0);
+    EXPECT_NEAR(r.at(k, "F11"), r.at(k, "F22"), 1e-14);
+    const double l = r.at(k, "F11"), a = r.at(k, "F33"), J = l * l * a;
+    EXPECT_NEAR(J * p, -Kb * std::log(J), 1e-2) << k;  // the control stops within 1e-9 of 2e5 Pa
+    EXPECT_NEAR(J * q, 2 * mu * (std::log(l) - std::log(a)), 1e-2) << k;
+  }
 }
 
 // A table segment from a CSV file (a macro run's history.csv of one point, say): every row

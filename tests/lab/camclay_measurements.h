@@ -6,10 +6,16 @@
 // "measurement" that a calibration must return the parameters of.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <vector>
 
+#include "base/csv_table.h"
 #include "base/error.h"
+#include "coupling/probe.h"
+#include "lab/yield_surface.h"
 #include "macro/material/cam_clay.h"
 #include "micro/stage_record.h"
 
@@ -116,6 +122,36 @@ inline StageRecord camclay_triaxial(const std::shared_ptr<CamClayParams>& c, dou
     add(cauchy_step(m, Vec3(lat, lat, ax).asDiagonal(), true));
   }
   return r;
+}
+
+/// Stress probes of a porous Cam Clay point through `fe2dem probe` (its `material:` deck
+/// written from c): consolidated to pc, unloaded to p0, then towards each target (p, q) in
+/// `steps` steps; the probe segments' curves. Decks and outputs under `dir`.
+inline std::vector<ProbeCurve> camclay_yield_probes(const CamClayParams& c, double pc, double p0,
+                                                    const std::vector<std::pair<double, double>>& targets,
+                                                    int steps, const std::filesystem::path& dir) {
+  FE2DEM_CHECK(c.porous && c.porous->shear_modulus > 0, "camclay_yield_probes: porous elasticity with a G");
+  std::ostringstream m;
+  m.precision(17);
+  m << "material:\n  model: cam_clay\n  elasticity: {model: porous, kappa: " << c.porous->kappa
+    << ", e0: " << c.porous->e0 << ", tensile_limit: " << c.porous->tensile_limit
+    << ", shear_modulus: " << c.porous->shear_modulus << "}\n  M: " << c.M << "\n  beta: " << c.beta
+    << "\n  K: " << c.flow_stress_ratio << "\n  hardening:\n    measures: log_kirchhoff\n    points:\n";
+  for (std::size_t k = 0; k < c.hardening.strains().size(); ++k)
+    m << "      - [" << c.hardening.strains()[k] << ", " << c.hardening.stresses()[k] << "]\n";
+  m << "consolidate: {pressure: " << pc << ", steps: 8}\npath:\n  - {kind: isotropic, pressure: " << p0
+    << ", steps: 4}\n";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<ProbeCurve> curves;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const std::filesystem::path deck = dir / ("probe" + std::to_string(i) + ".yaml"), out = dir / ("out" + std::to_string(i));
+    std::ofstream(deck) << m.str() << "  - {kind: stress, p: " << targets[i].first << ", q: " << targets[i].second
+                        << ", steps: " << steps << "}\n";
+    run_probe(load_probe_deck(deck.string()), out, nullptr);
+    curves.push_back(probe_curve(CsvTable::read((out / "probe.csv").string()), 2));
+  }
+  return curves;
 }
 
 }  // namespace fe2dem::test

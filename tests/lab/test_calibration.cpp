@@ -82,6 +82,47 @@ TEST(Calibration, RecoversCamClayFromItsOwnTests) {
   EXPECT_NO_THROW(q.validate("calibrated"));
 }
 
+// Yield probes of two "seeds" of a Cam Clay with beta = 0.6 and K = 0.85 (M = 0.9, Table 7's
+// hardening) beside its hydrostatic and triaxial tests: the material gets their beta and K
+// (each seed's surface fitted with that seed's M from the critical state line), no longer
+// "not identified"; a probe that stops before yielding is counted as not found.
+TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
+  const double M = 0.9;
+  const std::vector<double> kappas = {0.010, 0.011}, pressures = {3e5, 1e6};
+  const std::vector<std::pair<double, double>> targets = {{3.6e6, 0}, {3.0e6, 0.9e6}, {2.4e6, 1.6e6}, {2.4e6, -1.3e6},
+                                                          {1.3e6, 1.0e5}};
+  CalibrationRuns runs;
+  runs.pressures = pressures;
+  runs.triaxial.resize(pressures.size());
+  runs.yield_targets = targets;
+  runs.yield_probes.resize(targets.size());
+  for (std::size_t s = 0; s < kappas.size(); ++s) {
+    auto c = test::porous_cam_clay(kappas[s], M, 2e4, 3e7);
+    c->beta = 0.6;
+    c->flow_stress_ratio = 0.85;
+    const std::string tag = "y" + std::to_string(s);
+    runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 41,
+                                                   scratch("h" + tag + ".csv"), scratch("t" + tag + ".csv"),
+                                                   scratch("tp" + tag + ".csv")));
+    for (std::size_t i = 0; i < pressures.size(); ++i)
+      runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, pressures[i], 0.6, 300),
+                                                  scratch("x" + tag + std::to_string(i) + ".csv")));
+    const auto curves = test::camclay_yield_probes(*c, 2.4e6, 1.2e6, targets, 24, scratch("probes" + tag));
+    for (std::size_t i = 0; i < targets.size(); ++i) runs.yield_probes[i].push_back(curves[i]);
+  }
+  const nlohmann::json j = calibrate_cam_clay(runs, CalibrationOptions{0.3, 11});
+  const nlohmann::json& ys = j["yield_surface"];
+  EXPECT_EQ(ys["seeds_fitted"], 2);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(ys["probes"][i]["found"], 2) << i;
+  EXPECT_EQ(ys["probes"][4]["found"], 0);  // (1.3, 0.1) MPa is inside the surface
+  EXPECT_NEAR(ys["beta"]["mean"].get<double>(), 0.6, 0.03 * 0.6);
+  EXPECT_NEAR(ys["K"]["mean"].get<double>(), 0.85, 0.01 * 0.85);
+  EXPECT_NEAR(ys["p_c_Pa"]["mean"].get<double>(), 2.4e6, 0.01 * 2.4e6);
+  EXPECT_EQ(j["material"]["beta"], ys["beta"]["mean"]);
+  EXPECT_EQ(j["material"]["K"], ys["K"]["mean"]);
+  for (const auto& n : j["not_identified"]) EXPECT_EQ(n.get<std::string>().rfind("nu", 0), 0u) << n;
+}
+
 // A calibration without an unloading branch says so, naming the run.
 TEST(Calibration, AHydrostaticRunWithoutUnloadingIsNamed) {
   CalibrationRuns runs;

@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "lab/yield_surface.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "base/csv_table.h"
+#include "base/error.h"
+
+namespace fe2dem {
+
+ProbeCurve probe_curve(const CsvTable& t, int segment) {
+  const int cs = t.column("segment");
+  const int cF[3] = {t.column("F11"), t.column("F22"), t.column("F33")};
+  const int cS[3] = {t.column("sxx"), t.column("syy"), t.column("szz")};
+  const auto& rows = t.rows();
+  std::size_t first = rows.size();
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (int(t.number(rows[i], cs, -1, 1e9)) == segment) {
+      first = i;
+      break;
+    }
+  FE2DEM_CHECK(first < rows.size() && first > 0,
+               t.file() << ": no rows of segment " << segment << " after a start row (column 'segment')");
+  ProbeCurve c;
+  double lnF0[3] = {0, 0, 0};
+  for (std::size_t i = first - 1; i < rows.size(); ++i) {
+    if (i >= first && int(t.number(rows[i], cs, -1, 1e9)) != segment) break;
+    double lnF[3], s[3];
+    for (int k = 0; k < 3; ++k) {
+      lnF[k] = std::log(t.number(rows[i], cF[k], 0, 1e9));
+      s[k] = t.number(rows[i], cS[k], -1e300, 1e300);
+    }
+    if (i == first - 1)
+      for (int k = 0; k < 3; ++k) lnF0[k] = lnF[k];
+    const double ex = lnF[0] - lnF0[0], ey = lnF[1] - lnF0[1], ez = lnF[2] - lnF0[2];
+    c.p.push_back(-(s[0] + s[1] + s[2]) / 3);
+    c.q.push_back(0.5 * (s[0] + s[1]) - s[2]);
+    c.eps_v.push_back(-(ex + ey + ez));
+    c.eps_q.push_back(2.0 / 3.0 * (-ez + 0.5 * (ex + ey)));
+  }
+  FE2DEM_CHECK(c.p.size() >= 2, t.file() << ": segment " << segment << " has no step after its start");
+  return c;
+}
+
+namespace {
+
+/// Least squares of y = c0 + c1 s + c2 max(0, s - sb): the coefficients and the SSE.
+std::pair<Eigen::Vector3d, double> hinge_fit(const std::vector<double>& s, const std::vector<double>& y, double sb) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const Eigen::Vector3d row(1, s[k], std::max(0.0, s[k] - sb));
+    A += row * row.transpose();
+    b += row * y[k];
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  double sse = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const double r = c(0) + c(1) * s[k] + c(2) * std::max(0.0, s[k] - sb) - y[k];
+    sse += r * r;
+  }
+  return {c, sse};
+}
+
+/// The minimum of f on [lo, hi] by a scan of n points then golden sections in the best
+/// point's neighbourhood.
+double minimise_1d(const std::function<double(double)>& f, double lo, double hi, int n = 60) {
+  int best = 0;
+  double fbest = 1e300;
+  for (int i = 0; i <= n; ++i) {
+    const double v = f(lo + (hi - lo) * i / n);
+    if (v < fbest) fbest = v, best = i;
+  }
+  double a = lo + (hi - lo) * std::max(0, best - 1) / n, b = lo + (hi - lo) * std::min(n, best + 1) / n;
+  const double g = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 60; ++it) {
+    if (f1 < f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = f(x2);
+    }
+  }
+  const double x = 0.5 * (a + b);
+  return f(x) <= fbest ? x : lo + (hi - lo) * best / n;
+}
+
+}  // namespace
+
+YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio) {
+  YieldPoint y;
+  const std::size_t n = c.p.size();
+  const double dp = c.p.back() - c.p.front(), dq = c.q.back() - c.q.front(), len = std::hypot(dp, dq);
+  if (n < 6 || !(len > 0)) {
+    y.why = "a probe of " + std::to_string(n) + " rows (6 or more needed) over a stress distance " +
+            std::to_string(len) + " Pa";
+    return y;
+  }
+  const double up = dp / len, uq = dq / len;
+  std::vector<double> s(n), e(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    s[k] = up * (c.p[k] - c.p.front()) + uq * (c.q[k] - c.q.front());
+    e[k] = up * c.eps_v[k] + uq * c.eps_q[k];
+  }
+  // The break with two or more points on either side.
+  const double lo = s[1], hi = s[n - 2];
+  if (!(hi > lo)) {
+    y.why = "the probe's stress does not advance along its direction";
+    return y;
+  }
+  double sb = minimise_1d([&](double b) { return hinge_fit(s, e, b).second; }, lo, hi, 200);
+  // The post-yield branch curves (hardening, or softening towards the critical state): the
+  // line past the break is refitted on the `past` rows after it only, the tangent there.
+  std::size_t m = n;
+  for (int it = 0; it < 20; ++it) {
+    std::size_t first_past = 0;
+    while (first_past < n && s[first_past] <= sb) ++first_past;
+    const std::size_t mm = std::min(n, first_past + std::size_t(past));
+    if (mm == m) break;
+    m = mm;
+    const std::vector<double> sw(s.begin(), s.begin() + long(m)), ew(e.begin(), e.begin() + long(m));
+    sb = minimise_1d([&](double b) { return hinge_fit(sw, ew, b).second; }, sw[1], sw[m - 2], 200);
+  }
+  const std::vector<double> sw(s.begin(), s.begin() + long(m)), ew(e.begin(), e.begin() + long(m));
+  const auto [coef, sse] = hinge_fit(sw, ew, sb);
+  y.distance = sb;
+  y.p = c.p.front() + up * sb;
+  y.q = c.q.front() + uq * sb;
+  y.rms = std::sqrt(sse / double(m));
+  y.compliance_ratio = coef(1) > 0 ? (coef(1) + coef(2)) / coef(1) : 0.0;
+  const double tol = 1e-3 * (hi - lo);
+  const double hi_w = s[m - 2];
+  if (!(coef(1) > 0)) {
+    y.why = "the strain along the probe does not grow before the break (slope " + std::to_string(coef(1)) + ")";
+  } else if (sb <= lo + tol || sb >= hi_w - tol) {
+    y.why = "the break is at the probe's end (no yield inside it: probe further)";
+  } else if (y.compliance_ratio < min_ratio) {
+    y.why = "the slope grows by " + std::to_string(y.compliance_ratio) + " only (at least " +
+            std::to_string(min_ratio) + " expected)";
+  } else {
+    y.found = true;
+  }
+  return y;
+}
+
+double cam_clay_meridian_size(double p, double q, double a, double M, double beta, double K, double X) {
+  const double d = p + X - a, b = d > 0 ? beta : 1.0, t = q >= 0 ? q : -q / K;
+  return std::sqrt(d * d / (b * b) + t * t / (M * M));
+}
+
+YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X) {
+  FE2DEM_CHECK(points.size() >= 2, "yield surface: " << points.size() << " yield point(s), at least 2 needed");
+  FE2DEM_CHECK(M > 0 && X >= 0, "yield surface: M = " << M << " and X = " << X << ", expected M > 0, X >= 0");
+  double top = 0;
+  bool extension = false;
+  for (const YieldPoint& y : points) {
+    top = std::max(top, y.p + X);
+    extension |= y.q < -0.05 * (y.p + X);
+  }
+  const double beta_lo = 0.05, beta_hi = 5, K_lo = 0.778;
+  const auto sse = [&](double a, double beta, double K) {
+    double s = 0;
+    for (const YieldPoint& y : points) {
+      const double r = cam_clay_meridian_size(y.p, y.q, a, M, beta, K, X) / a - 1;
+      s += r * r;
+    }
+    return s;
+  };
+  // The best a for (beta, K), on ln a.
+  const auto best_ln_a = [&](double beta, double K) {
+    return minimise_1d([&](double la) { return sse(std::exp(la), beta, K); }, std::log(0.01 * top),
+                       std::log(10 * top));
+  };
+  const auto profile = [&](double lb, double K) { return sse(std::exp(best_ln_a(std::exp(lb), K)), std::exp(lb), K); };
+  double K = 1;
+  double lb = minimise_1d([&](double l) { return profile(l, K); }, std::log(beta_lo), std::log(beta_hi), 100);
+  if (extension)
+    for (int round = 0; round < 3; ++round) {
+      K = minimise_1d([&](double k) { return profile(lb, k); }, K_lo, 1.0, 40);
+      lb = minimise_1d([&](double l) { return profile(l, K); }, std::log(beta_lo), std::log(beta_hi), 100);
+    }
+  YieldSurfaceFit f;
+  f.beta = std::exp(lb);
+  f.K = K;
+  f.a = std::exp(best_ln_a(f.beta, f.K));
+  f.p_c = f.a * (1 + f.beta) - X;
+  f.rms = std::sqrt(sse(f.a, f.beta, f.K) / double(points.size()));
+  for (const YieldPoint& y : points) {
+    f.beta_identified |= y.q > 0.05 * (y.p + X) && y.p + X > f.a;
+    f.K_identified |= y.q < -0.05 * (y.p + X);
+  }
+  f.beta_at_bound = f.beta < beta_lo * 1.001 || f.beta > beta_hi / 1.001;
+  f.K_at_bound = extension && (f.K < K_lo + 1e-4 || f.K > 1 - 1e-4);
+  return f;
+}
+
+}  // namespace fe2dem
