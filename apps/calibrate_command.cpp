@@ -49,15 +49,16 @@ int calibrate(const std::vector<std::string>& args) {
   const auto jo = j.options.find("--jobs");
   const int jobs = job_count(jo == j.options.end() ? nullptr : &jo->second, spec.jobs, "calibrate");
   std::vector<SweepCase> all = spec.hydrostatic;
+  for (const auto& [name, cases] : spec.further_hydrostatic) all.insert(all.end(), cases.begin(), cases.end());
   for (const auto& row : spec.triaxial) all.insert(all.end(), row.begin(), row.end());
   for (const auto& row : spec.yield_probes) all.insert(all.end(), row.begin(), row.end());
   validate_cases(all, "dem", "calibrate " + j.input);
   OutputDir dir(j.out);
   if (!j.quiet)
-    std::printf("[calibrate] %s: %zu seeds x (1 hydrostatic + %zu triaxial + %zu yield probes) = %zu DEM runs, %d at a "
-                "time -> %s\n",
-                j.input.c_str(), spec.seeds.size(), spec.confinements.size(), spec.yield_targets.size(), all.size(), jobs,
-                j.out.c_str());
+    std::printf("[calibrate] %s: %zu seeds x (%zu hydrostatic + %zu triaxial + %zu yield probes) = %zu DEM runs, %d at "
+                "a time -> %s\n",
+                j.input.c_str(), spec.seeds.size(), 1 + spec.further_hydrostatic.size(), spec.confinements.size(),
+                spec.yield_targets.size(), all.size(), jobs, j.out.c_str());
   std::fflush(stdout);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<CaseRun> runs = run_cases(all, "dem", dir, jobs, j.quiet ? "" : "calibrate");
@@ -68,6 +69,10 @@ int calibrate(const std::vector<std::string>& args) {
     return stage_analysis(dir.path("cases/" + c.name + "/summary.json"), name, c.name);
   };
   for (const SweepCase& c : spec.hydrostatic) cr.hydrostatic.push_back(analysis(c, "hydrostatic"));
+  for (const auto& [name, cases] : spec.further_hydrostatic) {
+    cr.further_hydrostatic.emplace_back(name, std::vector<nlohmann::json>{});
+    for (const SweepCase& c : cases) cr.further_hydrostatic.back().second.push_back(analysis(c, "hydrostatic"));
+  }
   for (const auto& row : spec.triaxial) {
     cr.triaxial.emplace_back();
     double s3 = 0;
@@ -93,22 +98,23 @@ int calibrate(const std::vector<std::string>& args) {
                     {"parameters", all[k].parameters}, {"elapsed_s", runs[k].seconds}});
   const int n_particles = cr.hydrostatic.front().value("n_particles", 0);
 
-  // The material file: the material map, its provenance in comments.
-  {
+  // The material files: the material map, its provenance in comments; one per hydrostatic test.
+  const auto write_material = [&](const std::string& file, const nlohmann::json& h, const std::string& deck,
+                                  const std::vector<SweepCase>& hcases) {
     std::ostringstream y;
     y << "# Cam Clay calibrated by `fe2dem calibrate " << j.input << "` (fe2dem " << FE2DEM_VERSION << ")\n"
-      << "# from " << all.size() << " DEM runs: the hydrostatic test " << spec.hydrostatic.front().deck << " and the\n"
+      << "# from " << all.size() << " DEM runs: the hydrostatic test " << deck << " and the\n"
       << "# triaxial test " << spec.triaxial.front().front().deck << " at " << spec.confinements.size()
       << " confinements";
     if (!spec.yield_probes.empty())
       y << ", and " << spec.yield_targets.size() << " stress probes " << spec.yield_probes.front().front().deck;
     y << ", seeds";
     for (const std::string& s : spec.seeds) y << " " << s;
-    y << "; " << n_particles << " particles (hydrostatic run 1).\n"
-      << "# kappa = " << number_text(cal["porous_elasticity"]["kappa"]["mean"]) << " +- "
-      << number_text(cal["porous_elasticity"]["kappa"]["sd"]) << ", p_t = "
-      << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["mean"]) << " +- "
-      << number_text(cal["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa, M = "
+    y << "; " << analysis(hcases.front(), "hydrostatic").value("n_particles", 0) << " particles (hydrostatic run 1).\n"
+      << "# kappa = " << number_text(h["porous_elasticity"]["kappa"]["mean"]) << " +- "
+      << number_text(h["porous_elasticity"]["kappa"]["sd"]) << ", p_t = "
+      << number_text(h["porous_elasticity"]["tensile_limit_Pa"]["mean"]) << " +- "
+      << number_text(h["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa, M = "
       << number_text(cal["critical_state"]["M"]["mean"]) << " +- " << number_text(cal["critical_state"]["M"]["sd"])
       << " (mean +- sd over the seeds)";
     const nlohmann::json ys = cal.value("yield_surface", nlohmann::json::object());
@@ -120,8 +126,8 @@ int calibrate(const std::vector<std::string>& args) {
         y << "1 (not identified)";
     }
     y << ".\n"
-      << "# Details: summary.json beside this file. Use: material: {include: camclay.yaml}\n";
-    const nlohmann::json& m = cal["material"];
+      << "# Details: summary.json beside this file. Use: material: {include: " << file << "}\n";
+    const nlohmann::json& m = h["material"];
     const nlohmann::json& el = m["elasticity"];
     const auto num = [](const nlohmann::json& v) { return number_text(v.get<double>(), 10); };
     y << "material:\n  model: cam_clay\n"
@@ -131,18 +137,24 @@ int calibrate(const std::vector<std::string>& args) {
       << "  tensile_strength: " << num(m["tensile_strength"]) << "\n"
       << "  hardening:\n    measures: log_kirchhoff\n    points:  # eps_vol_pl, p_c (Pa): the seeds' mean\n";
     for (const auto& r : m["hardening"]["points"]) y << "      - [" << num(r[0]) << ", " << num(r[1]) << "]\n";
-    write_text_atomically(dir.path("camclay.yaml"), y.str());
-  }
-  {
-    const nlohmann::json& h = cal["hardening"];
+    write_text_atomically(dir.path(file), y.str());
+  };
+  const auto write_hardening = [&](const std::string& file, const nlohmann::json& h) {
     std::vector<std::string> cols = {"eps_vol_pl", "p_c_Pa_mean", "p_c_Pa_sd"};
     for (const std::string& s : spec.seeds) cols.push_back("p_c_Pa_seed" + s);
-    CsvWriter out(dir.path("hardening.csv"), cols);
+    CsvWriter out(dir.path(file), cols);
     for (std::size_t k = 0; k < h["eps_vol_pl"].size(); ++k) {
       std::vector<double> row = {h["eps_vol_pl"][k], h["p_c_Pa_mean"][k], h["p_c_Pa_sd"][k]};
       for (const auto& v : h["p_c_Pa_per_seed"][k]) row.push_back(v);
       out.row(row);
     }
+  };
+  write_material("camclay.yaml", cal, spec.hydrostatic.front().deck, spec.hydrostatic);
+  write_hardening("hardening.csv", cal["hardening"]);
+  for (std::size_t k = 0; k < spec.further_hydrostatic.size(); ++k) {
+    const auto& [name, cases] = spec.further_hydrostatic[k];
+    write_material("camclay_" + name + ".yaml", cal["further_hydrostatic"][k], cases.front().deck, cases);
+    write_hardening("hardening_" + name + ".csv", cal["further_hydrostatic"][k]["hardening"]);
   }
   {
     CsvWriter out(dir.path("critical_state.csv"),
@@ -188,8 +200,10 @@ int calibrate(const std::vector<std::string>& args) {
                   ys.contains("K") ? pm(ys["K"]).c_str() : "not identified",
                   ys.contains("p_c_Pa") ? pm(ys["p_c_Pa"]).c_str() : "-");
     }
-    std::printf("[calibrate] material %s/camclay.yaml; tables hardening.csv, critical_state.csv%s; summary.json\n",
-                j.out.c_str(), cal.contains("yield_surface") ? ", yield_points.csv" : "");
+    std::string more;
+    for (const auto& [name, cases] : spec.further_hydrostatic) more += ", camclay_" + name + ".yaml";
+    std::printf("[calibrate] material %s/camclay.yaml%s; tables hardening*.csv, critical_state.csv%s; summary.json\n",
+                j.out.c_str(), more.c_str(), cal.contains("yield_surface") ? ", yield_points.csv" : "");
   }
   return 0;
 }

@@ -52,6 +52,74 @@ nlohmann::json mean_table(const std::vector<nlohmann::json>& tables, int points,
           {"p_c_Pa_per_seed", per}};
 }
 
+/// Elasticity (porous and linear) and hardening (both measures) from one hydrostatic test's
+/// analyses, one per seed; `what` names a run in errors ("hydrostatic run" + its number).
+nlohmann::json hydrostatic_sections(const std::vector<nlohmann::json>& runs, const std::string& what_prefix,
+                                    const CalibrationOptions& opt) {
+  std::vector<double> kappa, kappa_hat, e0, pt, rms, K;
+  int at_bound = 0;
+  std::vector<nlohmann::json> tables, tables_linear;
+  for (std::size_t s = 0; s < runs.size(); ++s) {
+    const nlohmann::json& h = runs[s];
+    const std::string what = what_prefix + " " + std::to_string(s + 1);
+    FE2DEM_CHECK(h.contains("porous_elasticity"),
+                 what << " has no unloading branch to fit elasticity on (the walls must move out again)");
+    const nlohmann::json& pe = h["porous_elasticity"];
+    kappa_hat.push_back(get(pe, "kappa_hat", what));
+    kappa.push_back(get(pe, "kappa", what));
+    e0.push_back(get(pe, "e0", what));
+    pt.push_back(get(pe, "tensile_limit_Pa", what));
+    rms.push_back(get(pe, "rms_ln_volume", what));
+    at_bound += pe.value("tensile_limit_at_search_bound", false) ? 1 : 0;
+    K.push_back(get(h, "bulk_modulus_unloading_Pa", what));
+    tables.push_back(pe.at("hardening_table"));
+    tables_linear.push_back(h.at("hardening_table"));
+  }
+  nlohmann::json out;
+  out["porous_elasticity"] = {{"kappa", scatter(kappa)},
+                              {"kappa_hat", scatter(kappa_hat)},
+                              {"e0", scatter(e0)},
+                              {"tensile_limit_Pa", scatter(pt)},
+                              {"rms_ln_volume", scatter(rms)},
+                              {"seeds_with_tensile_limit_at_search_bound", at_bound},
+                              {"nu", opt.nu}};
+  std::vector<double> E;
+  for (double k : K) E.push_back(3 * k * (1 - 2 * opt.nu));
+  out["linear_elasticity"] = {{"bulk_modulus_unloading_Pa", scatter(K)}, {"E_Pa", scatter(E)}, {"nu", opt.nu}};
+  out["hardening"] = mean_table(tables, opt.points, "log_kirchhoff");
+  out["hardening_linear"] = mean_table(tables_linear, opt.points, "engineering_cauchy");
+  // A constant shear modulus: nu's G at the geometric mean of the table's pressures.
+  const nlohmann::json& hard = out["hardening"];
+  const double kh = out["porous_elasticity"]["kappa_hat"]["mean"].get<double>();
+  const double pt_mean = out["porous_elasticity"]["tensile_limit_Pa"]["mean"].get<double>();
+  const double p_mid = std::sqrt(hard["p_c_Pa_mean"].front().get<double>() * hard["p_c_Pa_mean"].back().get<double>());
+  out["porous_elasticity"]["shear_modulus_Pa"] = 1.5 * (1 - 2 * opt.nu) / (1 + opt.nu) * (p_mid + pt_mean) / kh;
+  out["porous_elasticity"]["shear_modulus_from"] =
+      "nu's 3 (1 - 2 nu) / (2 (1 + nu)) K at the geometric mean of the hardening table's pressures";
+  return out;
+}
+
+/// The Cam Clay map from a hydrostatic test's sections (the seeds' means) and the surface.
+nlohmann::json material_of(const nlohmann::json& h, double M, double beta, double K, double X) {
+  const nlohmann::json& hard = h["hardening"];
+  nlohmann::json points = nlohmann::json::array();
+  for (std::size_t k = 0; k < hard["eps_vol_pl"].size(); ++k)
+    points.push_back({hard["eps_vol_pl"][k], hard["p_c_Pa_mean"][k]});
+  const nlohmann::json& pe = h["porous_elasticity"];
+  return {{"model", "cam_clay"},
+          {"elasticity",
+           {{"model", "porous"},
+            {"kappa", pe["kappa"]["mean"]},
+            {"e0", pe["e0"]["mean"]},
+            {"tensile_limit", pe["tensile_limit_Pa"]["mean"]},
+            {"shear_modulus", pe["shear_modulus_Pa"]}}},
+          {"M", M},
+          {"beta", beta},
+          {"K", K},
+          {"tensile_strength", X},
+          {"hardening", {{"measures", "log_kirchhoff"}, {"points", points}}}};
+}
+
 }  // namespace
 
 CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides) {
@@ -67,10 +135,33 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
   if (spec.seeds.empty()) FE2DEM_FAIL(file << ": seeds.values: expected at least one seed");
   seeds.finish();
 
-  InputMap h = root.map("hydrostatic");
-  const std::string hdeck = deck_path(h, base);
-  const std::vector<std::string> hset = h.has("set") ? h.strings("set") : std::vector<std::string>{};
-  h.finish();
+  // One hydrostatic test, or a list of named ones.
+  struct Hydrostatic {
+    std::string name, deck;
+    std::vector<std::string> set;
+  };
+  std::vector<Hydrostatic> hydro;
+  const auto read_hydrostatic = [&](InputMap& h, bool named) {
+    Hydrostatic t;
+    if (named) {
+      t.name = h.string("name");
+      if (t.name.empty() || folder_safe(t.name) != t.name)
+        h.fail("name", "a name of letters, digits and . - _ (it names files: camclay_NAME.yaml)");
+      for (const Hydrostatic& o : hydro)
+        if (o.name == t.name) h.fail("name", "a name that no other hydrostatic test has");
+    }
+    t.deck = deck_path(h, base);
+    if (h.has("set")) t.set = h.strings("set");
+    h.finish();
+    hydro.push_back(t);
+  };
+  if (root.is_list("hydrostatic")) {
+    for (InputMap& h : root.map_list("hydrostatic")) read_hydrostatic(h, true);
+    if (hydro.empty()) FE2DEM_FAIL(file << ": hydrostatic: expected at least one test");
+  } else {
+    InputMap h = root.map("hydrostatic");
+    read_hydrostatic(h, false);
+  }
   InputMap t = root.map("triaxial");
   const std::string tdeck = deck_path(t, base);
   const std::vector<std::string> tset = t.has("set") ? t.strings("set") : std::vector<std::string>{};
@@ -117,8 +208,17 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
     }
     return c;
   };
-  for (const std::string& s : spec.seeds)
-    spec.hydrostatic.push_back(make("hydrostatic_seed" + folder_safe(s), hdeck, hset, s, ""));
+  spec.hydrostatic_name = hydro.front().name;
+  for (std::size_t k = 0; k < hydro.size(); ++k) {
+    std::vector<SweepCase> cases;
+    const std::string prefix = k == 0 ? "hydrostatic_seed" : "hydrostatic_" + hydro[k].name + "_seed";
+    for (const std::string& s : spec.seeds)
+      cases.push_back(make(prefix + folder_safe(s), hydro[k].deck, hydro[k].set, s, ""));
+    if (k == 0)
+      spec.hydrostatic = cases;
+    else
+      spec.further_hydrostatic.emplace_back(hydro[k].name, cases);
+  }
   for (const std::string& c : spec.confinements) {
     spec.triaxial.emplace_back();
     for (const std::string& s : spec.seeds)
@@ -167,37 +267,7 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
   out["seeds"] = seeds;
 
   // Elasticity and hardening from the hydrostatic test of every seed.
-  std::vector<double> kappa, kappa_hat, e0, pt, rms, K;
-  int at_bound = 0;
-  std::vector<nlohmann::json> tables, tables_linear;
-  for (std::size_t s = 0; s < seeds; ++s) {
-    const nlohmann::json& h = runs.hydrostatic[s];
-    const std::string what = "hydrostatic run " + std::to_string(s + 1);
-    FE2DEM_CHECK(h.contains("porous_elasticity"),
-                 what << " has no unloading branch to fit elasticity on (the walls must move out again)");
-    const nlohmann::json& pe = h["porous_elasticity"];
-    kappa_hat.push_back(get(pe, "kappa_hat", what));
-    kappa.push_back(get(pe, "kappa", what));
-    e0.push_back(get(pe, "e0", what));
-    pt.push_back(get(pe, "tensile_limit_Pa", what));
-    rms.push_back(get(pe, "rms_ln_volume", what));
-    at_bound += pe.value("tensile_limit_at_search_bound", false) ? 1 : 0;
-    K.push_back(get(h, "bulk_modulus_unloading_Pa", what));
-    tables.push_back(pe.at("hardening_table"));
-    tables_linear.push_back(h.at("hardening_table"));
-  }
-  out["porous_elasticity"] = {{"kappa", scatter(kappa)},
-                              {"kappa_hat", scatter(kappa_hat)},
-                              {"e0", scatter(e0)},
-                              {"tensile_limit_Pa", scatter(pt)},
-                              {"rms_ln_volume", scatter(rms)},
-                              {"seeds_with_tensile_limit_at_search_bound", at_bound},
-                              {"nu", opt.nu}};
-  std::vector<double> E;
-  for (double k : K) E.push_back(3 * k * (1 - 2 * opt.nu));
-  out["linear_elasticity"] = {{"bulk_modulus_unloading_Pa", scatter(K)}, {"E_Pa", scatter(E)}, {"nu", opt.nu}};
-  out["hardening"] = mean_table(tables, opt.points, "log_kirchhoff");
-  out["hardening_linear"] = mean_table(tables_linear, opt.points, "engineering_cauchy");
+  out.update(hydrostatic_sections(runs.hydrostatic, "hydrostatic run", opt));
 
   // The critical state line per seed.
   const std::size_t np = runs.pressures.size();
@@ -343,33 +413,18 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     out["not_identified"].push_back("K (the deviatoric section: needs a stress probe in triaxial extension, q < 0)");
   out["not_identified"].push_back("nu (stated, not measured)");
 
-  // The material: means of the above.
-  const nlohmann::json& hard = out["hardening"];
-  nlohmann::json points = nlohmann::json::array();
-  for (std::size_t k = 0; k < hard["eps_vol_pl"].size(); ++k)
-    points.push_back({hard["eps_vol_pl"][k], hard["p_c_Pa_mean"][k]});
+  // The material: means of the above; one more per further hydrostatic test.
   FE2DEM_CHECK(M_mean > 0, "calibration: the critical state line has slope M = " << M_mean << ", expected > 0");
-  // A constant shear modulus: nu's G at the geometric mean of the table's pressures.
-  const double kh = out["porous_elasticity"]["kappa_hat"]["mean"].get<double>();
-  const double pt_mean = out["porous_elasticity"]["tensile_limit_Pa"]["mean"].get<double>();
-  const double p_mid = std::sqrt(points.front()[1].get<double>() * points.back()[1].get<double>());
-  const double G = 1.5 * (1 - 2 * opt.nu) / (1 + opt.nu) * (p_mid + pt_mean) / kh;
-  out["porous_elasticity"]["shear_modulus_Pa"] = G;
-  out["porous_elasticity"]["shear_modulus_from"] =
-      "nu's 3 (1 - 2 nu) / (2 (1 + nu)) K at the geometric mean of the hardening table's pressures";
-  out["material"] = {
-      {"model", "cam_clay"},
-      {"elasticity",
-       {{"model", "porous"},
-        {"kappa", out["porous_elasticity"]["kappa"]["mean"]},
-        {"e0", out["porous_elasticity"]["e0"]["mean"]},
-        {"tensile_limit", pt_mean},
-        {"shear_modulus", G}}},
-      {"M", M_mean},
-      {"beta", beta},
-      {"K", K_ratio},
-      {"tensile_strength", X},
-      {"hardening", {{"measures", "log_kirchhoff"}, {"points", points}}}};
+  out["material"] = material_of(out, M_mean, beta, K_ratio, X);
+  out["further_hydrostatic"] = nlohmann::json::array();
+  for (const auto& [name, tests] : runs.further_hydrostatic) {
+    FE2DEM_CHECK(tests.size() == seeds, "calibration: " << tests.size() << " runs of the hydrostatic test '" << name
+                                                         << "', expected one per seed (" << seeds << ")");
+    nlohmann::json h = hydrostatic_sections(tests, "hydrostatic '" + name + "' run", opt);
+    h["name"] = name;
+    h["material"] = material_of(h, M_mean, beta, K_ratio, X);
+    out["further_hydrostatic"].push_back(h);
+  }
   return out;
 }
 

@@ -17,6 +17,9 @@ namespace fe2dem {
 
 struct CalibrationRuns {
   std::vector<nlohmann::json> hydrostatic;            ///< per seed: a `hydrostatic` analysis
+  /// Further hydrostatic tests (e.g. a periodic cell beside the walls): name, per seed an
+  /// analysis; each makes a material of its own with the same critical state and surface.
+  std::vector<std::pair<std::string, std::vector<nlohmann::json>>> further_hydrostatic;
   std::vector<double> pressures;                      ///< the triaxial tests' confinements (Pa)
   std::vector<std::vector<nlohmann::json>> triaxial;  ///< [pressure][seed]: a `triaxial` analysis
   /// [probe][seed]: the stress probes of the yield points (none: beta and K not identified)
@@ -35,6 +38,9 @@ struct CalibrationSpec {
   std::vector<std::string> seeds;                ///< the seed key's values, as YAML text
   std::vector<std::string> confinements;         ///< the confinement keys' values, as YAML text
   std::vector<SweepCase> hydrostatic;            ///< one per seed
+  std::string hydrostatic_name;                  ///< the first hydrostatic test's name ("" when one map)
+  /// the further hydrostatic tests: name, one case per seed
+  std::vector<std::pair<std::string, std::vector<SweepCase>>> further_hydrostatic;
   std::vector<std::vector<SweepCase>> triaxial;  ///< [confinement][seed]
   std::vector<std::vector<SweepCase>> yield_probes;       ///< [target][seed]: `fe2dem probe` runs
   std::vector<std::pair<double, double>> yield_targets;  ///< [target]: (p, q), Pa
@@ -43,7 +49,9 @@ struct CalibrationSpec {
   int jobs = 0;  ///< 0: the number of cores
 };
 
-/// Reads a calibration file: `hydrostatic: {deck, set}`, `triaxial: {deck, set,
+/// Reads a calibration file: `hydrostatic: {deck, set}` (or a list of such maps with a
+/// `name` each: the first makes the material, each further one a material of its own with
+/// the same critical state and yield surface), `triaxial: {deck, set,
 /// confinement_keys, confinements}`, optionally `yield_points: {deck, set, seed_override,
 /// segment, targets}` (a probe deck whose path segment `segment` is a `kind: stress` probe,
 /// run once per target (p, q) in Pa and seed; `seed_override` is the override that sets the
@@ -70,7 +78,8 @@ nlohmann::json scatter(const std::vector<double>& values);
 /// seed the bilinear yield point; per seed the surface fitted to its points with that seed's
 /// M and X; beta, K, p_c with their scatter, and what the points identify. Throws
 /// fe2dem::Error when a run lacks what it needs (no unloading branch, a triaxial without its
-/// critical state).
+/// critical state). `further_hydrostatic`: per further hydrostatic test its name, its
+/// elasticity and hardening sections and its `material`.
 nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const CalibrationOptions& opt);
 
 }  // namespace fe2dem

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "base/error.h"
 #include "lab/calibration.h"
@@ -41,7 +42,20 @@ TEST(Calibration, RecoversCamClayFromItsOwnTests) {
       runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, pressures[i], 0.6, 300),
                                                   scratch("x" + tag + std::to_string(i) + ".csv")));
   }
+  // A further hydrostatic test (a stiffer sample, kappa = 0.005 in both seeds) makes a
+  // material of its own with the same critical state.
+  runs.further_hydrostatic.emplace_back("stiff", std::vector<nlohmann::json>{});
+  for (int s = 0; s < 2; ++s)
+    runs.further_hydrostatic.back().second.push_back(
+        analyse_hydrostatic(test::camclay_hydrostatic(test::porous_cam_clay(0.005, M, 2e4, 3e7), 0.25), 41,
+                            scratch("fh.csv"), scratch("ft.csv"), scratch("ftp.csv")));
   const nlohmann::json j = calibrate_cam_clay(runs, CalibrationOptions{0.3, 11});
+  ASSERT_EQ(j["further_hydrostatic"].size(), 1u);
+  const nlohmann::json& fh = j["further_hydrostatic"][0];
+  EXPECT_EQ(fh["name"], "stiff");
+  EXPECT_NEAR(fh["material"]["elasticity"]["kappa"].get<double>(), 0.005, 1e-8);
+  EXPECT_EQ(fh["material"]["M"], j["material"]["M"]);
+  EXPECT_EQ(fh["material"]["tensile_strength"], j["material"]["tensile_strength"]);
   const nlohmann::json& pe = j["porous_elasticity"];
   EXPECT_NEAR(pe["kappa"]["mean"].get<double>(), 0.0105, 1e-7);
   EXPECT_NEAR(pe["kappa"]["sd"].get<double>(), 0.001 / std::sqrt(2.0), 1e-7);
@@ -121,6 +135,47 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
   EXPECT_EQ(j["material"]["beta"], ys["beta"]["mean"]);
   EXPECT_EQ(j["material"]["K"], ys["K"]["mean"]);
   for (const auto& n : j["not_identified"]) EXPECT_EQ(n.get<std::string>().rfind("nu", 0), 0u) << n;
+}
+
+// A calibration file with two named hydrostatic tests and yield probes: the cases' names and
+// overrides (the seed put into `seed_override`, each target into the probe segment's p and
+// q), and the errors of a repeated name and of a seed override without {seed}.
+TEST(Calibration, AFileWithTwoHydrostaticTestsAndYieldProbesMakesTheirRuns) {
+  const fs::path d = scratch("file");
+  fs::create_directories(d);
+  for (const char* f : {"h.yaml", "hp.yaml", "t.yaml", "probe.yaml"}) std::ofstream(d / f) << "# deck\n";
+  const std::string head = "hydrostatic:\n  - {name: walls, deck: h.yaml}\n  - {name: periodic, deck: hp.yaml, set: [a=1]}\n"
+                           "triaxial: {deck: t.yaml, confinement_keys: [c], confinements: [1, 2]}\n"
+                           "seeds: {key: seed, values: [4, 5]}\nset: [n=3]\n";
+  std::ofstream(d / "c.yaml") << head << "yield_points: {deck: probe.yaml, seed_override: 'rve.set[0]=s={seed}', "
+                                         "segment: 3, targets: [[2.0e6, 0], [1.5e6, -5.0e5]]}\n";
+  const CalibrationSpec spec = read_calibration((d / "c.yaml").string());
+  EXPECT_EQ(spec.hydrostatic_name, "walls");
+  ASSERT_EQ(spec.hydrostatic.size(), 2u);
+  EXPECT_EQ(spec.hydrostatic[1].name, "hydrostatic_seed5");
+  ASSERT_EQ(spec.further_hydrostatic.size(), 1u);
+  EXPECT_EQ(spec.further_hydrostatic[0].first, "periodic");
+  EXPECT_EQ(spec.further_hydrostatic[0].second[0].name, "hydrostatic_periodic_seed4");
+  EXPECT_EQ(spec.further_hydrostatic[0].second[0].overrides, (std::vector<std::string>{"a=1", "n=3", "seed=4"}));
+  ASSERT_EQ(spec.yield_probes.size(), 2u);
+  const SweepCase& y = spec.yield_probes[1][1];
+  EXPECT_EQ(y.name, "yield_2_seed5");
+  EXPECT_EQ(y.command, "probe");
+  EXPECT_EQ(y.overrides, (std::vector<std::string>{"rve.set[0]=s=5", "path[2].p=1500000", "path[2].q=-500000"}));
+  const auto refused = [&](const std::string& text, const std::string& needle) {
+    std::ofstream(d / "bad.yaml") << text;
+    try {
+      (void)read_calibration((d / "bad.yaml").string());
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("hydrostatic:\n  - {name: a, deck: h.yaml}\n  - {name: a, deck: hp.yaml}\n"
+          "triaxial: {deck: t.yaml, confinement_keys: [c], confinements: [1]}\nseeds: {key: seed, values: [1]}\n",
+          "hydrostatic[1].name");
+  refused(head + "yield_points: {deck: probe.yaml, seed_override: 'seed=1', segment: 3, targets: [[2.0e6, 0], [1.5e6, 0]]}\n",
+          "seed_override");
 }
 
 // A calibration without an unloading branch says so, naming the run.
