@@ -83,6 +83,7 @@ int calibrate(const std::vector<std::string>& args) {
     cr.pressures.push_back(s3 / double(row.size()));  // the confinement the servo held (Pa)
   }
   cr.yield_targets = spec.yield_targets;
+  cr.yield_preconsolidation = spec.yield_preconsolidation;
   for (const auto& row : spec.yield_probes) {
     cr.yield_probes.emplace_back();
     for (const SweepCase& c : row)
@@ -120,9 +121,12 @@ int calibrate(const std::vector<std::string>& args) {
     const nlohmann::json ys = cal.value("yield_surface", nlohmann::json::object());
     for (const char* k : {"beta", "K"}) {
       y << "; " << k << " = ";
-      if (ys.contains(k))
-        y << number_text(ys[k]["mean"]) << " +- " << number_text(ys[k]["sd"]) << " (stress probes)";
-      else
+      if (ys.contains(k)) {
+        y << number_text(ys[k]["mean"]) << " +- " << number_text(ys[k]["sd"]) << " (stress probes";
+        const int at_bound = ys.value(std::string(k) + "_seeds_at_bound", 0);
+        if (at_bound > 0) y << "; at its bound in " << at_bound << " of " << ys["seeds_fitted"].get<int>() << " seeds";
+        y << ")";
+      } else
         y << "1 (not identified)";
     }
     y << ".\n"

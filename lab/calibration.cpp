@@ -53,7 +53,7 @@ nlohmann::json mean_table(const std::vector<nlohmann::json>& tables, int points,
 }
 
 /// Elasticity (porous and linear) and hardening (both measures) from one hydrostatic test's
-/// analyses, one per seed; `what` names a run in errors ("hydrostatic run" + its number).
+/// analyses, one per seed; `what_prefix` and the seed's number name a run in errors.
 nlohmann::json hydrostatic_sections(const std::vector<nlohmann::json>& runs, const std::string& what_prefix,
                                     const CalibrationOptions& opt) {
   std::vector<double> kappa, kappa_hat, e0, pt, rms, K;
@@ -180,6 +180,7 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
       y->fail("seed_override", "an override KEY=VALUE with {seed} where the seed goes, e.g. "
                                "'rve.set[0]=sample.generate.seed={seed}'");
     spec.yield_segment = int(y->integer("segment", 1, 1000));
+    spec.yield_preconsolidation = y->number("preconsolidation", dims::stress, Range::non_negative(), 0.0);
     for (const auto& row : y->rows("targets", {dims::stress, dims::stress})) {
       if (!(row[0] > 0)) y->fail("targets", "rows [p, q] with p > 0 (Pa; q > 0 in compression, < 0 in extension)");
       spec.yield_targets.emplace_back(row[0], row[1]);
@@ -365,12 +366,14 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     int beta_bound = 0, K_bound = 0, beta_id = 0, K_id = 0;
     nlohmann::json fits = nlohmann::json::array();
     for (std::size_t s = 0; s < seeds; ++s) {
-      if (per_seed[s].size() < 2) {
-        fits.push_back({{"seed", s + 1}, {"fitted", false}, {"why", "fewer than two yield points found"}});
+      const std::size_t needed = runs.yield_preconsolidation > 0 ? 1 : 2;
+      if (per_seed[s].size() < needed) {
+        fits.push_back({{"seed", s + 1}, {"fitted", false},
+                        {"why", "fewer than " + std::to_string(needed) + " yield point(s) found"}});
         continue;
       }
       const double Xs = M[s] > 0 ? std::max(0.0, c[s] / M[s]) : 0.0;
-      const YieldSurfaceFit f = fit_yield_surface(per_seed[s], M[s], Xs);
+      const YieldSurfaceFit f = fit_yield_surface(per_seed[s], M[s], Xs, runs.yield_preconsolidation);
       betas.push_back(f.beta);
       Ks.push_back(f.K);
       pcs_fit.push_back(f.p_c);
@@ -383,6 +386,9 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     }
     nlohmann::json ys = {{"method", "bilinear yield point per probe (lab/yield_surface.h); per seed the Abaqus "
                                     "surface on the triaxial meridians fitted to its points, with its M and X"},
+                         {"preconsolidation_Pa", runs.yield_preconsolidation > 0
+                                                     ? nlohmann::json(runs.yield_preconsolidation)
+                                                     : nlohmann::json("fitted")},
                          {"probes", probes},
                          {"fits", fits},
                          {"seeds_fitted", betas.size()}};

@@ -25,6 +25,7 @@ struct CalibrationRuns {
   /// [probe][seed]: the stress probes of the yield points (none: beta and K not identified)
   std::vector<std::vector<ProbeCurve>> yield_probes;
   std::vector<std::pair<double, double>> yield_targets;  ///< [probe]: its (p, q) target, Pa
+  double yield_preconsolidation = 0;  ///< the probes' isotropic yield pressure when known (Pa), else 0
 };
 
 struct CalibrationOptions {
@@ -45,6 +46,7 @@ struct CalibrationSpec {
   std::vector<std::vector<SweepCase>> yield_probes;       ///< [target][seed]: `fe2dem probe` runs
   std::vector<std::pair<double, double>> yield_targets;  ///< [target]: (p, q), Pa
   int yield_segment = 0;                                 ///< the probe segment of probe.csv (1-based)
+  double yield_preconsolidation = 0;                     ///< Pa; 0: the surface's size is fitted
   CalibrationOptions options;
   int jobs = 0;  ///< 0: the number of cores
 };
@@ -53,9 +55,11 @@ struct CalibrationSpec {
 /// `name` each: the first makes the material, each further one a material of its own with
 /// the same critical state and yield surface), `triaxial: {deck, set,
 /// confinement_keys, confinements}`, optionally `yield_points: {deck, set, seed_override,
-/// segment, targets}` (a probe deck whose path segment `segment` is a `kind: stress` probe,
-/// run once per target (p, q) in Pa and seed; `seed_override` is the override that sets the
-/// seed, `{seed}` standing for its value; the common `set` is not applied to it),
+/// segment, targets, preconsolidation}` (a probe deck whose path segment `segment` is a
+/// `kind: stress` probe, run once per target (p, q) in Pa and seed; `seed_override` is the
+/// override that sets the seed, `{seed}` standing for its value; the common `set` is not
+/// applied to it; `preconsolidation`, the pressure the deck consolidates the point to before
+/// unloading it, fixes the surface's isotropic yield pressure),
 /// `seeds: {key, values}` (at least one), `set` (every DEM run, after the test's own), `nu`,
 /// `hardening_points`, `jobs`; decks relative to the file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
 /// for a deck. A run's overrides: its test's `set`, the common `set`, then its seed and

@@ -151,8 +151,10 @@ double cam_clay_meridian_size(double p, double q, double a, double M, double bet
   return std::sqrt(d * d / (b * b) + t * t / (M * M));
 }
 
-YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X) {
-  FE2DEM_CHECK(points.size() >= 2, "yield surface: " << points.size() << " yield point(s), at least 2 needed");
+YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X, double p_c) {
+  const std::size_t needed = p_c > 0 ? 1 : 2;
+  FE2DEM_CHECK(points.size() >= needed,
+               "yield surface: " << points.size() << " yield point(s), at least " << needed << " needed");
   FE2DEM_CHECK(M > 0 && X >= 0, "yield surface: M = " << M << " and X = " << X << ", expected M > 0, X >= 0");
   double top = 0;
   bool extension = false;
@@ -160,7 +162,7 @@ YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double 
     top = std::max(top, y.p + X);
     extension |= y.q < -0.05 * (y.p + X);
   }
-  const double beta_lo = 0.05, beta_hi = 5, K_lo = 0.778;
+  const double beta_lo = 0.05, beta_hi = 20, K_lo = 0.778;
   const auto sse = [&](double a, double beta, double K) {
     double s = 0;
     for (const YieldPoint& y : points) {
@@ -169,8 +171,9 @@ YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double 
     }
     return s;
   };
-  // The best a for (beta, K), on ln a.
+  // The best a for (beta, K), on ln a; or a known p_c's.
   const auto best_ln_a = [&](double beta, double K) {
+    if (p_c > 0) return std::log((p_c + X) / (1 + beta));
     return minimise_1d([&](double la) { return sse(std::exp(la), beta, K); }, std::log(0.01 * top),
                        std::log(10 * top));
   };

@@ -59,10 +59,12 @@ struct YieldSurfaceFit {
   bool beta_at_bound = false, K_at_bound = false;
 };
 
-/// a, beta (in [0.05, 5]) and K (in [0.778, 1], Abaqus's convexity bound; 1 unless a point
+/// a, beta (in [0.05, 20]) and K (in [0.778, 1], Abaqus's convexity bound; 1 unless a point
 /// is in extension) minimising the squared relative sizes (size / a - 1) over the yield
-/// points, with M and the tensile strength X given (the critical state's). Throws
-/// fe2dem::Error when fewer than two points are given.
-YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X);
+/// points, with M and the tensile strength X given (the critical state's). With the
+/// isotropic yield pressure p_c known (> 0: the preconsolidation of probes consolidated
+/// and unloaded), a = (p_c + X) / (1 + beta) and only beta and K are fitted (one point is
+/// then enough). Throws fe2dem::Error when too few points are given.
+YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X, double p_c = 0);
 
 }  // namespace fe2dem

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Figure of a `fe2dem calibrate` run, DIR/calibration.png: the hardening table (the seeds'
-mean with a +-1 sd band and each seed, log scale), the critical state (the particles' p, q
+mean with a +-1 sd band and each seed, log scale; further hydrostatic tests' means dashed), the critical state (the particles' p, q
 at each confinement and seed, with the fitted line q = M p + c), and the hydrostatic tests'
 unloading branches with the fitted porous elasticity, and with yield probes the yield points
 and each seed's fitted surface on the triaxial meridians.  Usage: plot_calibration.py DIR"""
@@ -30,6 +30,9 @@ def main(d):
     for k in range(len(h["p_c_Pa_per_seed"][0])):
         ax[0].plot(e, [row[k] for row in h["p_c_Pa_per_seed"]], lw=0.8, label=f"seed run {k + 1}")
     ax[0].plot(e, m, "k", lw=2, label="mean (the material's)")
+    for f in s.get("further_hydrostatic", []):  # each further test's own material
+        fh = f["hardening"]
+        ax[0].plot(fh["eps_vol_pl"], fh["p_c_Pa_mean"], "k--", lw=1.5, label=f"mean, test '{f['name']}'")
     ax[0].set_yscale("log")
     ax[0].set_xlabel("plastic volumetric log strain")
     ax[0].set_ylabel("p_c, Kirchhoff (Pa)")
@@ -51,7 +54,7 @@ def main(d):
     ax[1].set_title("critical state (last quarter of each triaxial)")
     ax[1].legend(fontsize="small")
     pe = s["porous_elasticity"]
-    for k, run in enumerate(r for r in s["runs"] if r["name"].startswith("hydrostatic")):
+    for k, run in enumerate(r for r in s["runs"] if r["name"].startswith("hydrostatic_seed")):
         rows = read(os.path.join(d, "cases", run["name"], "hydrostatic.csv"))
         if not rows:
             continue
@@ -100,14 +103,19 @@ def yield_panel(ax, ys):
                 ps.append(p / 1e6)
                 qs.append(sign * g * M * a * math.sin(th) / 1e6)
             ax.plot(ps, qs, "k-", lw=0.6)
+    # The probes' region (a fit far off it would hide the points).
+    pmax = max(pr["target_p_Pa"] for pr in ys["probes"]) / 1e6
+    qmax = max(abs(pr["target_q_Pa"]) for pr in ys["probes"]) / 1e6
+    ax.set_xlim(-0.05 * pmax, 1.15 * pmax)
+    ax.set_ylim(-1.6 * qmax, 1.6 * qmax)
     ax.axhline(0, color="0.7", lw=0.5)
     ax.set_xlabel("p (MPa)")
     ax.set_ylabel("q = sigma_lateral - sigma_axial (MPa)")
-    title = "yield points; fitted surfaces"
+    title = "yield points, fitted surfaces"
     for k in ("beta", "K"):
         if k in ys:
             title += f", {k} = {ys[k]['mean']:.3g} +- {ys[k]['sd']:.2g}"
-    ax.set_title(title, fontsize=10)
+    ax.set_title(title, fontsize=9)
     ax.legend(fontsize="x-small")
 
 

@@ -27,6 +27,7 @@ yield_points:
   seed_override: "rve.set[0]=sample.generate.seed={seed}"
   segment: 3
   targets: [[3.0e6, 0], [2.4e6, 6.0e5], [1.9e6, 9.5e5], [1.9e6, -7.0e5]]  # (p, q), Pa
+  preconsolidation: 2.4e6  # the deck consolidates to it before unloading
 seeds: {key: sample.generate.seed, values: [1, 2, 3]}
 set: ["sample.generate.count=500"]
 nu: 0.3

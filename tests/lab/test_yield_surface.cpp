@@ -81,6 +81,12 @@ TEST(YieldSurface, ProbesOfACamClayPointGiveItsBetaAndK) {
   EXPECT_NEAR(f.beta, beta, 0.03 * beta);
   EXPECT_NEAR(f.K, K, 0.01 * K);
   EXPECT_NEAR(f.p_c, pc, 0.005 * pc);
+  // With p_c known (the consolidation's 2.4 MPa), beta and K alone from the three sheared
+  // probes: K takes the extension point's 0.5 % alone (1.1 % here).
+  const YieldSurfaceFit g = fit_yield_surface({points[1], points[2], points[3]}, M, 0, pc);
+  EXPECT_NEAR(g.beta, beta, 0.03 * beta);
+  EXPECT_NEAR(g.K, K, 0.02 * K);
+  EXPECT_NEAR(g.p_c, pc, 1e-6 * pc);
   EXPECT_THROW(fit_yield_surface({points[0]}, M, 0), Error);
 }
 
