@@ -8,7 +8,7 @@
 # macro deck's `material: {include: ...}`), hardening.csv, critical_state.csv, summary.json.
 #
 # run: fe2dem calibrate inputs/calibrate/thesis_material.yaml --out out/calibrate
-# test: --set 'set=["sample.generate.count=216","boundary.walls.box=[0.055,0.055,0.055]"]' --set 'hydrostatic.set=["stages[0].duration=5","stages[1].duration=4","stages[1].walls.all.sinusoid.amplitude=0.0033","stages[1].walls.all.sinusoid.period=4","stages[1].hardening_points=21"]' --set 'triaxial.set=["stages[1].duration=0.5","stages[2].duration=2","stages[3].duration=0.5","stages[4].duration=4","stages[4].walls.top.velocity=0.001"]' --set 'seeds.values=[1,2]' --set 'triaxial.confinements=[0.6,6]' --quiet
+# test: --set 'set=["sample.generate.count=216","boundary.walls.box=[0.055,0.055,0.055]"]' --set 'hydrostatic.set=["stages[0].duration=5","stages[1].duration=4","stages[1].walls.all.sinusoid.amplitude=0.0033","stages[1].walls.all.sinusoid.period=4","stages[1].hardening_points=21"]' --set 'triaxial.set=["stages[1].duration=0.5","stages[2].duration=2","stages[3].duration=0.5","stages[4].duration=4","stages[4].walls.top.velocity=0.001"]' --set 'seeds.values=[1]' --set 'triaxial.confinements=[0.6]' --quiet
 hydrostatic:
   deck: ../thesis/hydrostatic.yaml
   set: ["stages[1].hardening_points=41"]

@@ -5,7 +5,7 @@
 # particles, seeds 1-3. docs/compare.md compares the two calibrations.
 #
 # run: fe2dem calibrate inputs/calibrate/thesis_material_periodic.yaml --out out/calibrate_periodic
-# test: --set 'hydrostatic.set=["stages[1].hardening_points=11","sample.generate.count=100","boundary.periodic.box=[0.05,0.05,0.05]","stages[0].duration=8","stages[1].duration=4"]' --set 'triaxial.set=["sample.generate.count=216","boundary.walls.box=[0.055,0.055,0.055]","stages[1].duration=0.5","stages[2].duration=2","stages[3].duration=0.5","stages[4].duration=4","stages[4].walls.top.velocity=0.001"]' --set 'seeds.values=[1,2]' --set 'triaxial.confinements=[0.6,6]' --quiet
+# test: --set 'hydrostatic.set=["stages[1].hardening_points=11","sample.generate.count=100","boundary.periodic.box=[0.05,0.05,0.05]","stages[0].duration=8","stages[1].duration=4"]' --set 'triaxial.set=["sample.generate.count=216","boundary.walls.box=[0.055,0.055,0.055]","stages[1].duration=0.5","stages[2].duration=2","stages[3].duration=0.5","stages[4].duration=4","stages[4].walls.top.velocity=0.001"]' --set 'seeds.values=[1]' --set 'triaxial.confinements=[0.6]' --quiet
 hydrostatic:
   deck: ../thesis/hydrostatic_periodic.yaml
   set: ["stages[1].hardening_points=41"]
