@@ -23,6 +23,17 @@ fs::path scratch(const std::string& name) {
   return d / name;
 }
 
+// One "seed" of Cam Clay measurements: its hydrostatic test and its drained triaxials at
+// runs.pressures, analysed as the DEM's are (files tagged `tag`).
+void add_camclay_seed(CalibrationRuns& runs, const std::shared_ptr<CamClayParams>& c, const std::string& tag) {
+  runs.triaxial.resize(runs.pressures.size());
+  runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 41, scratch("h" + tag + ".csv"),
+                                                 scratch("t" + tag + ".csv"), scratch("tp" + tag + ".csv")));
+  for (std::size_t i = 0; i < runs.pressures.size(); ++i)
+    runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, runs.pressures[i], 0.6, 300),
+                                                scratch("x" + tag + std::to_string(i) + ".csv")));
+}
+
 // Two "seeds" that differ in kappa (0.010 and 0.011; p_t = 20 kPa, G = 30 MPa), M = 0.9, triaxials at
 // 3e5, 6e5 and 1e6 Pa: kappa's mean and scatter, p_t, e0, the hardening table, and the
 // critical state line (M, no cohesion) must be those of the models.
@@ -31,17 +42,8 @@ TEST(Calibration, RecoversCamClayFromItsOwnTests) {
   const std::vector<double> kappas = {0.010, 0.011}, pressures = {3e5, 6e5, 1e6};
   CalibrationRuns runs;
   runs.pressures = pressures;
-  runs.triaxial.resize(pressures.size());
-  for (std::size_t s = 0; s < kappas.size(); ++s) {
-    const auto c = test::porous_cam_clay(kappas[s], M, 2e4, 3e7);
-    const std::string tag = std::to_string(s);
-    runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 41,
-                                                   scratch("h" + tag + ".csv"), scratch("t" + tag + ".csv"),
-                                                   scratch("tp" + tag + ".csv")));
-    for (std::size_t i = 0; i < pressures.size(); ++i)
-      runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, pressures[i], 0.6, 300),
-                                                  scratch("x" + tag + std::to_string(i) + ".csv")));
-  }
+  for (std::size_t s = 0; s < kappas.size(); ++s)
+    add_camclay_seed(runs, test::porous_cam_clay(kappas[s], M, 2e4, 3e7), std::to_string(s));
   // A further hydrostatic test (a stiffer sample, kappa = 0.005 in both seeds) makes a
   // material of its own with the same critical state.
   runs.further_hydrostatic.emplace_back("stiff", std::vector<nlohmann::json>{});
@@ -107,7 +109,6 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
                                                           {1.3e6, 1.0e5}};
   CalibrationRuns runs;
   runs.pressures = pressures;
-  runs.triaxial.resize(pressures.size());
   runs.yield_targets = targets;
   runs.yield_probes.resize(targets.size());
   for (std::size_t s = 0; s < kappas.size(); ++s) {
@@ -115,12 +116,7 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
     c->beta = 0.6;
     c->flow_stress_ratio = 0.85;
     const std::string tag = "y" + std::to_string(s);
-    runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 41,
-                                                   scratch("h" + tag + ".csv"), scratch("t" + tag + ".csv"),
-                                                   scratch("tp" + tag + ".csv")));
-    for (std::size_t i = 0; i < pressures.size(); ++i)
-      runs.triaxial[i].push_back(analyse_triaxial(test::camclay_triaxial(c, pressures[i], 0.6, 300),
-                                                  scratch("x" + tag + std::to_string(i) + ".csv")));
+    add_camclay_seed(runs, c, tag);
     const auto curves = test::camclay_yield_probes(*c, 2.4e6, 1.2e6, targets, 24, scratch("probes" + tag));
     for (std::size_t i = 0; i < targets.size(); ++i) runs.yield_probes[i].push_back(curves[i]);
   }
