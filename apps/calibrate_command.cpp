@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // `fe2dem calibrate CALIBRATION.yaml --out DIR [--jobs N] [--set KEY=VALUE]... [--quiet]`:
 // the thesis's chapter-6 workflow as one command. The DEM virtual tests of one material
-// (a hydrostatic test, triaxial tests at several confinements and, optionally, stress
-// probes of its RVE for the yield surface, each over several seeds) run as child processes (apps/cases.h); their analyses make a Cam Clay material
-// (lab/calibration.h) that a macro deck includes: DIR/camclay.yaml.
+// (one or several hydrostatic tests, triaxial tests at several confinements and,
+// optionally, stress probes of its RVE for the yield surface, each over several seeds) run
+// as child processes (apps/cases.h); their analyses make a Cam Clay material
+// (lab/calibration.h) that a macro deck includes: DIR/camclay.yaml (and one more per
+// further hydrostatic test).
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -11,10 +13,10 @@
 #include "apps/cases.h"
 #include "apps/commands.h"
 #include "base/clock.h"
+#include "base/csv_table.h"
 #include "base/error.h"
 #include "base/format.h"
 #include "base/output.h"
-#include "base/csv_table.h"
 #include "lab/calibration.h"
 
 namespace fe2dem::cli {
@@ -100,11 +102,11 @@ int calibrate(const std::vector<std::string>& args) {
   const int n_particles = cr.hydrostatic.front().value("n_particles", 0);
 
   // The material files: the material map, its provenance in comments; one per hydrostatic test.
-  const auto write_material = [&](const std::string& file, const nlohmann::json& h, const std::string& deck,
+  const auto write_material = [&](const std::string& file, const nlohmann::json& h,
                                   const std::vector<SweepCase>& hcases) {
     std::ostringstream y;
     y << "# Cam Clay calibrated by `fe2dem calibrate " << j.input << "` (fe2dem " << FE2DEM_VERSION << ")\n"
-      << "# from " << all.size() << " DEM runs: the hydrostatic test " << deck << " and the\n"
+      << "# from " << all.size() << " DEM runs: the hydrostatic test " << hcases.front().deck << " and the\n"
       << "# triaxial test " << spec.triaxial.front().front().deck << " at " << spec.confinements.size()
       << " confinements";
     if (!spec.yield_probes.empty())
@@ -153,11 +155,11 @@ int calibrate(const std::vector<std::string>& args) {
       out.row(row);
     }
   };
-  write_material("camclay.yaml", cal, spec.hydrostatic.front().deck, spec.hydrostatic);
+  write_material("camclay.yaml", cal, spec.hydrostatic);
   write_hardening("hardening.csv", cal["hardening"]);
   for (std::size_t k = 0; k < spec.further_hydrostatic.size(); ++k) {
     const auto& [name, cases] = spec.further_hydrostatic[k];
-    write_material("camclay_" + name + ".yaml", cal["further_hydrostatic"][k], cases.front().deck, cases);
+    write_material("camclay_" + name + ".yaml", cal["further_hydrostatic"][k], cases);
     write_hardening("hardening_" + name + ".csv", cal["further_hydrostatic"][k]["hardening"]);
   }
   {
