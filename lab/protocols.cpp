@@ -8,6 +8,7 @@
 
 #include "base/error.h"
 #include "base/output.h"
+#include "lab/minimise.h"
 
 namespace fe2dem {
 
@@ -154,27 +155,13 @@ PorousFit fit_porous_unloading(const std::vector<double>& x, const std::vector<d
   const double lo = std::log(std::max(1e-6 * yp, -*std::min_element(y.begin(), y.end()) + 1e-9 * yp));
   // Up to 1e3 p_peak: there the law is linear over the branch (K = p_t / kappa_hat).
   const double hi = std::log(1e3 * yp);
-  const int grid = 120;
-  int best = 0;
-  double best_sse = 1e300, kh = 0;
-  for (int k = 0; k <= grid; ++k) {
-    const double sse = fit(std::exp(lo + (hi - lo) * k / grid), kh);
-    if (sse < best_sse) {
-      best_sse = sse;
-      best = k;
-    }
-  }
-  double a = lo + (hi - lo) * std::max(best - 1, 0) / grid, b = lo + (hi - lo) * std::min(best + 1, grid) / grid;
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  for (int it = 0; it < 100; ++it) {
-    const double c = b - g * (b - a), d = a + g * (b - a);
-    if (fit(std::exp(c), kh) < fit(std::exp(d), kh)) b = d; else a = c;
-  }
+  double kh = 0;
+  const ScanMinimum m = minimise_scan_golden([&](double l) { return fit(std::exp(l), kh); }, lo, hi, 120, 100);
   PorousFit f;
-  f.tensile_limit = std::exp(0.5 * (a + b));
+  f.tensile_limit = std::exp(m.x);
   f.rms_ln_volume = std::sqrt(fit(f.tensile_limit, f.kappa_hat) / double(n));
   f.rows = n;
-  f.at_bound = best == 0 || best == grid;
+  f.at_bound = m.at_bound;
   return f;
 }
 

@@ -8,6 +8,7 @@
 
 #include "base/csv_table.h"
 #include "base/error.h"
+#include "lab/minimise.h"
 
 namespace fe2dem {
 
@@ -65,27 +66,9 @@ std::pair<Eigen::Vector3d, double> hinge_fit(const std::vector<double>& s, const
   return {c, sse};
 }
 
-/// The minimum of f on [lo, hi] by a scan of n points then golden sections in the best
-/// point's neighbourhood.
+/// The minimum of f on [lo, hi] (lab/minimise.h) with 60 golden sections.
 double minimise_1d(const std::function<double(double)>& f, double lo, double hi, int n = 60) {
-  int best = 0;
-  double fbest = 1e300;
-  for (int i = 0; i <= n; ++i) {
-    const double v = f(lo + (hi - lo) * i / n);
-    if (v < fbest) fbest = v, best = i;
-  }
-  double a = lo + (hi - lo) * std::max(0, best - 1) / n, b = lo + (hi - lo) * std::min(n, best + 1) / n;
-  const double g = 0.5 * (std::sqrt(5.0) - 1);
-  double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 60; ++it) {
-    if (f1 < f2) {
-      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a), f1 = f(x1);
-    } else {
-      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a), f2 = f(x2);
-    }
-  }
-  const double x = 0.5 * (a + b);
-  return f(x) <= fbest ? x : lo + (hi - lo) * best / n;
+  return minimise_scan_golden(f, lo, hi, n, 60).x;
 }
 
 }  // namespace
