@@ -403,11 +403,11 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   for (std::size_t si = 0; si < path.segments.size(); ++si) {
     const ProbeSegment& seg = path.segments[si];
     const Mat3 F_start = F;
-    const double p_start = -cauchy(r.P, F).trace() / 3;
+    const Mat3 s_start = cauchy(r.P, F);
+    const double p_start = -s_start.trace() / 3;
     double lambda = 1;  // isotropic pressure control: F = lambda F_start
     // stress control: F = diag(l, l, a) F_start, from the start's axisymmetric stress
     double stretch_lateral = 1, stretch_axial = 1;
-    const Mat3 s_start = cauchy(r.P, F);
     const double q_start = 0.5 * (s_start(0, 0) + s_start(1, 1)) - s_start(2, 2);
     if (seg.kind == "stress") {
       const double lat_gap = std::abs(s_start(0, 0) - s_start(1, 1));
@@ -439,10 +439,12 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
           Fk(0, 0) = Fk(1, 1) = Fk(0, 0) - res / slope;
           ++control_its;
         }
-        if (control_its == max_control_its) ++unconverged_controls;
-        if (control_its == max_control_its && log)
-          *log << "[probe] warning: step " << step << ": lateral stress control stopped after " << max_control_its
-               << " iterations" << std::endl;
+        if (control_its == max_control_its) {
+          ++unconverged_controls;
+          if (log)
+            *log << "[probe] warning: step " << step << ": lateral stress control stopped after " << max_control_its
+                 << " iterations" << std::endl;
+        }
       } else if (seg.kind == "stress") {
         // (p, q) from the segment start's to the segment's, linearly.
         const double w = double(k) / double(seg.steps);
