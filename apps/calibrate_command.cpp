@@ -121,7 +121,7 @@ int calibrate(const std::vector<std::string>& args) {
       << number_text(cal["critical_state"]["M"]["mean"]) << " +- " << number_text(cal["critical_state"]["M"]["sd"])
       << " (mean +- sd over the seeds)";
     const nlohmann::json ys = cal.value("yield_surface", nlohmann::json::object());
-    for (const char* k : {"beta", "K"}) {
+    for (const char* k : {"beta", "K", "flow_M"}) {
       y << "; " << k << " = ";
       if (ys.contains(k)) {
         y << number_text(ys[k]["mean"]) << " +- " << number_text(ys[k]["sd"]) << " (stress probes";
@@ -129,7 +129,7 @@ int calibrate(const std::vector<std::string>& args) {
         if (at_bound > 0) y << "; at its bound in " << at_bound << " of " << ys["seeds_fitted"].get<int>() << " seeds";
         y << ")";
       } else
-        y << "1 (not identified)";
+        y << (std::string(k) == "flow_M" ? "0, associated" : "1") << " (not identified)";
     }
     y << ".\n"
       << "# Details: summary.json beside this file. Use: material: {include: " << file << "}\n";
@@ -139,7 +139,8 @@ int calibrate(const std::vector<std::string>& args) {
     y << "material:\n  model: cam_clay\n"
       << "  elasticity: {model: porous, kappa: " << num(el["kappa"]) << ", e0: " << num(el["e0"])
       << ", tensile_limit: " << num(el["tensile_limit"]) << ", shear_modulus: " << num(el["shear_modulus"]) << "}\n"
-      << "  M: " << num(m["M"]) << "\n  beta: " << num(m["beta"]) << "\n  K: " << num(m["K"]) << "\n"
+      << "  M: " << num(m["M"]) << "\n  flow_M: " << num(m["flow_M"]) << "\n  beta: " << num(m["beta"])
+      << "\n  K: " << num(m["K"]) << "\n"
       << "  tensile_strength: " << num(m["tensile_strength"]) << "\n"
       << "  hardening:\n    measures: log_kirchhoff\n    points:  # eps_vol_pl, p_c (Pa): the seeds' mean\n";
     for (const auto& r : m["hardening"]["points"]) y << "      - [" << num(r[0]) << ", " << num(r[1]) << "]\n";
@@ -174,13 +175,14 @@ int calibrate(const std::vector<std::string>& args) {
   }
   if (cal.contains("yield_surface")) {
     CsvWriter out(dir.path("yield_points.csv"), {"probe", "seed", "target_p_Pa", "target_q_Pa", "found", "p_Pa", "q_Pa",
-                                                 "compliance_ratio"});
+                                                 "compliance_ratio", "flow_p_Pa", "flow_q_Pa", "flow_angle_deg"});
     const nlohmann::json& probes = cal["yield_surface"]["probes"];
     for (std::size_t i = 0; i < probes.size(); ++i)
       for (std::size_t s = 0; s < probes[i]["seeds"].size(); ++s) {
         const nlohmann::json& y = probes[i]["seeds"][s];
         out.row({double(i + 1), double(s + 1), probes[i]["target_p_Pa"], probes[i]["target_q_Pa"],
-                 y["found"].get<bool>() ? 1.0 : 0.0, y["p_Pa"], y["q_Pa"], y["compliance_ratio"]});
+                 y["found"].get<bool>() ? 1.0 : 0.0, y["p_Pa"], y["q_Pa"], y["compliance_ratio"], y["flow_p_Pa"],
+                 y["flow_q_Pa"], y["flow_angle_deg"]});
       }
   }
   cal["fe2dem_version"] = FE2DEM_VERSION;
@@ -201,10 +203,11 @@ int calibrate(const std::vector<std::string>& args) {
                 pm(cal["critical_state"]["cohesion_Pa"]).c_str(), cal["elapsed_s"].get<double>());
     if (cal.contains("yield_surface")) {
       const nlohmann::json& ys = cal["yield_surface"];
-      std::printf("[calibrate] yield surface from %zu probes: beta = %s, K = %s, p_c = %s Pa\n", spec.yield_targets.size(),
-                  ys.contains("beta") ? pm(ys["beta"]).c_str() : "not identified",
+      std::printf("[calibrate] yield surface from %zu probes: beta = %s, K = %s, p_c = %s Pa; flow_M = %s\n",
+                  spec.yield_targets.size(), ys.contains("beta") ? pm(ys["beta"]).c_str() : "not identified",
                   ys.contains("K") ? pm(ys["K"]).c_str() : "not identified",
-                  ys.contains("p_c_Pa") ? pm(ys["p_c_Pa"]).c_str() : "-");
+                  ys.contains("p_c_Pa") ? pm(ys["p_c_Pa"]).c_str() : "-",
+                  ys.contains("flow_M") ? pm(ys["flow_M"]).c_str() : "not identified");
     }
     std::string more;
     for (const auto& [name, cases] : spec.further_hydrostatic) more += ", camclay_" + name + ".yaml";

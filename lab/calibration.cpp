@@ -100,7 +100,13 @@ nlohmann::json hydrostatic_sections(const std::vector<nlohmann::json>& runs, con
 }
 
 /// The Cam Clay map from a hydrostatic test's sections (the seeds' means) and the surface.
-nlohmann::json material_of(const nlohmann::json& h, double M, double beta, double K, double X) {
+/// The yield surface and flow the calibration makes: the critical state's M and X, the
+/// probes' beta, K and flow_M (1, 1 and 0, associated, where not identified).
+struct Surface {
+  double M = 1, beta = 1, K = 1, X = 0, flow_M = 0;
+};
+
+nlohmann::json material_of(const nlohmann::json& h, const Surface& sf) {
   const nlohmann::json& hard = h["hardening"];
   nlohmann::json points = nlohmann::json::array();
   for (std::size_t k = 0; k < hard["eps_vol_pl"].size(); ++k)
@@ -113,10 +119,11 @@ nlohmann::json material_of(const nlohmann::json& h, double M, double beta, doubl
             {"e0", pe["e0"]["mean"]},
             {"tensile_limit", pe["tensile_limit_Pa"]["mean"]},
             {"shear_modulus", pe["shear_modulus_Pa"]}}},
-          {"M", M},
-          {"beta", beta},
-          {"K", K},
-          {"tensile_strength", X},
+          {"M", sf.M},
+          {"flow_M", sf.flow_M},
+          {"beta", sf.beta},
+          {"K", sf.K},
+          {"tensile_strength", sf.X},
           {"hardening", {{"measures", "log_kirchhoff"}, {"points", points}}}};
 }
 
@@ -333,8 +340,9 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
       {"fit", np > 1 ? "q = M p + c per seed over the confinements (Love-Weber p, q; weights 1/p^2)"
                      : "q / p at the one confinement (Love-Weber)"}};
   // The yield surface: per seed, its probes' yield points and that seed's M and X.
-  double beta = 1, K_ratio = 1;  // Abaqus's K (K above is the bulk moduli)
-  bool beta_ok = false, K_ok = false;
+  Surface sf;
+  sf.M = M_mean, sf.X = X;
+  bool beta_ok = false, K_ok = false, flow_ok = false;
   if (!runs.yield_probes.empty()) {
     FE2DEM_CHECK(runs.yield_targets.size() == runs.yield_probes.size(),
                  "calibration: one target per list of yield probes");
@@ -349,7 +357,9 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
       for (std::size_t s = 0; s < seeds; ++s) {
         const YieldPoint y = bilinear_yield_point(runs.yield_probes[i][s]);
         seeds_json.push_back({{"found", y.found}, {"p_Pa", y.p}, {"q_Pa", y.q}, {"distance_Pa", y.distance},
-                              {"compliance_ratio", y.compliance_ratio}, {"rms_strain", y.rms}, {"why", y.why}});
+                              {"compliance_ratio", y.compliance_ratio}, {"rms_strain", y.rms},
+                              {"flow_p_Pa", y.flow_p}, {"flow_q_Pa", y.flow_q},
+                              {"flow_angle_deg", flow_angle(y) * 180 / std::acos(-1.0)}, {"why", y.why}});
         if (!y.found) continue;
         per_seed[s].push_back(y);
         py.push_back(y.p);
@@ -362,8 +372,9 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
       if (!py.empty()) pr["p_Pa"] = scatter(py), pr["q_Pa"] = scatter(qy);
       probes.push_back(pr);
     }
-    std::vector<double> betas, Ks, pcs_fit, rmss;
-    int beta_bound = 0, K_bound = 0, beta_id = 0, K_id = 0;
+    std::vector<double> betas, Ks, pcs_fit, rmss, flows, flow_ratios;
+    int beta_bound = 0, K_bound = 0, beta_id = 0, K_id = 0, flow_bound = 0, flow_id = 0;
+    const double degree = 180 / std::acos(-1.0);
     nlohmann::json fits = nlohmann::json::array();
     for (std::size_t s = 0; s < seeds; ++s) {
       const std::size_t needed = runs.yield_preconsolidation > 0 ? 1 : 2;
@@ -379,13 +390,23 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
       pcs_fit.push_back(f.p_c);
       rmss.push_back(f.rms);
       beta_bound += f.beta_at_bound, K_bound += f.K_at_bound, beta_id += f.beta_identified, K_id += f.K_identified;
+      // The plastic potential's slope from the flow past the same points, on this surface.
+      const FlowSlopeFit g = fit_flow_slope(per_seed[s], f, M[s], Xs);
+      flows.push_back(g.flow_M);
+      flow_ratios.push_back(g.flow_M / M[s]);
+      flow_bound += g.at_bound, flow_id += g.identified;
       fits.push_back({{"seed", s + 1}, {"fitted", true}, {"points", per_seed[s].size()}, {"M", M[s]}, {"X_Pa", Xs},
                       {"a_Pa", f.a}, {"beta", f.beta}, {"K", f.K}, {"p_c_Pa", f.p_c}, {"rms", f.rms},
                       {"beta_identified", f.beta_identified}, {"K_identified", f.K_identified},
-                      {"beta_at_bound", f.beta_at_bound}, {"K_at_bound", f.K_at_bound}});
+                      {"beta_at_bound", f.beta_at_bound}, {"K_at_bound", f.K_at_bound},
+                      {"flow_M", g.flow_M}, {"flow_rms_angle_deg", g.rms_angle * degree},
+                      {"flow_rms_angle_associated_deg", g.rms_angle_associated * degree},
+                      {"flow_identified", g.identified}, {"flow_M_at_bound", g.at_bound}});
     }
     nlohmann::json ys = {{"method", "bilinear yield point per probe (lab/yield_surface.h); per seed the Abaqus "
-                                    "surface on the triaxial meridians fitted to its points, with its M and X"},
+                                    "surface on the triaxial meridians fitted to its points, with its M and X, "
+                                    "and the plastic potential's slope flow_M fitted to the angles of the plastic "
+                                    "flow past them"},
                          {"preconsolidation_Pa", runs.yield_preconsolidation > 0
                                                      ? nlohmann::json(runs.yield_preconsolidation)
                                                      : nlohmann::json("fitted")},
@@ -395,6 +416,7 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     // A parameter is identified when every fitted seed's points identify it.
     beta_ok = !betas.empty() && beta_id == int(betas.size());
     K_ok = !Ks.empty() && K_id == int(Ks.size());
+    flow_ok = !flows.empty() && flow_id == int(flows.size());
     if (!betas.empty()) {
       ys["p_c_Pa"] = scatter(pcs_fit);
       ys["rms"] = scatter(rmss);
@@ -402,12 +424,18 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     if (beta_ok) {
       ys["beta"] = scatter(betas);
       ys["beta_seeds_at_bound"] = beta_bound;
-      beta = ys["beta"]["mean"].get<double>();
+      sf.beta = ys["beta"]["mean"].get<double>();
     }
     if (K_ok) {
       ys["K"] = scatter(Ks);
       ys["K_seeds_at_bound"] = K_bound;
-      K_ratio = ys["K"]["mean"].get<double>();
+      sf.K = ys["K"]["mean"].get<double>();
+    }
+    if (flow_ok) {
+      ys["flow_M"] = scatter(flows);
+      ys["flow_M_over_M"] = scatter(flow_ratios);
+      ys["flow_M_seeds_at_bound"] = flow_bound;
+      sf.flow_M = ys["flow_M"]["mean"].get<double>();
     }
     out["yield_surface"] = ys;
   }
@@ -417,18 +445,22 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
         "beta (the wet side's shape: needs yield points of stress probes with 0 < q/p < M, `yield_points`)");
   if (!K_ok)
     out["not_identified"].push_back("K (the deviatoric section: needs a stress probe in triaxial extension, q < 0)");
+  if (!flow_ok)
+    out["not_identified"].push_back(
+        "flow_M (the plastic potential's slope: needs yield points of sheared stress probes, `yield_points`; "
+        "associated flow assumed)");
   out["not_identified"].push_back("nu (stated, not measured)");
 
   // The material: means of the above; one more per further hydrostatic test.
   FE2DEM_CHECK(M_mean > 0, "calibration: the critical state line has slope M = " << M_mean << ", expected > 0");
-  out["material"] = material_of(out, M_mean, beta, K_ratio, X);
+  out["material"] = material_of(out, sf);
   out["further_hydrostatic"] = nlohmann::json::array();
   for (const auto& [name, tests] : runs.further_hydrostatic) {
     FE2DEM_CHECK(tests.size() == seeds, "calibration: " << tests.size() << " runs of the hydrostatic test '" << name
                                                          << "', expected one per seed (" << seeds << ")");
     nlohmann::json h = hydrostatic_sections(tests, "hydrostatic '" + name + "' run", opt);
     h["name"] = name;
-    h["material"] = material_of(h, M_mean, beta, K_ratio, X);
+    h["material"] = material_of(h, sf);
     out["further_hydrostatic"].push_back(h);
   }
   return out;

@@ -77,10 +77,12 @@ nlohmann::json scatter(const std::vector<double>& values);
 /// walls as the thesis took it), `not_identified` and `material` (the Cam Clay map a macro
 /// deck reads: porous elasticity with a constant shear modulus, nu's at the geometric mean
 /// of the table's pressures — the constant-nu law softens in drained shear, docs/macro.md —
-/// M and tensile strength c/M from the line, the mean hardening table, and beta and K: from
-/// `yield_surface` where the probes identify them, else 1). `yield_surface`: per probe and
-/// seed the bilinear yield point; per seed the surface fitted to its points with that seed's
-/// M and X; beta, K, p_c with their scatter, and what the points identify. Throws
+/// M and tensile strength c/M from the line, the mean hardening table, and beta, K and
+/// flow_M: from `yield_surface` where the probes identify them, else 1, 1 and 0 (associated)).
+/// `yield_surface`: per probe and seed the bilinear yield point and the plastic flow past it;
+/// per seed the surface fitted to its points with that seed's M and X, and the plastic
+/// potential's slope flow_M fitted to the flow; beta, K, p_c, flow_M with their scatter, and
+/// what the points identify. Throws
 /// fe2dem::Error when a run lacks what it needs (no unloading branch, a triaxial without its
 /// critical state). `further_hydrostatic`: per further hydrostatic test its name, its
 /// elasticity and hardening sections and its `material`.

@@ -112,6 +112,24 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   y.distance = sb;
   y.p = c.p.front() + up * sb;
   y.q = c.q.front() + uq * sb;
+  // The plastic rates: each strain's slope over the rows past the break less its slope over
+  // as many rows before it (the elastic tangent there: a chord from the probe's start would
+  // carry the elastic law's curvature into the plastic part).
+  std::size_t first_past = 0;
+  while (first_past < m && s[first_past] <= sb) ++first_past;
+  const std::size_t before = first_past >= std::size_t(past) ? first_past - std::size_t(past) : 0;
+  const auto slope = [&](const std::vector<double>& v, std::size_t from, std::size_t to) {
+    double ms = 0, mv = 0, ss = 0, sv = 0;
+    for (std::size_t k = from; k < to; ++k) ms += s[k], mv += v[k];
+    ms /= double(to - from), mv /= double(to - from);
+    for (std::size_t k = from; k < to; ++k) ss += (s[k] - ms) * (s[k] - ms), sv += (s[k] - ms) * (v[k] - mv);
+    return to - from >= 2 && ss > 0 ? sv / ss : 0.0;
+  };
+  y.plastic_v = slope(c.eps_v, first_past, m) - slope(c.eps_v, before, first_past);
+  y.plastic_q = slope(c.eps_q, first_past, m) - slope(c.eps_q, before, first_past);
+  const double s_flow = 0.5 * (s[first_past] + s[m - 1]);
+  y.flow_p = c.p.front() + up * s_flow;
+  y.flow_q = c.q.front() + uq * s_flow;
   y.rms = std::sqrt(sse / double(m));
   y.compliance_ratio = coef(1) > 0 ? (coef(1) + coef(2)) / coef(1) : 0.0;
   const double tol = 1e-3 * (hi - lo);
@@ -128,6 +146,8 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   }
   return y;
 }
+
+double flow_angle(const YieldPoint& y) { return std::atan2(y.plastic_q, y.plastic_v); }
 
 double cam_clay_meridian_size(double p, double q, double a, double M, double beta, double K, double X) {
   const double d = p + X - a, b = d > 0 ? beta : 1.0, t = q >= 0 ? q : -q / K;
@@ -180,6 +200,52 @@ YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double 
   }
   f.beta_at_bound = f.beta < beta_lo * 1.001 || f.beta > beta_hi / 1.001;
   f.K_at_bound = extension && (f.K < K_lo + 1e-4 || f.K > 1 - 1e-4);
+  return f;
+}
+
+double cam_clay_size_through(double p, double q, double M, double beta, double K, double X) {
+  const double scale = std::abs(p + X) + std::abs(q);
+  FE2DEM_CHECK(scale > 0, "yield surface: no surface passes through the unstressed state");
+  double lo = std::log(1e-12 * scale), hi = std::log(10 * scale);
+  for (int it = 0; it < 200 && hi - lo > 1e-14; ++it) {
+    const double mid = 0.5 * (lo + hi), a = std::exp(mid);
+    (cam_clay_meridian_size(p, q, a, M, beta, K, X) > a ? lo : hi) = mid;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+
+FlowSlopeFit fit_flow_slope(const std::vector<YieldPoint>& points, const YieldSurfaceFit& surface, double M, double X) {
+  FE2DEM_CHECK(!points.empty(), "flow slope: no yield points");
+  FE2DEM_CHECK(M > 0 && X >= 0, "flow slope: M = " << M << " and X = " << X << ", expected M > 0, X >= 0");
+  // Per point: the potential's centre through the flow stress, and the measured angle.
+  struct Row {
+    double dp, q2, angle;  // p + X - a over b^2, q over K^2 in extension, measured angle
+  };
+  std::vector<Row> rows;
+  FlowSlopeFit f;
+  for (const YieldPoint& y : points) {
+    const double a = cam_clay_size_through(y.flow_p, y.flow_q, M, surface.beta, surface.K, X);
+    const double d = y.flow_p + X - a, b = d > 0 ? surface.beta : 1.0;
+    rows.push_back({d / (b * b), y.flow_q >= 0 ? y.flow_q : y.flow_q / (surface.K * surface.K), flow_angle(y)});
+    f.sheared_points += std::abs(y.flow_q) > 0.05 * (y.flow_p + X);
+  }
+  // The potential's normal in (eps_v, eps_q): (d / b^2, t dt/dq / M_g^2).
+  const auto sse = [&](double Mg) {
+    double s = 0;
+    for (const Row& r : rows) {
+      double e = std::atan2(r.q2 / (Mg * Mg), r.dp) - r.angle;
+      e = std::remainder(e, 2 * std::acos(-1.0));
+      s += e * e;
+    }
+    return s;
+  };
+  const double lo = std::log(0.1 * M), hi = std::log(10 * M);
+  const double l = minimise_1d([&](double x) { return sse(std::exp(x)); }, lo, hi, 100);
+  f.flow_M = std::exp(l);
+  f.rms_angle = std::sqrt(sse(f.flow_M) / double(rows.size()));
+  f.rms_angle_associated = std::sqrt(sse(M) / double(rows.size()));
+  f.identified = f.sheared_points > 0;
+  f.at_bound = l < lo + 1e-3 || l > hi - 1e-3;
   return f;
 }
 

@@ -32,6 +32,12 @@ struct YieldPoint {
   double distance = 0;       ///< from the probe's start in (p, q), Pa
   double compliance_ratio = 0;  ///< the post-yield slope over the pre-yield one
   double rms = 0;            ///< of the bilinear fit, in strain
+  /// The plastic flow past the break: the slopes d eps_v / ds and d eps_q / ds over the
+  /// `past` rows after the break less their slopes over as many rows before it (the
+  /// probe's own elastic tangent for the same stress direction), per Pa of stress distance
+  /// s; and the stress where that direction is taken, midway along the rows past the break.
+  double plastic_v = 0, plastic_q = 0;
+  double flow_p = 0, flow_q = 0;
   std::string why;           ///< when not found
 };
 
@@ -44,6 +50,9 @@ struct YieldPoint {
 /// the probe with at least two rows on either side and the slope grows past it by
 /// `min_ratio` or more.
 YieldPoint bilinear_yield_point(const ProbeCurve& c, int past = 4, double min_ratio = 1.5);
+
+/// The angle of the plastic flow (plastic_v, plastic_q) from the eps_v axis towards eps_q, rad.
+double flow_angle(const YieldPoint& y);
 
 /// Cam Clay's yield size on the triaxial meridians (macro/material/cam_clay.h, Abaqus's
 /// form): sqrt((p + X - a)^2 / b^2 + t^2 / M^2) with b = beta on the wet side (p + X > a),
@@ -66,5 +75,26 @@ struct YieldSurfaceFit {
 /// and unloaded), a = (p_c + X) / (1 + beta) and only beta and K are fitted (one point is
 /// then enough). Throws fe2dem::Error when too few points are given.
 YieldSurfaceFit fit_yield_surface(const std::vector<YieldPoint>& points, double M, double X, double p_c = 0);
+
+/// The isotropic size a of the Cam Clay surface of shape (M, beta, K, X) through the stress
+/// (p, q): cam_clay_meridian_size(p, q, a, ...) = a (one root: the difference falls with a).
+double cam_clay_size_through(double p, double q, double M, double beta, double K, double X);
+
+struct FlowSlopeFit {
+  double flow_M = 0;                ///< the plastic potential's slope (cam_clay.h's flow_M)
+  double rms_angle = 0;             ///< RMS of the flow angles' misfit at flow_M, rad
+  double rms_angle_associated = 0;  ///< the same with flow_M = M (associated flow)
+  int sheared_points = 0;           ///< points with |q| > 0.05 (p + X): they identify flow_M
+  bool identified = false, at_bound = false;
+};
+
+/// The slope M_g of Cam Clay's plastic potential (macro/material/cam_clay.h: the surface's
+/// ellipse, the same centre and shape, with M_g in place of M) whose normal at each yield
+/// point's flow stress (flow_p, flow_q) points closest in angle to its measured plastic flow
+/// (plastic_v, plastic_q): least squares of the angles, M_g in [0.1, 10] M. The potential's
+/// centre is that of the surface of `surface`'s shape through the flow stress (the point
+/// has hardened past its yield point). An isotropic point's flow is volumetric whatever M_g:
+/// identified with a sheared point. Throws fe2dem::Error without points.
+FlowSlopeFit fit_flow_slope(const std::vector<YieldPoint>& points, const YieldSurfaceFit& surface, double M, double X);
 
 }  // namespace fe2dem

@@ -2,8 +2,9 @@
 """Figure of a `fe2dem calibrate` run, DIR/calibration.png: the hardening table (the seeds'
 mean with a +-1 sd band and each seed, log scale; further hydrostatic tests' means dashed), the critical state (the particles' p, q
 at each confinement and seed, with the fitted line q = M p + c), and the hydrostatic tests'
-unloading branches with the fitted porous elasticity, and with yield probes the yield points
-and each seed's fitted surface on the triaxial meridians.  Usage: plot_calibration.py DIR"""
+unloading branches with the fitted porous elasticity, and with yield probes the yield points,
+the plastic flow past them and each seed's fitted surface on the triaxial meridians.
+Usage: plot_calibration.py DIR"""
 import json
 import math
 import os
@@ -85,7 +86,8 @@ def main(d):
 
 
 def yield_panel(ax, ys):
-    """The probes' yield points (one marker per seed) and each seed's fitted surface:
+    """The probes' yield points (one marker per seed), the plastic flow past them (arrows) and
+    each seed's fitted surface:
     sqrt((p + X - a)^2 / b^2 + t^2 / M^2) = a, t = q (compression), |q| / K (extension)."""
     for i, pr in enumerate(ys["probes"]):
         pts = [y for y in pr["seeds"] if y["found"]]
@@ -93,6 +95,14 @@ def yield_panel(ax, ys):
                 label=f"towards ({pr['target_p_Pa'] / 1e6:.3g}, {pr['target_q_Pa'] / 1e6:.3g}) MPa: "
                       f"{pr['found']} of {len(pr['seeds'])}")
         ax.plot([pr["target_p_Pa"] / 1e6], [pr["target_q_Pa"] / 1e6], "x", color=f"C{i}")
+        # The plastic flow past each yield point: its direction in (eps_v, eps_q) drawn in
+        # (p, q) (work-conjugate axes), at the stress where it was read.
+        span = 0.08 * max(pr["target_p_Pa"] for pr in ys["probes"]) / 1e6
+        for y in (y for y in pts if "flow_angle_deg" in y):
+            th = math.radians(y["flow_angle_deg"])
+            ax.annotate("", xy=(y["flow_p_Pa"] / 1e6 + span * math.cos(th), y["flow_q_Pa"] / 1e6 + span * math.sin(th)),
+                        xytext=(y["flow_p_Pa"] / 1e6, y["flow_q_Pa"] / 1e6),
+                        arrowprops=dict(arrowstyle="->", color=f"C{i}", lw=0.8))
     for f in (f for f in ys["fits"] if f["fitted"]):
         a, b, K, M, X = f["a_Pa"], f["beta"], f["K"], f["M"], f["X_Pa"]
         for sign, g in ((1, 1), (-1, K)):
@@ -111,8 +121,8 @@ def yield_panel(ax, ys):
     ax.axhline(0, color="0.7", lw=0.5)
     ax.set_xlabel("p (MPa)")
     ax.set_ylabel("q = sigma_lateral - sigma_axial (MPa)")
-    title = "yield points, fitted surfaces"
-    for k in ("beta", "K"):
+    title = "yield points, plastic flow, fitted surfaces"
+    for k in ("beta", "K", "flow_M"):
         if k in ys:
             title += f", {k} = {ys[k]['mean']:.3g} +- {ys[k]['sd']:.2g}"
     ax.set_title(title, fontsize=9)

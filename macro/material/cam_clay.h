@@ -60,9 +60,11 @@ struct CamClayParams {
   /// The plastic potential's slope where the flow is not associated: the plastic strain
   /// follows the normal of the ellipse of the same centre a and wet-side shape with slope
   /// flow_M in place of M (fe2dem's extension; Abaqus's model is associated). The critical
-  /// state stays at p = a, t = M a (no volumetric flow there whatever flow_M is); below it
-  /// a larger flow_M gives less volumetric and more deviatoric flow at a stress ratio, which
-  /// lowers a mold's lateral stress (K0). 0: associated (flow_M = M).
+  /// state stays at p = a, t = M a (no volumetric flow there whatever flow_M is); on the
+  /// wet side a larger flow_M gives more volumetric and less deviatoric flow at a stress
+  /// (the normal is ((p - a) / b^2, t / flow_M^2)), so a mold, whose plastic flow must be
+  /// oedometric, climbs to a higher stress ratio: its lateral stress (K0) falls. 0:
+  /// associated (flow_M = M).
   double flow_M = 0;
   double potential_M() const { return flow_M > 0 ? flow_M : M; }
   double beta = 1;            ///< wet-side shape of the yield surface (b for p > a)

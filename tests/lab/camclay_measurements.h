@@ -136,7 +136,8 @@ inline std::vector<ProbeCurve> camclay_yield_probes(const CamClayParams& c, doub
   m << "material:\n  model: cam_clay\n  elasticity: {model: porous, kappa: " << c.porous->kappa
     << ", e0: " << c.porous->e0 << ", tensile_limit: " << c.porous->tensile_limit
     << ", shear_modulus: " << c.porous->shear_modulus << "}\n  M: " << c.M << "\n  beta: " << c.beta
-    << "\n  K: " << c.flow_stress_ratio << "\n  hardening:\n    measures: log_kirchhoff\n    points:\n";
+    << "\n  K: " << c.flow_stress_ratio << "\n  flow_M: " << c.flow_M
+    << "\n  hardening:\n    measures: log_kirchhoff\n    points:\n";
   for (std::size_t k = 0; k < c.hardening.strains().size(); ++k)
     m << "      - [" << c.hardening.strains()[k] << ", " << c.hardening.stresses()[k] << "]\n";
   m << "consolidate: {pressure: " << pc << ", steps: 8}\npath:\n  - {kind: isotropic, pressure: " << p0

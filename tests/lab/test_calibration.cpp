@@ -98,11 +98,13 @@ TEST(Calibration, RecoversCamClayFromItsOwnTests) {
   EXPECT_NO_THROW(q.validate("calibrated"));
 }
 
-// Yield probes of two "seeds" of a Cam Clay with beta = 0.6 and K = 0.85 (M = 0.9, Table 7's
-// hardening) beside its hydrostatic and triaxial tests: the material gets their beta and K
-// (each seed's surface fitted with that seed's M from the critical state line), no longer
-// "not identified"; a probe that stops before yielding is counted as not found.
-TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
+// Yield probes of two "seeds" of a Cam Clay with beta = 0.6, K = 0.85 and a plastic potential
+// of slope flow_M = 1.4 (M = 0.9, Table 7's hardening) beside its hydrostatic and triaxial
+// tests: the material gets their beta, K and flow_M (each seed's surface fitted with that
+// seed's M from the critical state line; flow_M 3-4 % low at 24 steps a probe,
+// tests/lab/test_yield_surface.cpp), no longer "not identified"; a probe that stops before
+// yielding is counted as not found.
+TEST(Calibration, YieldProbesGiveTheMaterialItsBetaKAndFlow) {
   const double M = 0.9;
   const std::vector<double> kappas = {0.010, 0.011}, pressures = {3e5, 1e6};
   const std::vector<std::pair<double, double>> targets = {{3.6e6, 0}, {3.0e6, 0.9e6}, {2.4e6, 1.6e6}, {2.4e6, -1.3e6},
@@ -115,6 +117,7 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
     auto c = test::porous_cam_clay(kappas[s], M, 2e4, 3e7);
     c->beta = 0.6;
     c->flow_stress_ratio = 0.85;
+    c->flow_M = 1.4;
     const std::string tag = "y" + std::to_string(s);
     add_camclay_seed(runs, c, tag);
     const auto curves = test::camclay_yield_probes(*c, 2.4e6, 1.2e6, targets, 24, scratch("probes" + tag));
@@ -130,6 +133,10 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaAndK) {
   EXPECT_NEAR(ys["p_c_Pa"]["mean"].get<double>(), 2.4e6, 0.01 * 2.4e6);
   EXPECT_EQ(j["material"]["beta"], ys["beta"]["mean"]);
   EXPECT_EQ(j["material"]["K"], ys["K"]["mean"]);
+  EXPECT_NEAR(ys["flow_M"]["mean"].get<double>(), 1.4, 0.06 * 1.4);
+  EXPECT_NEAR(ys["flow_M_over_M"]["mean"].get<double>(), 1.4 / 0.9, 0.06 * 1.4 / 0.9);
+  EXPECT_EQ(j["material"]["flow_M"], ys["flow_M"]["mean"]);
+  for (const auto& f : ys["fits"]) EXPECT_LT(f["flow_rms_angle_deg"].get<double>(), 0.1 * f["flow_rms_angle_associated_deg"].get<double>());
   for (const auto& n : j["not_identified"]) EXPECT_EQ(n.get<std::string>().rfind("nu", 0), 0u) << n;
 }
 

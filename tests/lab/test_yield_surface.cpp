@@ -2,7 +2,8 @@
 // The yield surface from stress probes (lab/yield_surface.h): the bilinear yield point of an
 // exactly bilinear curve, and a porous Cam Clay point (macro/'s, through `fe2dem probe`)
 // consolidated, unloaded and probed in four directions: its yield points must lie on its own
-// surface and the fit must return its beta and K.
+// surface, the fit must return its beta and K, and the plastic flow past the yield points its
+// plastic potential's slope.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,6 +89,46 @@ TEST(YieldSurface, ProbesOfACamClayPointGiveItsBetaAndK) {
   EXPECT_NEAR(g.K, K, 0.02 * K);
   EXPECT_NEAR(g.p_c, pc, 1e-6 * pc);
   EXPECT_THROW(fit_yield_surface({points[0]}, M, 0), Error);
+}
+
+// The same point with its plastic potential's slope flow_M hidden (the associated 0.9, a
+// steeper 1.6 and a flatter 0.6), probed in 48 steps: the yield points are the surface's
+// whatever the flow, the plastic flow past them turns with flow_M, and the flow's angles
+// give flow_M back within 3 % (1.0-1.6 % low: the flow of a step is the normal at its end,
+// half a row beyond where it is read; 3.4-4 % at 24 steps, 0.4-0.7 % at 96), where
+// associated flow misses the angles by 17-20 degrees.
+TEST(YieldSurface, ProbesOfANonAssociatedCamClayPointGiveItsFlowSlope) {
+  const double M = 0.9, beta = 0.6, K = 0.85, pc = 2.4e6, p0 = 1.2e6;
+  CamClayParams c;
+  c.M = M, c.beta = beta, c.flow_stress_ratio = K;
+  c.porous = PorousElasticity{0.02, 0.8, 2.0e6, 1.0e8};
+  c.hardening = HardeningTable({0, 0.05, 0.1, 0.2}, {1.0e5, 1.0e6, 4.0e6, 2.0e7}, "test");
+  const std::vector<std::pair<double, double>> targets = {{3.6e6, 0}, {3.0e6, 0.9e6}, {2.4e6, 1.8e6}, {2.4e6, -1.5e6}};
+  for (const double flow_M : {0.0, 1.6, 0.6}) {
+    SCOPED_TRACE(testing::Message() << "flow_M " << flow_M);
+    c.flow_M = flow_M;
+    const std::vector<ProbeCurve> curves =
+        test::camclay_yield_probes(c, pc, p0, targets, 48, fs::temp_directory_path() / "fe2dem_yield_flow");
+    std::vector<YieldPoint> points;
+    for (const ProbeCurve& curve : curves) {
+      points.push_back(bilinear_yield_point(curve));
+      ASSERT_TRUE(points.back().found) << points.back().why;
+    }
+    const YieldSurfaceFit s = fit_yield_surface(points, M, 0, pc);
+    EXPECT_NEAR(s.beta, beta, 0.03 * beta);
+    EXPECT_NEAR(s.K, K, 0.02 * K);
+    // The isotropic probe flows along eps_v.
+    EXPECT_NEAR(flow_angle(points[0]), 0, 1e-6);
+    const FlowSlopeFit f = fit_flow_slope(points, s, M, 0);
+    const double Mg = c.potential_M();
+    EXPECT_TRUE(f.identified);
+    EXPECT_FALSE(f.at_bound);
+    EXPECT_EQ(f.sheared_points, 3);
+    EXPECT_NEAR(f.flow_M, Mg, 0.03 * Mg);
+    EXPECT_LT(f.rms_angle, 0.015);
+    if (flow_M > 0) EXPECT_GT(f.rms_angle_associated, 0.25);
+  }
+  EXPECT_THROW(fit_flow_slope({}, YieldSurfaceFit{}, M, 0), Error);
 }
 
 }  // namespace
