@@ -121,10 +121,8 @@ def yield_panel(ax, ys):
     ax.axhline(0, color="0.7", lw=0.5)
     ax.set_xlabel("p (MPa)")
     ax.set_ylabel("q = sigma_lateral - sigma_axial (MPa)")
-    title = "yield points, plastic flow, fitted surfaces"
-    for k in ("beta", "K", "flow_M"):
-        if k in ys:
-            title += f", {k} = {ys[k]['mean']:.3g} +- {ys[k]['sd']:.2g}"
+    title = "yield points, plastic flow, fitted surfaces\n" + ", ".join(
+        f"{k} = {ys[k]['mean']:.3g} +- {ys[k]['sd']:.2g}" for k in ("beta", "K", "flow_M") if k in ys)
     ax.set_title(title, fontsize=9)
     ax.legend(fontsize="x-small")
 

@@ -1,10 +1,12 @@
-# Simple shear after compaction (a rotation of the principal axes) in four models: the DEM
+# Simple shear after compaction (a rotation of the principal axes) in several models: the DEM
 # itself on a periodic sample of the calibrated material (inputs/rve/sample_thesis_material.yaml:
 # 500 particles prepared at 6e5 Pa), compacted in uniaxial strain to 5 % and then sheared at
 # that height to gamma = 0.2 (F_xz; constant volume), the cell deformed at a constant rate
 # (inertial number ~1e-3; the reference); one Cam Clay point on the same path after an
 # isotropic consolidation to 6e5 Pa (inputs/thesis/camclay_probe_simple_shear.yaml), with the
-# material calibrated from that DEM material and with the thesis's Table 7 (M = 0.6); and
+# material calibrated from that DEM material, with the thesis's Table 7 (M = 0.6), and with
+# the calibrated material given the stress probes' beta, K and flow_M
+# (data/calibrated/thesis_material_probed_camclay.yaml, the last row); and
 # FE2's material point, the same sample as an RVE driven quasi-statically in 25 steps
 # (inputs/rve/probe_simple_shear.yaml; a homogeneous FE2 element is its RVE). The curve is the
 # shear stress sigma_xz against gamma, with p beside it for the stress ratio. docs/compare.md.
@@ -34,4 +36,9 @@ models:
   - name: FE2
     command: probe
     deck: ../rve/probe_simple_shear.yaml
+    curve: {file: probe.csv, strain: segment_shear_strain_xz, stress: sxz, pressure: p, where: {column: segment, value: 2}}
+  - name: Cam Clay probed
+    command: probe
+    deck: ../thesis/camclay_probe_simple_shear.yaml
+    set: ["material={include: ../../data/calibrated/thesis_material_probed_camclay.yaml, set: [initial_yield_pressure=6.0e5]}"]
     curve: {file: probe.csv, strain: segment_shear_strain_xz, stress: sxz, pressure: p, where: {column: segment, value: 2}}

@@ -1,10 +1,12 @@
 # The thesis's test path, uniaxial compaction in a rigid mold to eps = 0.2 and back (section
-# 4.3, the Abaqus comparison of section 6.4), in four models: the DEM (1331 particles,
+# 4.3, the Abaqus comparison of section 6.4), in several models: the DEM (1331 particles,
 # swelling 2 to p_ref = 6e3 Pa, k1 = 30e5 N/m, test friction mu = 0.1: the simulation
 # the thesis calibrated Cam Clay on; the reference) and one Cam Clay element with the
-# material `fe2dem calibrate` made from that DEM material (500 particles, 3 seeds), with
-# porous elasticity and hardening from the 1331-particle hydrostatic test (M = 0.6), and
-# with the thesis's own Table 7 material (E = 1e9 Pa, M = 0.6); and FE2, a periodic RVE of
+# material `fe2dem calibrate` made from that DEM material (500 particles, 3 seeds; also, the
+# last row, with the stress probes' beta, K and flow_M:
+# data/calibrated/thesis_material_probed_camclay.yaml), with porous elasticity and
+# hardening from the 1331-particle hydrostatic test (M = 0.6), and with the thesis's own
+# Table 7 material (E = 1e9 Pa, M = 0.6); and FE2, a periodic RVE of
 # the same DEM material at every Gauss point (inputs/thesis/fe2_one_element_mold.yaml,
 # 100 particles per RVE). docs/compare.md.
 #
@@ -32,4 +34,8 @@ models:
     curve: {file: curve.csv, strain: eps_vol, stress: szz, scale: -1}
   - name: FE2
     deck: ../thesis/fe2_one_element_mold.yaml
+    curve: {file: curve.csv, strain: eps_vol, stress: szz, scale: -1}
+  - name: Cam Clay probed
+    deck: ../thesis/camclay_one_element_calibrated.yaml
+    set: ["material={include: ../../data/calibrated/thesis_material_probed_camclay.yaml}"]
     curve: {file: curve.csv, strain: eps_vol, stress: szz, scale: -1}
