@@ -157,8 +157,8 @@ class DemJob {
   void search_growth_target(int k);
   void restart();
   RunPosition position(int k, std::int64_t first) const;
-  Measurement record(int stage, bool to_csv = true);
-  void open_stage(int k, bool to_csv);
+  Measurement record(int stage);
+  void open_stage(int k);
   void run_stage(int k);
   void progress(int k);
   nlohmann::json stage_json(int k);
@@ -293,7 +293,7 @@ void DemJob::start() {
   bottom_max_ = pos_.stress_bottom_max;
   top_max_ = pos_.stress_top_max;
   if (!opt_.restart) {
-    open_stage(0, true);
+    open_stage(0);
     if (snaps_) snaps_->write(s_);
   }
   stage_first_ = opt_.restart ? pos_.stage_first_step : s_.step;
@@ -318,15 +318,16 @@ RunPosition DemJob::position(int k, std::int64_t first) const {
   return p;
 }
 
-// A row of the time series; `to_csv` false for a stage's opening row, which repeats the
-// last row of the stage before (same state) with stage-relative strains reset.
-Measurement DemJob::record(int stage, bool to_csv) {
+// A row of the time series. A stage's opening row is the state the stage starts from (the
+// last row of the stage before, or the state a growth search left), with the stage-relative
+// strains reset: a curve cut at a stage starts at its start.
+Measurement DemJob::record(int stage) {
   const Measurement m = measure(s_);
   FE2DEM_CHECK(std::isfinite(m.kinetic_energy) && std::isfinite(m.pressure),
                "the simulation became unstable (non-finite energy or stress) at t = "
                    << s_.time << " s, step " << s_.step << "; reduce run.dt");
   std::vector<double> r = row(s_, m, stage, v0_, ref_);
-  if (to_csv && csv_) {
+  if (csv_) {
     csv_->row(r);
     series_.insert(series_.end(), r.begin(), r.end());
   }
@@ -338,10 +339,10 @@ Measurement DemJob::record(int stage, bool to_csv) {
   return m;
 }
 
-void DemJob::open_stage(int k, bool to_csv) {
+void DemJob::open_stage(int k) {
   ref_ = {s_.volume(), s_.height()};
   rec_.clear();
-  record(k, to_csv);
+  record(k);
 }
 
 void DemJob::progress(int k) {
@@ -401,7 +402,7 @@ void DemJob::run_stages() {
       if (k != 0 || opt_.restart) {
         begin(k);
         search_growth_target(k);
-        open_stage(k, false);
+        open_stage(k);
       }
       stage_first_ = s_.step;
     }

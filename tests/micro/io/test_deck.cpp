@@ -433,6 +433,19 @@ run: {dt: 1.0e-4, record_every: 10}
   EXPECT_NEAR(xz_end_of_shear, 0.1, 1e-12);
   EXPECT_NEAR(yz_end, 0.05, 1e-12);
   EXPECT_NEAR(xz_end, 0.0, 1e-12);
+  // Each stage opens with a row of the state it starts from: the time, volume fraction and
+  // stress of the stage before's last row, its own strains zero.
+  const int tt = t.column("time_s"), nu = t.column("volume_fraction"), sxz = t.column("stress_xz_Pa");
+  int openings = 0;
+  for (std::size_t i = 1; i < t.rows().size(); ++i) {
+    const auto &a = t.rows()[i - 1], &b = t.rows()[i];
+    if (t.cell(a, st) == t.cell(b, st)) continue;
+    ++openings;
+    for (int c : {tt, nu, sxz}) EXPECT_EQ(t.cell(b, c), t.cell(a, c)) << "row " << i << ", column " << c;
+    EXPECT_NEAR(std::stod(t.cell(b, xz)), 0.0, 1e-15) << "row " << i;
+    EXPECT_NEAR(std::stod(t.cell(b, yz)), 0.0, 1e-15) << "row " << i;
+  }
+  EXPECT_EQ(openings, 2);
 
   // A deformation history from a file (F relative to its first row, which here is a
   // pre-stretch), followed piecewise linearly over the stage: a shear out and back, then a
