@@ -4,7 +4,6 @@
 // (lab/yield_surface.h) printed and in DIR/yield_points.csv.
 #include <mpi.h>
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -33,7 +32,7 @@ void stress_segments_yield(const ProbeDeck& deck, const std::filesystem::path& o
     if (seg.kind != "stress") continue;
     if (!t) t = CsvTable::read((out / "probe.csv").string());
     const YieldPoint y = bilinear_yield_point(probe_curve(*t, int(i) + 1));
-    const double angle = flow_angle(y) * 180 / std::acos(-1.0);
+    const double angle = flow_angle(y);
     csv << i + 1 << "," << seg.p << "," << seg.q << "," << (y.found ? 1 : 0) << "," << y.p << "," << y.q << ","
         << y.compliance_ratio << "," << y.flow_p << "," << y.flow_q << "," << angle << "\n";
     if (quiet) continue;
@@ -41,7 +40,7 @@ void stress_segments_yield(const ProbeDeck& deck, const std::filesystem::path& o
       std::printf("[probe] segment %zu (stress): yield at (p, q) = (%s, %s) Pa, slope x %.3g past it; plastic flow "
                   "at %.1f deg from eps_v (eps_q = %.3g eps_v) at (%s, %s) Pa\n",
                   i + 1, format_number(y.p, 4).c_str(), format_number(y.q, 4).c_str(), y.compliance_ratio, angle,
-                  std::tan(flow_angle(y)), format_number(y.flow_p, 4).c_str(), format_number(y.flow_q, 4).c_str());
+                  y.plastic_q / y.plastic_v, format_number(y.flow_p, 4).c_str(), format_number(y.flow_q, 4).c_str());
     else
       std::printf("[probe] segment %zu (stress): no yield point (%s)\n", i + 1, y.why.c_str());
   }

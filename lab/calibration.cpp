@@ -359,7 +359,7 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
         seeds_json.push_back({{"found", y.found}, {"p_Pa", y.p}, {"q_Pa", y.q}, {"distance_Pa", y.distance},
                               {"compliance_ratio", y.compliance_ratio}, {"rms_strain", y.rms},
                               {"flow_p_Pa", y.flow_p}, {"flow_q_Pa", y.flow_q},
-                              {"flow_angle_deg", flow_angle(y) * 180 / std::acos(-1.0)}, {"why", y.why}});
+                              {"flow_angle_deg", flow_angle(y)}, {"why", y.why}});
         if (!y.found) continue;
         per_seed[s].push_back(y);
         py.push_back(y.p);
@@ -374,7 +374,6 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
     }
     std::vector<double> betas, Ks, pcs_fit, rmss, flows, flow_ratios;
     int beta_bound = 0, K_bound = 0, beta_id = 0, K_id = 0, flow_bound = 0, flow_id = 0;
-    const double degree = 180 / std::acos(-1.0);
     nlohmann::json fits = nlohmann::json::array();
     for (std::size_t s = 0; s < seeds; ++s) {
       const std::size_t needed = runs.yield_preconsolidation > 0 ? 1 : 2;
@@ -399,8 +398,8 @@ nlohmann::json calibrate_cam_clay(const CalibrationRuns& runs, const Calibration
                       {"a_Pa", f.a}, {"beta", f.beta}, {"K", f.K}, {"p_c_Pa", f.p_c}, {"rms", f.rms},
                       {"beta_identified", f.beta_identified}, {"K_identified", f.K_identified},
                       {"beta_at_bound", f.beta_at_bound}, {"K_at_bound", f.K_at_bound},
-                      {"flow_M", g.flow_M}, {"flow_rms_angle_deg", g.rms_angle * degree},
-                      {"flow_rms_angle_associated_deg", g.rms_angle_associated * degree},
+                      {"flow_M", g.flow_M}, {"flow_rms_angle_deg", g.rms_angle_deg},
+                      {"flow_rms_angle_associated_deg", g.rms_angle_associated_deg},
                       {"flow_identified", g.identified}, {"flow_M_at_bound", g.at_bound}});
     }
     nlohmann::json ys = {{"method", "bilinear yield point per probe (lab/yield_surface.h); per seed the Abaqus "

@@ -119,11 +119,12 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   while (first_past < m && s[first_past] <= sb) ++first_past;
   const std::size_t before = first_past >= std::size_t(past) ? first_past - std::size_t(past) : 0;
   const auto slope = [&](const std::vector<double>& v, std::size_t from, std::size_t to) {
+    if (to < from + 2) return 0.0;
     double ms = 0, mv = 0, ss = 0, sv = 0;
     for (std::size_t k = from; k < to; ++k) ms += s[k], mv += v[k];
     ms /= double(to - from), mv /= double(to - from);
     for (std::size_t k = from; k < to; ++k) ss += (s[k] - ms) * (s[k] - ms), sv += (s[k] - ms) * (v[k] - mv);
-    return to - from >= 2 && ss > 0 ? sv / ss : 0.0;
+    return ss > 0 ? sv / ss : 0.0;
   };
   y.plastic_v = slope(c.eps_v, first_past, m) - slope(c.eps_v, before, first_past);
   y.plastic_q = slope(c.eps_q, first_past, m) - slope(c.eps_q, before, first_past);
@@ -147,7 +148,11 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   return y;
 }
 
-double flow_angle(const YieldPoint& y) { return std::atan2(y.plastic_q, y.plastic_v); }
+namespace {
+const double degree = 180 / std::acos(-1.0);
+}  // namespace
+
+double flow_angle(const YieldPoint& y) { return std::atan2(y.plastic_q, y.plastic_v) * degree; }
 
 double cam_clay_meridian_size(double p, double q, double a, double M, double beta, double K, double X) {
   const double d = p + X - a, b = d > 0 ? beta : 1.0, t = q >= 0 ? q : -q / K;
@@ -233,8 +238,7 @@ FlowSlopeFit fit_flow_slope(const std::vector<YieldPoint>& points, const YieldSu
   const auto sse = [&](double Mg) {
     double s = 0;
     for (const Row& r : rows) {
-      double e = std::atan2(r.q2 / (Mg * Mg), r.dp) - r.angle;
-      e = std::remainder(e, 2 * std::acos(-1.0));
+      const double e = std::remainder(std::atan2(r.q2 / (Mg * Mg), r.dp) * degree - r.angle, 360.0);
       s += e * e;
     }
     return s;
@@ -242,8 +246,8 @@ FlowSlopeFit fit_flow_slope(const std::vector<YieldPoint>& points, const YieldSu
   const double lo = std::log(0.1 * M), hi = std::log(10 * M);
   const double l = minimise_1d([&](double x) { return sse(std::exp(x)); }, lo, hi, 100);
   f.flow_M = std::exp(l);
-  f.rms_angle = std::sqrt(sse(f.flow_M) / double(rows.size()));
-  f.rms_angle_associated = std::sqrt(sse(M) / double(rows.size()));
+  f.rms_angle_deg = std::sqrt(sse(f.flow_M) / double(rows.size()));
+  f.rms_angle_associated_deg = std::sqrt(sse(M) / double(rows.size()));
   f.identified = f.sheared_points > 0;
   f.at_bound = l < lo + 1e-3 || l > hi - 1e-3;
   return f;

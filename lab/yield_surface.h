@@ -51,7 +51,8 @@ struct YieldPoint {
 /// `min_ratio` or more.
 YieldPoint bilinear_yield_point(const ProbeCurve& c, int past = 4, double min_ratio = 1.5);
 
-/// The angle of the plastic flow (plastic_v, plastic_q) from the eps_v axis towards eps_q, rad.
+/// The angle of the plastic flow (plastic_v, plastic_q) from the eps_v axis towards eps_q, in
+/// degrees (a uniaxial strain's is 33.7, a critical state's 90).
 double flow_angle(const YieldPoint& y);
 
 /// Cam Clay's yield size on the triaxial meridians (macro/material/cam_clay.h, Abaqus's
@@ -82,8 +83,8 @@ double cam_clay_size_through(double p, double q, double M, double beta, double K
 
 struct FlowSlopeFit {
   double flow_M = 0;                ///< the plastic potential's slope (cam_clay.h's flow_M)
-  double rms_angle = 0;             ///< RMS of the flow angles' misfit at flow_M, rad
-  double rms_angle_associated = 0;  ///< the same with flow_M = M (associated flow)
+  double rms_angle_deg = 0;             ///< RMS of the flow angles' misfit at flow_M, degrees
+  double rms_angle_associated_deg = 0;  ///< the same with flow_M = M (associated flow)
   int sheared_points = 0;           ///< points with |q| > 0.05 (p + X): they identify flow_M
   bool identified = false, at_bound = false;
 };

@@ -96,7 +96,7 @@ TEST(YieldSurface, ProbesOfACamClayPointGiveItsBetaAndK) {
 // whatever the flow, the plastic flow past them turns with flow_M, and the flow's angles
 // give flow_M back within 3 % (1.0-1.6 % low: the flow of a step is the normal at its end,
 // half a row beyond where it is read; 3.4-4 % at 24 steps, 0.4-0.7 % at 96), where
-// associated flow misses the angles by 17-20 degrees.
+// associated flow misses the angles by 16-21 degrees.
 TEST(YieldSurface, ProbesOfANonAssociatedCamClayPointGiveItsFlowSlope) {
   const double M = 0.9, beta = 0.6, K = 0.85, pc = 2.4e6, p0 = 1.2e6;
   CamClayParams c;
@@ -125,8 +125,8 @@ TEST(YieldSurface, ProbesOfANonAssociatedCamClayPointGiveItsFlowSlope) {
     EXPECT_FALSE(f.at_bound);
     EXPECT_EQ(f.sheared_points, 3);
     EXPECT_NEAR(f.flow_M, Mg, 0.03 * Mg);
-    EXPECT_LT(f.rms_angle, 0.015);
-    if (flow_M > 0) EXPECT_GT(f.rms_angle_associated, 0.25);
+    EXPECT_LT(f.rms_angle_deg, 0.9);
+    if (flow_M > 0) EXPECT_GT(f.rms_angle_associated_deg, 14);
   }
   EXPECT_THROW(fit_flow_slope({}, YieldSurfaceFit{}, M, 0), Error);
 }
