@@ -368,7 +368,11 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
     for (int i = 0; i < 9; ++i)
       for (int j = 0; j < 9; ++j) dPdF_all.push_back(r.dPdF(i, j));
     if (log) {
-      *log << "[probe] step " << step << "/" << path.steps() << "  p = " << p << " Pa  q = " << q << " Pa";
+      // A stress segment controls the signed q = sigma_lateral - sigma_zz, not Mises's.
+      const bool axisymmetric = segment >= 1 && path.segments[std::size_t(segment - 1)].kind == "stress";
+      *log << "[probe] step " << step << "/" << path.steps() << "  p = " << p << " Pa  "
+           << (axisymmetric ? "q (lateral - axial) = " : "q = ")
+           << (axisymmetric ? 0.5 * (sig(0, 0) + sig(1, 1)) - sig(2, 2) : q) << " Pa";
       if (rve)
         *log << "  Z = " << net.Z << "  (" << rve->last_record().substeps << " + "
              << rve->last_record().hold_steps << " DEM steps)";
