@@ -128,33 +128,50 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
 }
 
 PorousFit fit_porous_unloading(const std::vector<double>& x, const std::vector<double>& y) {
-  const std::size_t n = x.size();
-  FE2DEM_CHECK(n >= 4 && y.size() == n,
-               "porous elasticity needs at least 4 rows of an unloading branch, got " << n);
-  const double yp = y.front();
-  FE2DEM_CHECK(yp > 0 && y.back() < yp,
-               "porous elasticity needs an unloading branch whose pressure falls from a positive "
-               "peak (peak " << yp << " Pa, last " << y.back() << " Pa)");
-  // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v.
+  return fit_porous_unloading(std::vector<UnloadingBranch>{{x, y}});
+}
+
+PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
+  FE2DEM_CHECK(!branches.empty(), "porous elasticity needs an unloading branch, got none");
+  double y_min = 0, y_top = 0;
+  std::size_t n = 0;
+  for (const UnloadingBranch& b : branches) {
+    const auto& x = b.ln_volume;
+    const auto& y = b.pressure;
+    FE2DEM_CHECK(x.size() >= 4 && y.size() == x.size(),
+                 "porous elasticity needs at least 4 rows of an unloading branch, got " << x.size());
+    FE2DEM_CHECK(y.front() > 0 && y.back() < y.front(),
+                 "porous elasticity needs an unloading branch whose pressure falls from a positive "
+                 "peak (peak " << y.front() << " Pa, last " << y.back() << " Pa)");
+    y_min = std::min(y_min, *std::min_element(y.begin(), y.end()));
+    y_top = std::max(y_top, y.front());
+    n += x.size();
+  }
+  // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v, over every branch
+  // from its own peak.
   const auto fit = [&](double pt, double& kh) {
     double uv = 0, vv = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double u = x[i] - x.front(), v = std::log((y[i] + pt) / (yp + pt));
-      uv += u * v;
-      vv += v * v;
-    }
+    for (const UnloadingBranch& b : branches)
+      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+        const double u = b.ln_volume[i] - b.ln_volume.front(),
+                     v = std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
+        uv += u * v;
+        vv += v * v;
+      }
     kh = vv > 0 ? -uv / vv : 0;
     double sse = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r = x[i] - x.front() + kh * std::log((y[i] + pt) / (yp + pt));
-      sse += r * r;
-    }
+    for (const UnloadingBranch& b : branches)
+      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+        const double r = b.ln_volume[i] - b.ln_volume.front() +
+                         kh * std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
+        sse += r * r;
+      }
     return sse;
   };
   // p_t > -min(p) keeps every logarithm defined (an adhesive branch goes below zero).
-  const double lo = std::log(std::max(1e-6 * yp, -*std::min_element(y.begin(), y.end()) + 1e-9 * yp));
-  // Up to 1e3 p_peak: there the law is linear over the branch (K = p_t / kappa_hat).
-  const double hi = std::log(1e3 * yp);
+  const double lo = std::log(std::max(1e-6 * y_top, -y_min + 1e-9 * y_top));
+  // Up to 1e3 of the highest peak: there the law is linear over the branches (K = p_t / kappa_hat).
+  const double hi = std::log(1e3 * y_top);
   double kh = 0;
   const ScanMinimum m = minimise_scan_golden([&](double l) { return fit(std::exp(l), kh); }, lo, hi, 120, 100);
   PorousFit f;
@@ -247,20 +264,38 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
   nlohmann::json j;
   j["hardening_table"] = write_hardening_table(epl, pc, eps, peak, points, hardening_csv);
 
-  // Porous elasticity on the unloading branch in the model's measures (ln V, Kirchhoff
-  // pressure J p), down to 2 % of the peak pressure (below it the walls lose the packing).
-  std::vector<double> lnv, pk;
-  for (std::size_t i = peak; i < n && p[i] >= 0.02 * p[peak]; ++i) {
-    lnv.push_back(std::log(1 - eps[i]));
-    pk.push_back((1 - eps[i]) * p[i]);
+  // Porous elasticity on the unloading branches in the model's measures (ln V, Kirchhoff
+  // pressure J p): each from a peak of the volumetric strain while it falls, down to 2 % of
+  // that peak's pressure (below it the walls lose the packing).
+  std::vector<UnloadingBranch> branches;
+  for (std::size_t top = 0; top + 1 < n; ++top) {
+    if (!(eps[top + 1] < eps[top]) || (top > 0 && eps[top - 1] > eps[top])) continue;
+    UnloadingBranch b;
+    for (std::size_t i = top; i < n && (i == top || eps[i] < eps[i - 1]) && p[i] >= 0.02 * p[top]; ++i) {
+      b.ln_volume.push_back(std::log(1 - eps[i]));
+      b.pressure.push_back((1 - eps[i]) * p[i]);
+    }
+    // A branch before the last peak counts when its pressure halves (a cycle, not a servo's
+    // ripple).
+    const double fall = top == peak ? 1.0 : 0.5;
+    if (b.ln_volume.size() >= 4 && b.pressure.front() > 0 && b.pressure.back() < fall * b.pressure.front())
+      branches.push_back(std::move(b));
   }
-  if (lnv.size() >= 4 && pk.front() > 0 && pk.back() < pk.front()) {
-    const PorousFit f = fit_porous_unloading(lnv, pk);
+  if (!branches.empty()) {
+    const PorousFit f = fit_porous_unloading(branches);
+    nlohmann::json each = nlohmann::json::array();
+    for (const UnloadingBranch& b : branches) {
+      const PorousFit g = fit_porous_unloading(b.ln_volume, b.pressure);
+      each.push_back({{"peak_Pa", b.pressure.front()}, {"rows", g.rows}, {"kappa_hat", g.kappa_hat},
+                      {"tensile_limit_Pa", g.tensile_limit}, {"tensile_limit_at_search_bound", g.at_bound},
+                      {"rms_ln_volume", g.rms_ln_volume}});
+    }
     nlohmann::json pj = {{"kappa_hat", f.kappa_hat},
                          {"tensile_limit_Pa", f.tensile_limit},
                          {"tensile_limit_at_search_bound", f.at_bound},
                          {"rms_ln_volume", f.rms_ln_volume},
-                         {"unloading_rows", f.rows}};
+                         {"unloading_rows", f.rows},
+                         {"branches", each}};
     if (std::find(cols.begin(), cols.end(), "volume_fraction") != cols.end()) {
       const double e0 = 1 / r.column("volume_fraction").front() - 1;
       pj["e0"] = e0;

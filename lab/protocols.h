@@ -25,7 +25,11 @@ nlohmann::json analyse_compaction(const StageRecord& r, const std::filesystem::p
 /// particles' Love-Weber pressure). Writes `csv` (p vs eps_vol and the plastic
 /// part) and `hardening_csv` (Table 7 form: point, eps_vol_pl, p_c_Pa, plus eps_vol) with
 /// `points` rows equally spaced in plastic volumetric strain on the loading branch. With an
-/// unloading branch it also fits porous elasticity to it (fit_porous_unloading) and, when
+/// unloading branch it also fits porous elasticity (fit_porous_unloading): to every
+/// unloading branch of the record at once (each from a peak of the volumetric strain down
+/// to 2 % of that peak's pressure: load-unload cycles before the last peak count too, when
+/// their pressure halves), with
+/// each branch's own fit beside it in `porous_elasticity.branches`, and, when
 /// `porous_hardening_csv` is given, writes the hardening table that goes with it: in the
 /// model's measures (log strain, Kirchhoff pressure: Cam Clay's `measures: log_kirchhoff`),
 /// the plastic strain being the log compaction less the porous elastic part
@@ -49,6 +53,16 @@ struct PorousFit {
 };
 /// Throws fe2dem::Error with fewer than 4 rows or a branch whose pressure does not fall.
 PorousFit fit_porous_unloading(const std::vector<double>& ln_volume, const std::vector<double>& pressure);
+
+/// One unloading branch: ln V and Kirchhoff pressure from its peak on.
+struct UnloadingBranch {
+  std::vector<double> ln_volume, pressure;
+};
+/// The same law through several unloading branches at once, each from its own peak: one
+/// kappa_hat and p_t for all (the branches' squared misfits summed); rows counts them all.
+/// A test's cycles from several peaks identify p_t where one branch from a high peak
+/// leaves it loose. Throws as above for any branch, and without branches.
+PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches);
 
 /// Triaxial test: sides servo-held, bottom fixed, top strain-controlled. Writes `csv`
 /// and returns M = q/p averaged over the last quarter of the axial strain (the critical

@@ -41,8 +41,11 @@ inline std::shared_ptr<CamClayParams> porous_cam_clay(double kappa, double M, do
 
 /// Hydrostatic compression from the unstressed state to a log compaction `peak` in 500
 /// records, then unloading to 1 % of the peak pressure in 200: the walls' record
-/// (stage_volumetric_strain, mean_wall_stress_Pa, volume_fraction at 1/(1 + e0)).
-inline StageRecord camclay_hydrostatic(const std::shared_ptr<CamClayParams>& c, double peak) {
+/// (stage_volumetric_strain, mean_wall_stress_Pa, volume_fraction at 1/(1 + e0)). At each
+/// log compaction of `cycles` (below `peak`) the loading stops for an unloading to 10 % of
+/// the pressure there and a reloading, 60 records each.
+inline StageRecord camclay_hydrostatic(const std::shared_ptr<CamClayParams>& c, double peak,
+                                       const std::vector<double>& cycles = {}) {
   HenckyCamClay m(c);
   StageRecord r({"stage_volumetric_strain", "mean_wall_stress_Pa", "volume_fraction"});
   const double nu0 = 1 / (1 + c->porous->e0);
@@ -53,12 +56,26 @@ inline StageRecord camclay_hydrostatic(const std::shared_ptr<CamClayParams>& c, 
     const double J = std::exp(-ec);
     r.add({1 - J, pressure(res.P * F.transpose()) / J, nu0 / J});
   };
-  for (int i = 0; i <= 500; ++i) record(peak * i / 500);
   const double kh = c->porous->kappa_hat(), pt = c->porous->tensile_limit;
-  const double e_pl = m.plastic_volumetric_strain(), p_peak = c->hardening.p_c(e_pl);
-  // -ln J = e_pl + kappa_hat ln((p + p_t)/p_t) on the unloading branch.
-  const double end = e_pl + kh * std::log((0.01 * p_peak + pt) / pt);
-  for (int i = 1; i <= 200; ++i) record(peak - (peak - end) * i / 200);
+  // From the log compaction `top` on the normal consolidation line, elastically down to the
+  // fraction f of its pressure in `rows` records: -ln J = e_pl + kappa_hat ln((p + p_t)/p_t).
+  const auto unload = [&](double top, double f, int rows) {
+    const double e_pl = m.plastic_volumetric_strain(), p_top = c->hardening.p_c(e_pl);
+    const double end = e_pl + kh * std::log((f * p_top + pt) / pt);
+    for (int i = 1; i <= rows; ++i) record(top - (top - end) * i / rows);
+    return end;
+  };
+  std::size_t next = 0;
+  for (int i = 0; i <= 500; ++i) {
+    const double ec = peak * i / 500;
+    record(ec);
+    if (next < cycles.size() && ec >= cycles[next]) {
+      const double end = unload(ec, 0.1, 60);
+      for (int k = 1; k <= 60; ++k) record(end + (ec - end) * k / 60);
+      ++next;
+    }
+  }
+  unload(peak, 0.01, 200);
   return r;
 }
 

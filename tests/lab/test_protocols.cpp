@@ -111,6 +111,39 @@ TEST(Protocols, HydrostaticCalibrationRecoversAPorousCamClay) {
   EXPECT_GT(j["plastic_volumetric_strain_max"].get<double>() - (1 - std::exp(-e_pl)), 0.05);
 }
 
+// The same with two load-unload cycles on the way (at log compactions 0.10 and 0.18, each
+// down to 10 % of its pressure): three unloading branches, each fitted alone and all at once
+// give the model's kappa_hat and p_t, and the hardening table is the one without cycles.
+TEST(Protocols, HydrostaticCyclesGiveOnePorousLawThroughEveryUnloading) {
+  const auto c = test::porous_cam_clay(0.02, 0.6);
+  const double kh = 0.02 / 1.8;
+  const nlohmann::json plain = analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25), 11, scratch("hydro_p.csv"),
+                                                   scratch("hardening_p.csv"), scratch("hardening_porous_p.csv"));
+  const nlohmann::json j = analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25, {0.10, 0.18}), 11,
+                                               scratch("hydro_cy.csv"), scratch("hardening_cy.csv"),
+                                               scratch("hardening_porous_cy.csv"));
+  const nlohmann::json& pe = j["porous_elasticity"];
+  ASSERT_EQ(pe["branches"].size(), 3u);
+  EXPECT_EQ(plain["porous_elasticity"]["branches"].size(), 1u);
+  for (const auto& b : pe["branches"]) {
+    EXPECT_NEAR(b["kappa_hat"].get<double>(), kh, 1e-6 * kh) << b;
+    EXPECT_NEAR(b["tensile_limit_Pa"].get<double>(), 2e3, 2e-3 * 2e3) << b;
+  }
+  EXPECT_NEAR(pe["kappa_hat"].get<double>(), kh, 1e-6 * kh);
+  EXPECT_NEAR(pe["tensile_limit_Pa"].get<double>(), 2e3, 1e-3 * 2e3);
+  EXPECT_EQ(pe["unloading_rows"].get<std::size_t>(),
+            pe["branches"][0]["rows"].get<std::size_t>() + pe["branches"][1]["rows"].get<std::size_t>() +
+                pe["branches"][2]["rows"].get<std::size_t>());
+  // The branches' peaks: the normal consolidation line's pressure at 0.10 and 0.18, then the top.
+  EXPECT_LT(pe["branches"][0]["peak_Pa"].get<double>(), pe["branches"][1]["peak_Pa"].get<double>());
+  const auto a = read_csv(scratch("hardening_porous_p.csv")), b = read_csv(scratch("hardening_porous_cy.csv"));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_NEAR(b[k][1], a[k][1], 1e-9) << "point " << k + 1;
+    EXPECT_NEAR(b[k][2], a[k][2], 2e-3 * a[k][2]) << "point " << k + 1;
+  }
+}
+
 // Compaction: loading to eps 0.2 with sigma = A eps^2, unloading at slope S until the top
 // stress vanishes at eps_max - sigma_max/S: the residual strain and the recovery follow.
 TEST(Protocols, CompactionPeakResidualAndRecovery) {
