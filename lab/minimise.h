@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // A bounded one-dimensional minimum: the laboratory's fits of one nonlinear parameter
-// (porous elasticity's p_t, a yield point's break, the yield surface's size and shape).
+// (porous elasticity's p_t, a yield point's break, the yield surface's size and shape);
+// and the least-squares slope of a straight line (an unloading modulus, a strain rate).
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <vector>
 
 namespace fe2dem {
 
@@ -32,6 +36,25 @@ inline ScanMinimum minimise_scan_golden(const std::function<double(double)>& f, 
   }
   const double x = 0.5 * (a + b);
   return {f(x) <= fbest ? x : lo + (hi - lo) * best / grid, best == 0 || best == grid};
+}
+
+/// The least-squares slope dy/dx over rows [from, to) (to is clamped to the rows); NaN with
+/// fewer than 2 rows or no spread in x.
+inline double least_squares_slope(const std::vector<double>& x, const std::vector<double>& y, std::size_t from = 0,
+                                  std::size_t to = std::numeric_limits<std::size_t>::max()) {
+  to = std::min({to, x.size(), y.size()});
+  if (to < from + 2) return std::numeric_limits<double>::quiet_NaN();
+  const double n = double(to - from);
+  double mx = 0, my = 0;
+  for (std::size_t i = from; i < to; ++i) mx += x[i];
+  for (std::size_t i = from; i < to; ++i) my += y[i];
+  mx /= n, my /= n;
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = from; i < to; ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxx > 0 ? sxy / sxx : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace fe2dem

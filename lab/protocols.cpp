@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
 #include "base/error.h"
 #include "base/output.h"
@@ -33,20 +32,6 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, s
     }
   }
   return kNaN;
-}
-
-// Least-squares slope dy/dx.
-double slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const std::size_t n = x.size();
-  if (n < 2) return kNaN;
-  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n;
-  const double my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxy += (x[i] - mx) * (y[i] - my);
-    sxx += (x[i] - mx) * (x[i] - mx);
-  }
-  return sxx > 0 ? sxy / sxx : kNaN;
 }
 
 void require_rows(const StageRecord& r, std::size_t n, const char* what) {
@@ -247,7 +232,7 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
     ue.push_back(eps[i]);
     up.push_back(p[i]);
   }
-  const double k_unload = ue.size() >= 3 ? slope(ue, up) : kNaN;
+  const double k_unload = ue.size() >= 3 ? least_squares_slope(ue, up) : kNaN;
   const bool elastic_known = std::isfinite(k_unload) && k_unload > 0;
 
   // Plastic volumetric strain on the loading branch, made monotone (running maxima) so

@@ -97,11 +97,15 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   double sb = minimise_1d([&](double b) { return hinge_fit(s, e, b).second; }, lo, hi, 200);
   // The post-yield branch curves (hardening, or softening towards the critical state): the
   // line past the break is refitted on the `past` rows after it only, the tangent there.
+  // The first row past a break.
+  const auto first_row_past = [&](double b) {
+    std::size_t k = 0;
+    while (k < n && s[k] <= b) ++k;
+    return k;
+  };
   std::size_t m = n;
   for (int it = 0; it < 20; ++it) {
-    std::size_t first_past = 0;
-    while (first_past < n && s[first_past] <= sb) ++first_past;
-    const std::size_t mm = std::min(n, first_past + std::size_t(past));
+    const std::size_t mm = std::min(n, first_row_past(sb) + std::size_t(past));
     if (mm == m) break;
     m = mm;
     const std::vector<double> sw(s.begin(), s.begin() + long(m)), ew(e.begin(), e.begin() + long(m));
@@ -114,20 +118,16 @@ YieldPoint bilinear_yield_point(const ProbeCurve& c, int past, double min_ratio)
   y.q = c.q.front() + uq * sb;
   // The plastic rates: each strain's slope over the rows past the break less its slope over
   // as many rows before it (the elastic tangent there: a chord from the probe's start would
-  // carry the elastic law's curvature into the plastic part).
-  std::size_t first_past = 0;
-  while (first_past < m && s[first_past] <= sb) ++first_past;
+  // carry the elastic law's curvature into the plastic part); 0 where a side has fewer than
+  // 2 rows.
+  const std::size_t first_past = std::min(first_row_past(sb), m - 1);
   const std::size_t before = first_past >= std::size_t(past) ? first_past - std::size_t(past) : 0;
-  const auto slope = [&](const std::vector<double>& v, std::size_t from, std::size_t to) {
-    if (to < from + 2) return 0.0;
-    double ms = 0, mv = 0, ss = 0, sv = 0;
-    for (std::size_t k = from; k < to; ++k) ms += s[k], mv += v[k];
-    ms /= double(to - from), mv /= double(to - from);
-    for (std::size_t k = from; k < to; ++k) ss += (s[k] - ms) * (s[k] - ms), sv += (s[k] - ms) * (v[k] - mv);
-    return ss > 0 ? sv / ss : 0.0;
+  const auto rate = [&](const std::vector<double>& v, std::size_t from, std::size_t to) {
+    const double r = least_squares_slope(s, v, from, to);
+    return std::isfinite(r) ? r : 0.0;
   };
-  y.plastic_v = slope(c.eps_v, first_past, m) - slope(c.eps_v, before, first_past);
-  y.plastic_q = slope(c.eps_q, first_past, m) - slope(c.eps_q, before, first_past);
+  y.plastic_v = rate(c.eps_v, first_past, m) - rate(c.eps_v, before, first_past);
+  y.plastic_q = rate(c.eps_q, first_past, m) - rate(c.eps_q, before, first_past);
   const double s_flow = 0.5 * (s[first_past] + s[m - 1]);
   y.flow_p = c.p.front() + up * s_flow;
   y.flow_q = c.q.front() + uq * s_flow;
