@@ -350,7 +350,7 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
                 "pressure-dependent (porous)";
     lin.params = {base.front(), base.back()};  // the hardening level and M; the elastic law is its own
     lin.n_baseline = 2;
-    const double e0 = m.youngs_modulus_at(m.hardening.p_c(0) * 100);
+    const double e0 = m.youngs_modulus_at(m.hardening.p_c(0) * 100, 0);
     lin.params.push_back({"E", "Pa", "Young's modulus", e0, e0 / 1000, e0 * 1000, true});
     lin.params.push_back({"nu", "1", "Poisson's ratio", 0.3, 0, 0.45, false});
     lin.replaces_porous = true;

@@ -15,10 +15,22 @@ void CamClayParams::validate(const std::string& where) const {
     const PorousElasticity& e = *porous;
     if (!(e.kappa > 0)) FE2DEM_FAIL(where << ": elasticity kappa = " << e.kappa << ", expected > 0");
     if (!(e.e0 > 0)) FE2DEM_FAIL(where << ": elasticity e0 = " << e.e0 << ", expected > 0");
-    if (!(e.tensile_limit > 0))
+    if (!(e.tensile_limit_ratio >= 0))
+      FE2DEM_FAIL(where << ": elasticity tensile_limit_ratio = " << e.tensile_limit_ratio << ", expected > 0");
+    if (e.tensile_limit_ratio == 0 && !(e.tensile_limit > 0))
       FE2DEM_FAIL(where << ": elasticity tensile_limit = " << e.tensile_limit
                         << " Pa, expected > 0 (it is the unstressed material's stiffness, "
                            "K0 = tensile_limit (1 + e0) / kappa)");
+    if (!(e.modulus_exponent >= 0 && e.modulus_exponent <= 1))
+      FE2DEM_FAIL(where << ": elasticity modulus_exponent = " << e.modulus_exponent
+                        << ", expected in [0, 1] (the bulk modulus at the yield pressure grows as p_c^m)");
+    if (e.modulus_exponent != 1 && !(e.reference_pressure > 0))
+      FE2DEM_FAIL(where << ": elasticity reference_pressure = " << e.reference_pressure
+                        << " Pa, expected > 0 (the yield pressure at which kappa holds, needed when "
+                           "modulus_exponent is not 1)");
+    if (e.tied() && !plastic)
+      FE2DEM_FAIL(where << ": elasticity tied to the yield pressure (tensile_limit_ratio or modulus_exponent) "
+                           "needs a plastic material");
     if (!(e.shear_modulus >= 0))
       FE2DEM_FAIL(where << ": elasticity shear_modulus = " << e.shear_modulus << " Pa, expected > 0");
     if (e.shear_modulus == 0 && !(nu > -1 && nu < 0.5))
@@ -47,37 +59,61 @@ namespace {
 
 /// Porous elasticity's potential psi = psi_v(e_v) + G(e_v) s, s = e_dev:e_dev, with
 /// psi_v = kappa_hat p_t (exp(-e_v/kappa_hat) - 1) + p_t e_v (dpsi_v/de_v = -(P - p_t),
-/// P = p_t exp(-e_v/kappa_hat)) and G constant or c P / kappa_hat: its value and the
-/// derivatives of psi_v and G with respect to e_v.
+/// P = p_t exp(-e_v/kappa_hat)) and G constant or c P / kappa_hat: its value, the
+/// derivatives of psi_v and G with respect to e_v, and those of dpsi_v, G and dG with respect
+/// to the constants p_t (suffix _t) and kappa_hat (_k).
 struct PorousTerms {
   double P, psi_v, dpsi_v, d2psi_v, G, dG, d2G;
+  double dpsi_v_t, dpsi_v_k, G_t, G_k, dG_t, dG_k;
 };
 
-PorousTerms porous_terms(const PorousElasticity& pe, double nu, double ev) {
-  const double kh = pe.kappa_hat(), pt = pe.tensile_limit;
+PorousTerms porous_terms(double kh, double pt, double shear_modulus, double nu, double ev) {
   PorousTerms t;
   t.P = pt * std::exp(-ev / kh);
   // P - p_t by expm1: where p_t is much larger than the stress (a small tensile limit's
   // opposite), exp(...) - 1 would keep few of its digits and the return mapping's
   // tolerance on the yield function could not be met near zero stress.
-  const double P_minus_pt = pt * std::expm1(-ev / kh);
+  const double em1 = std::expm1(-ev / kh), P_minus_pt = pt * em1;
   t.psi_v = kh * P_minus_pt + pt * ev;
   t.dpsi_v = -P_minus_pt;
   t.d2psi_v = t.P / kh;
-  if (pe.shear_modulus > 0) {
-    t.G = pe.shear_modulus;
-    t.dG = t.d2G = 0;
+  t.dpsi_v_t = -em1;
+  t.dpsi_v_k = -t.P * ev / (kh * kh);
+  if (shear_modulus > 0) {
+    t.G = shear_modulus;
+    t.dG = t.d2G = t.G_t = t.G_k = t.dG_t = t.dG_k = 0;
   } else {
     t.G = 1.5 * (1 - 2 * nu) / (1 + nu) * t.P / kh;
     t.dG = -t.G / kh;
     t.d2G = t.G / (kh * kh);
+    t.G_t = t.G / pt;
+    t.G_k = t.G * (ev - kh) / (kh * kh);
+    t.dG_t = -t.G_t / kh;
+    t.dG_k = -t.G_k / kh + t.G / (kh * kh);
   }
   return t;
 }
 
 }  // namespace
 
-CamClayParams::Elastic CamClayParams::elastic(const Vec3& e) const {
+CamClayParams::PorousConstants CamClayParams::porous_constants(double eps_vol_pl) const {
+  const PorousElasticity& pe = *porous;
+  PorousConstants c{pe.kappa_hat(), pe.tensile_limit, 0, 0};
+  if (!pe.tied()) return c;
+  const double pc = hardening.p_c(eps_vol_pl), dpc = hardening.slope(eps_vol_pl);
+  if (pe.tensile_limit_ratio > 0) {
+    c.tensile_limit = pe.tensile_limit_ratio * pc;
+    c.dtensile_limit = pe.tensile_limit_ratio * dpc;
+  }
+  if (pe.modulus_exponent != 1) {
+    const double x = 1 - pe.modulus_exponent;
+    c.kappa_hat *= std::pow(pc / pe.reference_pressure, x);
+    c.dkappa_hat = c.kappa_hat * x * dpc / pc;
+  }
+  return c;
+}
+
+CamClayParams::Elastic CamClayParams::elastic(const Vec3& e, double eps_vol_pl) const {
   Elastic r;
   if (!porous) {
     r.D = lame_lambda() * Mat3::Ones() + 2 * shear_modulus() * Mat3::Identity();
@@ -86,26 +122,34 @@ CamClayParams::Elastic CamClayParams::elastic(const Vec3& e) const {
   }
   const double ev = e.sum();
   const Vec3 ed = e - ev / 3 * Vec3::Ones(), one = Vec3::Ones();
-  const PorousTerms t = porous_terms(*porous, nu, ev);
+  const PorousConstants pc = porous_constants(eps_vol_pl);
+  const PorousTerms t = porous_terms(pc.kappa_hat, pc.tensile_limit, porous->shear_modulus, nu, ev);
   const double s = ed.squaredNorm();
   // tau_A = dpsi/de_A = psi_v' + G' s + 2 G ed_A; D = d2psi/de_A de_B.
   r.tau = (t.dpsi_v + t.dG * s) * one + 2 * t.G * ed;
   r.D = (t.d2psi_v + t.d2G * s) * Mat3::Ones() + 2 * t.dG * (ed * one.transpose() + one * ed.transpose()) +
         2 * t.G * (Mat3::Identity() - Mat3::Ones() / 3);
+  if (porous->tied()) {
+    const Vec3 tau_t = (t.dpsi_v_t + t.dG_t * s) * one + 2 * t.G_t * ed;
+    const Vec3 tau_k = (t.dpsi_v_k + t.dG_k * s) * one + 2 * t.G_k * ed;
+    r.dtau_dk = tau_t * pc.dtensile_limit + tau_k * pc.dkappa_hat;
+  }
   return r;
 }
 
-double CamClayParams::elastic_energy(const Vec3& e) const {
+double CamClayParams::elastic_energy(const Vec3& e, double eps_vol_pl) const {
   const double ev = e.sum();
   if (!porous) return 0.5 * lame_lambda() * ev * ev + shear_modulus() * e.squaredNorm();
-  const PorousTerms t = porous_terms(*porous, nu, ev);
+  const PorousConstants pc = porous_constants(eps_vol_pl);
+  const PorousTerms t = porous_terms(pc.kappa_hat, pc.tensile_limit, porous->shear_modulus, nu, ev);
   return t.psi_v + t.G * (e - ev / 3 * Vec3::Ones()).squaredNorm();
 }
 
-double CamClayParams::youngs_modulus_at(double p) const {
+double CamClayParams::youngs_modulus_at(double p, double eps_vol_pl) const {
   if (!porous) return youngs_modulus;
   const PorousElasticity& pe = *porous;
-  const double K = std::max(p + pe.tensile_limit, pe.tensile_limit) / pe.kappa_hat();
+  const PorousConstants c = porous_constants(eps_vol_pl);
+  const double K = std::max(p + c.tensile_limit, c.tensile_limit) / c.kappa_hat;
   if (pe.shear_modulus == 0) return 3 * K * (1 - 2 * nu);
   const double G = pe.shear_modulus;
   return 9 * K * G / (3 * K + G);
@@ -235,7 +279,7 @@ void surface_gradient(const CamClayParams& c, const Vec3& tau, double a, double 
 }  // namespace
 
 PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double eps_vol_pl_n) {
-  const CamClayParams::Elastic trial = c.elastic(e_trial);
+  const CamClayParams::Elastic trial = c.elastic(e_trial, eps_vol_pl_n);
   PrincipalReturn r;
   r.e_elastic = e_trial;
   r.tau = trial.tau;
@@ -259,7 +303,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
   for (int it = 0; it < 60; ++it) {
     const double a = c.a(eps_vol_pl);
     const double ap = c.hardening.slope(eps_vol_pl) / (1 + c.beta);
-    const CamClayParams::Elastic el = c.elastic(e);
+    const CamClayParams::Elastic el = c.elastic(e, eps_vol_pl);
     const Mat3& C = el.D;
     const Vec3& tau = el.tau;
     const YieldDerivatives y = cam_clay_yield(c, tau, a);
@@ -269,15 +313,18 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     R.head<3>() = e - e_trial + dl * g.n;
     R[3] = y.F / s;
     R[4] = eps_vol_pl - eps_vol_pl_n + dl * g.n.sum();
+    // The plastic strain acts through the surface's size a and, with an elasticity tied to
+    // the plastic state, through the stress at fixed elastic strain (el.dtau_dk).
+    const Vec3 dn_dk = g.H * el.dtau_dk + g.h * ap;
     J.setZero();
     J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * g.H * C;
     J.block<3, 1>(0, 3) = g.n;
-    J.block<3, 1>(0, 4) = dl * g.h * ap;
+    J.block<3, 1>(0, 4) = dl * dn_dk;
     J.block<1, 3>(3, 0) = (y.n.transpose() * C) / s;
-    J(3, 4) = y.F_a * ap / s;
+    J(3, 4) = (y.n.dot(el.dtau_dk) + y.F_a * ap) / s;
     J.block<1, 3>(4, 0) = dl * one.transpose() * g.H * C;
     J(4, 3) = g.n.sum();
-    J(4, 4) = 1 + dl * one.dot(g.h) * ap;
+    J(4, 4) = 1 + dl * one.dot(dn_dk);
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
     // Phi cannot be resolved better than the round-off of the stress computed from
     // e = e_trial - dlambda n, i.e. (lambda + 2 mu) eps |e_trial|.
@@ -294,7 +341,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
       Eigen::Matrix<double, 5, 3> rhs = Eigen::Matrix<double, 5, 3>::Zero();
       rhs.topRows<3>() = Mat3::Identity();
       const Eigen::Matrix<double, 5, 3> dx = J.partialPivLu().solve(rhs);
-      r.D = C * dx.topRows<3>();
+      r.D = C * dx.topRows<3>() + el.dtau_dk * dx.row(4);
       return r;
     }
     // Newton step with backtracking on the residual norm (the trial may lie far outside
@@ -303,7 +350,7 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     const auto residual_norm = [&](const Vec3& e1, double dl1, double k1) {
       double F1, G1;
       Vec3 n1;
-      const Vec3 tau1 = c.elastic(e1).tau;
+      const Vec3 tau1 = c.elastic(e1, k1).tau;
       surface_gradient(c, tau1, c.a(k1), c.M, F1, n1);
       if (!associated) surface_gradient(c, tau1, c.a(k1), c.potential_M(), G1, n1);  // the flow's direction
       Vec5 R1;
@@ -375,7 +422,7 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   out.plastic_volumetric_strain = ret.eps_vol_pl;
   out.yield_size = p_->plastic ? p_->hardening.p_c(ret.eps_vol_pl) : NAN;
   // The energy of the elastic log strains per unit reference volume (tau = dpsi/de).
-  out.stored_energy = p_->elastic_energy(ret.e_elastic);
+  out.stored_energy = p_->elastic_energy(ret.e_elastic, ret.eps_vol_pl);
   // The tangent waits for deferred_tangent(): the solver needs it only where it assembles a
   // Jacobian, not at a line search's trial points.
   out.tangent_deferred = true;
@@ -427,7 +474,7 @@ Mat9 HenckyCamClay::deferred_tangent() {
 }
 
 double HenckyCamClay::stiffness_scale() const {
-  return p_->youngs_modulus_at(p_->plastic ? p_->hardening.p_c(eps_vol_pl_) : 0.0);
+  return p_->youngs_modulus_at(p_->plastic ? p_->hardening.p_c(eps_vol_pl_) : 0.0, eps_vol_pl_);
 }
 
 double HenckyCamClay::contact_modulus() const {

@@ -42,12 +42,26 @@ namespace fe2dem {
 /// while q / (p + p_t) < sqrt(6 c), c = G / K: near the critical state line for usual M,
 /// not on the dry side of a large surface at p ~ p_t). Abaqus's constant-nu option is
 /// hypoelastic instead.
+///
+/// Tied to the plastic state (fe2dem's extension, for a packing whose unloading stiffness
+/// depends on the pressure it was loaded to as well as on the current one): with
+/// tensile_limit_ratio chi > 0 the tensile limit follows the yield pressure, p_t = chi p_c,
+/// and with modulus_exponent m != 1 the slope does, kappa_hat(p_c) = kappa_hat (p_c /
+/// reference_pressure)^(1 - m), so that the bulk modulus at the yield pressure, (1 + chi)
+/// p_c / kappa_hat(p_c), grows as p_c^m (chi and m as Collins and Houlsby's K ~ p^n
+/// p_c^(1-n) interpolates between the two). p_c is the hardening table's at the current
+/// plastic strain: inside the surface the law is the porous one above, with the constants
+/// of the last yield pressure reached; each unloading branch is one Abaqus porous law.
 struct PorousElasticity {
   double kappa = 0;          ///< logarithmic bulk modulus (slope of e against ln p)
   double e0 = 0;             ///< initial void ratio
-  double tensile_limit = 0;  ///< p_t (Pa) > 0
+  double tensile_limit = 0;  ///< p_t (Pa) > 0 (unused when tensile_limit_ratio > 0)
   double shear_modulus = 0;  ///< G (Pa); 0: from Poisson's ratio (CamClayParams::nu)
+  double tensile_limit_ratio = 0;  ///< chi = p_t / p_c; 0: p_t = tensile_limit
+  double modulus_exponent = 1;     ///< m; 1: kappa constant
+  double reference_pressure = 0;   ///< where kappa holds when m != 1 (Pa)
   double kappa_hat() const { return kappa / (1 + e0); }
+  bool tied() const { return tensile_limit_ratio > 0 || modulus_exponent != 1; }
 };
 
 /// Deck keys are Abaqus's (E, nu, M, beta, K); the members say what they are.
@@ -80,24 +94,35 @@ struct CamClayParams {
 
   /// Throws fe2dem::Error (prefixed by `where`) on values outside the model's domain:
   /// E > 0, -1 < nu < 0.5, M > 0, flow_M >= 0, beta > 0, 0.778 <= K <= 1 (convexity of the deviatoric
-  /// section); porous: kappa > 0, e0 > 0, p_t > 0, G > 0 or a valid nu.
+  /// section); porous: kappa > 0, e0 > 0, p_t > 0 (or chi > 0), G > 0 or a valid nu, 0 <= m
+  /// <= 1 with a reference pressure > 0 when m != 1, tied only when plastic.
   void validate(const std::string& where) const;
   /// Linear elasticity's Lame constants.
   double lame_lambda() const { return youngs_modulus * nu / ((1 + nu) * (1 - 2 * nu)); }
   double shear_modulus() const { return youngs_modulus / (2 * (1 + nu)); }
 
-  /// Principal Kirchhoff stresses of the principal elastic log strains e, and their
-  /// derivatives D = dtau_A/de_B (symmetric: both laws have a potential).
+  /// Porous elasticity's kappa_hat and p_t at plastic volumetric strain eps_vol_pl (tied:
+  /// at its p_c), and their derivatives with respect to it.
+  struct PorousConstants {
+    double kappa_hat = 0, tensile_limit = 0, dkappa_hat = 0, dtensile_limit = 0;
+  };
+  PorousConstants porous_constants(double eps_vol_pl) const;
+  /// Principal Kirchhoff stresses of the principal elastic log strains e at plastic
+  /// volumetric strain eps_vol_pl, their derivatives D = dtau_A/de_B (symmetric: both laws
+  /// have a potential) and dtau_A/deps_vol_pl at fixed e (zero unless the porous law is
+  /// tied to the plastic state).
   struct Elastic {
     Vec3 tau;
     Mat3 D;
+    Vec3 dtau_dk = Vec3::Zero();
   };
-  Elastic elastic(const Vec3& e) const;
+  Elastic elastic(const Vec3& e, double eps_vol_pl) const;
   /// Stored elastic energy per unit reference volume at elastic log strains e (the
-  /// potential of elastic()).
-  double elastic_energy(const Vec3& e) const;
-  /// Young's modulus at pressure p (compression positive): E, or porous elasticity's.
-  double youngs_modulus_at(double p) const;
+  /// potential of elastic() at the same plastic strain).
+  double elastic_energy(const Vec3& e, double eps_vol_pl) const;
+  /// Young's modulus at pressure p (compression positive) and plastic volumetric strain
+  /// eps_vol_pl: E, or porous elasticity's.
+  double youngs_modulus_at(double p, double eps_vol_pl) const;
   /// Size a of the yield surface at plastic volumetric strain eps_vol_pl: (p_c - p_t)/(1 + beta).
   double a(double eps_vol_pl) const {
     return (hardening.p_c(eps_vol_pl) + tensile_strength) / (1 + beta);

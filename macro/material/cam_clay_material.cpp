@@ -26,7 +26,17 @@ std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std
     PorousElasticity pe;
     pe.kappa = e.number("kappa", dims::none, Range::positive());
     pe.e0 = e.number("e0", dims::none, Range::positive());
-    pe.tensile_limit = e.number("tensile_limit", dims::stress, Range::positive());
+    if (e.one_of({"tensile_limit", "tensile_limit_ratio"}) == "tensile_limit")
+      pe.tensile_limit = e.number("tensile_limit", dims::stress, Range::positive());
+    else
+      pe.tensile_limit_ratio = e.number("tensile_limit_ratio", dims::none, Range::positive());
+    pe.modulus_exponent = e.number("modulus_exponent", dims::none, Range{0.0, 1.0}, 1.0);
+    if (pe.modulus_exponent != 1)
+      pe.reference_pressure = e.number("reference_pressure", dims::stress, Range::positive());
+    if ((pe.tied()) && !plastic)
+      e.fail(pe.tensile_limit_ratio > 0 ? "tensile_limit_ratio" : "modulus_exponent",
+             "tensile_limit or modulus_exponent 1 for an elastic material (an elasticity tied to the yield "
+             "pressure needs Cam Clay's plasticity)");
     if (e.one_of({"shear_modulus", "nu"}) == "shear_modulus")
       pe.shear_modulus = e.number("shear_modulus", dims::stress, Range::positive());
     else

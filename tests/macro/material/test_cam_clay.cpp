@@ -8,74 +8,13 @@
 #include <cmath>
 #include <memory>
 
-#include "macro/material/cam_clay.h"
 #include "base/error.h"
+#include "tests/macro/material/cam_clay_helpers.h"
 
 namespace fe2dem {
 namespace {
 
-// Table 7 of the thesis (engineering volumetric strain, Cauchy pressure in Pa).
-const std::vector<double> kTable7Eps = {0.000, 0.007, 0.028, 0.061, 0.100, 0.143,
-                                        0.184, 0.220, 0.248, 0.265, 0.271};
-const std::vector<double> kTable7Pc = {5.084e3, 1.327e5, 3.202e5, 8.315e5, 2.161e6, 4.586e6,
-                                       8.934e6, 1.411e7, 1.907e7, 2.278e7, 2.418e7};
-
-std::shared_ptr<CamClayParams> params(double E, double nu, double M, double beta, double K) {
-  auto p = std::make_shared<CamClayParams>();
-  p->youngs_modulus = E;
-  p->nu = nu;
-  p->M = M;
-  p->beta = beta;
-  p->flow_stress_ratio = K;
-  p->hardening = HardeningTable(kTable7Eps, kTable7Pc, "table 7");
-  p->validate("test");
-  return p;
-}
-
-/// Table 7's M = 0.6 with porous elasticity (kappa = 0.02, e0 = 0.8, p_t = 2 kPa) at
-/// constant Poisson's ratio 0.3, or at constant shear modulus G when G > 0.
-std::shared_ptr<CamClayParams> porous_params(double G = 0, double beta = 1, double K = 1) {
-  auto p = params(1, 0.3, 0.6, beta, K);
-  p->youngs_modulus = 0;
-  p->porous = PorousElasticity{0.02, 0.8, 2e3, G};
-  p->validate("test");
-  return p;
-}
-
-Mat3 kirchhoff(const MaterialResponse& r, const Mat3& F) { return r.P * F.transpose(); }
-
-/// A trial with its (deferred) tangent filled in.
-MaterialResponse trial_with_tangent(HenckyCamClay& m, const Mat3& F) {
-  MaterialResponse r = m.trial(F, 1);
-  EXPECT_TRUE(r.tangent_deferred);
-  r.dPdF = m.deferred_tangent();
-  return r;
-}
-
-double tangent_error(HenckyCamClay m, const Mat3& F) {
-  const MaterialResponse r = trial_with_tangent(m, F);
-  Mat9 fd;
-  for (int k = 0; k < 3; ++k)
-    for (int L = 0; L < 3; ++L) {
-      const double h = 1e-7;
-      Mat3 Fp = F, Fm = F;
-      Fp(k, L) += h;
-      Fm(k, L) -= h;
-      const Mat3 dP = (m.trial(Fp, 1).P - m.trial(Fm, 1).P) / (2 * h);
-      for (int i = 0; i < 3; ++i)
-        for (int J = 0; J < 3; ++J) fd(voigt9(i, J), voigt9(k, L)) = dP(i, J);
-    }
-  return (r.dPdF - fd).norm() / fd.norm();
-}
-
-Mat3 deformation(double vol, double shear, double rot) {
-  // A compaction, a non-axisymmetric stretch and a rotation: no two principal values equal.
-  Mat3 U;
-  U << std::exp(-vol / 3 + shear), 0.3 * shear, 0, 0.3 * shear, std::exp(-vol / 3 - 0.4 * shear),
-      0.1 * shear, 0, 0.1 * shear, std::exp(-vol / 3 - 0.6 * shear);
-  const Mat3 R = Eigen::AngleAxisd(rot, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-  return R * U;
-}
+using namespace cam_clay_test;
 
 TEST(CamClay, TangentMatchesFiniteDifferencesElasticAndPlastic) {
   struct Case {
@@ -213,12 +152,12 @@ TEST(CamClay, PorousElasticityDerivesFromItsPotential) {
   const Vec3 e(-0.031, -0.026, -0.020);
   for (const double G : {0.0, 3e6}) {
     auto p = porous_params(G);
-    const Vec3 tau = p->elastic(e).tau;
+    const Vec3 tau = p->elastic(e, 0).tau;
     for (int a = 0; a < 3; ++a) {
       Vec3 ep = e, em = e;
       ep[a] += 1e-7;
       em[a] -= 1e-7;
-      const double d = (p->elastic_energy(ep) - p->elastic_energy(em)) / 2e-7;
+      const double d = (p->elastic_energy(ep, 0) - p->elastic_energy(em, 0)) / 2e-7;
       EXPECT_NEAR(d, tau[a], 1e-6 * tau.norm()) << "G " << G << " a " << a;
     }
     const double kh = p->porous->kappa_hat();
