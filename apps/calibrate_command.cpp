@@ -117,7 +117,16 @@ int calibrate(const std::vector<std::string>& args) {
       << "# kappa = " << number_text(h["porous_elasticity"]["kappa"]["mean"]) << " +- "
       << number_text(h["porous_elasticity"]["kappa"]["sd"]) << ", p_t = "
       << number_text(h["porous_elasticity"]["tensile_limit_Pa"]["mean"]) << " +- "
-      << number_text(h["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa, M = "
+      << number_text(h["porous_elasticity"]["tensile_limit_Pa"]["sd"]) << " Pa";
+    if (h.contains("tied_elasticity")) {
+      const nlohmann::json& t = h["tied_elasticity"];
+      y << " (Abaqus's law; the material's, tied to the yield pressure: kappa = " << number_text(t["kappa"]["mean"])
+        << " +- " << number_text(t["kappa"]["sd"]) << " at p_c = " << number_text(t["reference_pressure_Pa"])
+        << " Pa, p_t/p_c = " << number_text(t["tensile_limit_ratio"]["mean"]) << " +- "
+        << number_text(t["tensile_limit_ratio"]["sd"]) << ", m = " << number_text(t["modulus_exponent"]["mean"])
+        << " +- " << number_text(t["modulus_exponent"]["sd"]) << ")";
+    }
+    y << ", M = "
       << number_text(cal["critical_state"]["M"]["mean"]) << " +- " << number_text(cal["critical_state"]["M"]["sd"])
       << " (mean +- sd over the seeds)";
     const nlohmann::json ys = cal.value("yield_surface", nlohmann::json::object());
@@ -137,8 +146,13 @@ int calibrate(const std::vector<std::string>& args) {
     const nlohmann::json& el = m["elasticity"];
     const auto num = [](const nlohmann::json& v) { return number_text(v.get<double>(), 10); };
     y << "material:\n  model: cam_clay\n"
-      << "  elasticity: {model: porous, kappa: " << num(el["kappa"]) << ", e0: " << num(el["e0"])
-      << ", tensile_limit: " << num(el["tensile_limit"]) << ", shear_modulus: " << num(el["shear_modulus"]) << "}\n"
+      << "  elasticity: {model: porous, kappa: " << num(el["kappa"]) << ", e0: " << num(el["e0"]);
+    if (el.contains("tensile_limit_ratio"))
+      y << ", tensile_limit_ratio: " << num(el["tensile_limit_ratio"]) << ", modulus_exponent: "
+        << num(el["modulus_exponent"]) << ", reference_pressure: " << num(el["reference_pressure"]);
+    else
+      y << ", tensile_limit: " << num(el["tensile_limit"]);
+    y << ", shear_modulus: " << num(el["shear_modulus"]) << "}\n"
       << "  M: " << num(m["M"]) << "\n  flow_M: " << num(m["flow_M"]) << "\n  beta: " << num(m["beta"])
       << "\n  K: " << num(m["K"]) << "\n"
       << "  tensile_strength: " << num(m["tensile_strength"]) << "\n"

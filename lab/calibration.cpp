@@ -86,16 +86,60 @@ nlohmann::json hydrostatic_sections(const std::vector<nlohmann::json>& runs, con
   std::vector<double> E;
   for (double k : K) E.push_back(3 * k * (1 - 2 * opt.nu));
   out["linear_elasticity"] = {{"bulk_modulus_unloading_Pa", scatter(K)}, {"E_Pa", scatter(E)}, {"nu", opt.nu}};
+  if (opt.tied_elasticity) {
+    // Each seed's kappa_hat holds at its own highest peak: carried to the seeds' geometric
+    // mean of those with that seed's exponent.
+    std::vector<double> chi, m, ref, khs, ks, trms;
+    std::vector<nlohmann::json> tied_tables;
+    double log_ref = 0;
+    for (std::size_t s = 0; s < runs.size(); ++s) {
+      const std::string what = what_prefix + " " + std::to_string(s + 1);
+      const nlohmann::json& pe = runs[s]["porous_elasticity"];
+      FE2DEM_CHECK(pe.contains("tied"), what << " has no unloading branches from peaks a factor 2 apart, which an "
+                                                "elasticity tied to the yield pressure needs (a load-unload cycle "
+                                                "before the last peak)");
+      const nlohmann::json& t = pe["tied"];
+      chi.push_back(get(t, "tensile_limit_ratio", what));
+      m.push_back(get(t, "modulus_exponent", what));
+      ref.push_back(get(t, "reference_pressure_Pa", what));
+      khs.push_back(get(t, "kappa_hat", what));
+      trms.push_back(get(t, "rms_ln_volume", what));
+      tied_tables.push_back(t.at("hardening_table"));
+      log_ref += std::log(ref.back()) / double(runs.size());
+    }
+    const double p_ref = std::exp(log_ref);
+    for (std::size_t s = 0; s < khs.size(); ++s) {
+      khs[s] *= std::pow(p_ref / ref[s], 1 - m[s]);
+      ks.push_back(khs[s] * (1 + e0[s]));
+    }
+    out["tied_elasticity"] = {{"kappa", scatter(ks)},
+                              {"kappa_hat", scatter(khs)},
+                              {"tensile_limit_ratio", scatter(chi)},
+                              {"modulus_exponent", scatter(m)},
+                              {"reference_pressure_Pa", p_ref},
+                              {"reference_pressures_Pa_per_seed", ref},
+                              {"rms_ln_volume", scatter(trms)}};
+    tables = tied_tables;
+  }
   out["hardening"] = mean_table(tables, opt.points, "log_kirchhoff");
   out["hardening_linear"] = mean_table(tables_linear, opt.points, "engineering_cauchy");
-  // A constant shear modulus: nu's G at the geometric mean of the table's pressures.
+  // A constant shear modulus: nu's G at the geometric mean of the table's pressures (the
+  // tied law's bulk modulus there on the normal consolidation line, p_c = p).
   const nlohmann::json& hard = out["hardening"];
-  const double kh = out["porous_elasticity"]["kappa_hat"]["mean"].get<double>();
-  const double pt_mean = out["porous_elasticity"]["tensile_limit_Pa"]["mean"].get<double>();
   const double p_mid = std::sqrt(hard["p_c_Pa_mean"].front().get<double>() * hard["p_c_Pa_mean"].back().get<double>());
-  out["porous_elasticity"]["shear_modulus_Pa"] = 1.5 * (1 - 2 * opt.nu) / (1 + opt.nu) * (p_mid + pt_mean) / kh;
-  out["porous_elasticity"]["shear_modulus_from"] =
-      "nu's 3 (1 - 2 nu) / (2 (1 + nu)) K at the geometric mean of the hardening table's pressures";
+  double K_mid = 0;
+  if (opt.tied_elasticity) {
+    const nlohmann::json& t = out["tied_elasticity"];
+    const double chi = t["tensile_limit_ratio"]["mean"].get<double>(), m = t["modulus_exponent"]["mean"].get<double>();
+    const double kh = t["kappa_hat"]["mean"].get<double>() * std::pow(p_mid / t["reference_pressure_Pa"].get<double>(), 1 - m);
+    K_mid = (1 + chi) * p_mid / kh;
+  } else {
+    const double kh = out["porous_elasticity"]["kappa_hat"]["mean"].get<double>();
+    K_mid = (p_mid + out["porous_elasticity"]["tensile_limit_Pa"]["mean"].get<double>()) / kh;
+  }
+  nlohmann::json& el = opt.tied_elasticity ? out["tied_elasticity"] : out["porous_elasticity"];
+  el["shear_modulus_Pa"] = 1.5 * (1 - 2 * opt.nu) / (1 + opt.nu) * K_mid;
+  el["shear_modulus_from"] = "nu's 3 (1 - 2 nu) / (2 (1 + nu)) K at the geometric mean of the hardening table's pressures";
   return out;
 }
 
@@ -112,13 +156,21 @@ nlohmann::json material_of(const nlohmann::json& h, const Surface& sf) {
   for (std::size_t k = 0; k < hard["eps_vol_pl"].size(); ++k)
     points.push_back({hard["eps_vol_pl"][k], hard["p_c_Pa_mean"][k]});
   const nlohmann::json& pe = h["porous_elasticity"];
+  nlohmann::json el = {{"model", "porous"}, {"e0", pe["e0"]["mean"]}};
+  if (h.contains("tied_elasticity")) {
+    const nlohmann::json& t = h["tied_elasticity"];
+    el["kappa"] = t["kappa"]["mean"];
+    el["tensile_limit_ratio"] = t["tensile_limit_ratio"]["mean"];
+    el["modulus_exponent"] = t["modulus_exponent"]["mean"];
+    el["reference_pressure"] = t["reference_pressure_Pa"];
+    el["shear_modulus"] = t["shear_modulus_Pa"];
+  } else {
+    el["kappa"] = pe["kappa"]["mean"];
+    el["tensile_limit"] = pe["tensile_limit_Pa"]["mean"];
+    el["shear_modulus"] = pe["shear_modulus_Pa"];
+  }
   return {{"model", "cam_clay"},
-          {"elasticity",
-           {{"model", "porous"},
-            {"kappa", pe["kappa"]["mean"]},
-            {"e0", pe["e0"]["mean"]},
-            {"tensile_limit", pe["tensile_limit_Pa"]["mean"]},
-            {"shear_modulus", pe["shear_modulus_Pa"]}}},
+          {"elasticity", el},
           {"M", sf.M},
           {"flow_M", sf.flow_M},
           {"beta", sf.beta},
@@ -198,6 +250,7 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
   }
   spec.options.nu = root.number("nu", dims::none, Range::open(-1, 0.5), 0.3);
   spec.options.points = static_cast<int>(root.integer("hardening_points", 2, 1000, 11));
+  spec.options.tied_elasticity = root.choice("elasticity", {"porous", "tied"}, "porous") == "tied";
   spec.jobs = static_cast<int>(root.integer("jobs", 0, 1024, 0));
   root.finish();
 

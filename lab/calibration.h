@@ -31,6 +31,10 @@ struct CalibrationRuns {
 struct CalibrationOptions {
   double nu = 0.3;  ///< Poisson's ratio: not identified by these tests, stated
   int points = 11;  ///< hardening table rows
+  /// The material's elasticity: Abaqus's porous law through every unloading branch, or the
+  /// porous law tied to the yield pressure (the hydrostatic analysis's `tied` fit), whose
+  /// hardening table then has the tied elastic part removed.
+  bool tied_elasticity = false;
 };
 
 /// A calibration study (docs/compare.md): the DEM runs it needs, as sweep cases.
@@ -61,7 +65,7 @@ struct CalibrationSpec {
 /// applied to it; `preconsolidation`, the pressure the deck consolidates the point to before
 /// unloading it, fixes the surface's isotropic yield pressure),
 /// `seeds: {key, values}` (at least one), `set` (every DEM run, after the test's own), `nu`,
-/// `hardening_points`, `jobs`; decks relative to the file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
+/// `hardening_points`, `elasticity` (porous or tied), `jobs`; decks relative to the file. `overrides` ("KEY=VALUE") change the calibration file's own values, as --set does
 /// for a deck. A run's overrides: its test's `set`, the common `set`, then its seed and
 /// confinement. Throws fe2dem::Error naming file, line, key and value.
 CalibrationSpec read_calibration(const std::string& file, const std::vector<std::string>& overrides = {});
@@ -69,7 +73,8 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
 /// Mean, sample standard deviation (0 for one value) and the values.
 nlohmann::json scatter(const std::vector<double>& values);
 
-/// The calibration (docs/compare.md): `porous_elasticity`, `linear_elasticity`,
+/// The calibration (docs/compare.md): `porous_elasticity`, `tied_elasticity` (with
+/// opt.tied_elasticity: chi, m and kappa at the seeds' geometric-mean reference pressure), `linear_elasticity`,
 /// `hardening` (log strain, Kirchhoff pressure, with the porous elastic part removed),
 /// `hardening_linear` (engineering strain, Cauchy pressure, the linear elastic part
 /// removed), `critical_state` (per confinement; the line q = M p + c fitted per seed to the

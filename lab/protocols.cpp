@@ -13,6 +13,16 @@ namespace fe2dem {
 
 namespace {
 
+/// The checks both porous fits make on a branch; returns the number of rows.
+std::size_t check_branch(const UnloadingBranch& b) {
+  FE2DEM_CHECK(b.ln_volume.size() >= 4 && b.pressure.size() == b.ln_volume.size(),
+               "porous elasticity needs at least 4 rows of an unloading branch, got " << b.ln_volume.size());
+  FE2DEM_CHECK(b.pressure.front() > 0 && b.pressure.back() < b.pressure.front(),
+               "porous elasticity needs an unloading branch whose pressure falls from a positive "
+               "peak (peak " << b.pressure.front() << " Pa, last " << b.pressure.back() << " Pa)");
+  return b.ln_volume.size();
+}
+
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
@@ -121,16 +131,9 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
   double y_min = 0, y_top = 0;
   std::size_t n = 0;
   for (const UnloadingBranch& b : branches) {
-    const auto& x = b.ln_volume;
-    const auto& y = b.pressure;
-    FE2DEM_CHECK(x.size() >= 4 && y.size() == x.size(),
-                 "porous elasticity needs at least 4 rows of an unloading branch, got " << x.size());
-    FE2DEM_CHECK(y.front() > 0 && y.back() < y.front(),
-                 "porous elasticity needs an unloading branch whose pressure falls from a positive "
-                 "peak (peak " << y.front() << " Pa, last " << y.back() << " Pa)");
-    y_min = std::min(y_min, *std::min_element(y.begin(), y.end()));
-    y_top = std::max(y_top, y.front());
-    n += x.size();
+    n += check_branch(b);
+    y_min = std::min(y_min, *std::min_element(b.pressure.begin(), b.pressure.end()));
+    y_top = std::max(y_top, b.pressure.front());
   }
   // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v, over every branch
   // from its own peak.
@@ -164,6 +167,62 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
   f.rms_ln_volume = std::sqrt(fit(f.tensile_limit, f.kappa_hat) / double(n));
   f.rows = n;
   f.at_bound = m.at_bound;
+  return f;
+}
+
+TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& branches) {
+  FE2DEM_CHECK(!branches.empty(), "tied porous elasticity needs unloading branches, got none");
+  double p_lo = 1e300, p_hi = 0, chi_lo = 1e-3;
+  std::size_t n = 0;
+  for (const UnloadingBranch& b : branches) {
+    n += check_branch(b);
+    p_lo = std::min(p_lo, b.pressure.front());
+    p_hi = std::max(p_hi, b.pressure.front());
+    // chi p_b > -min(p) keeps every logarithm defined.
+    const double y_min = *std::min_element(b.pressure.begin(), b.pressure.end());
+    chi_lo = std::max(chi_lo, (-y_min + 1e-9 * b.pressure.front()) / b.pressure.front());
+  }
+  FE2DEM_CHECK(p_hi >= 2 * p_lo, "tied porous elasticity needs unloading branches from peaks at least a factor 2 "
+                                 "apart (got " << p_lo << " to " << p_hi << " Pa)");
+  // u = -kappa_hat w v over every branch: linear in kappa_hat for given chi and m.
+  const auto fit = [&](double chi, double m, double& kh) {
+    double uv = 0, vv = 0;
+    for (const UnloadingBranch& b : branches) {
+      const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
+      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+        const double u = b.ln_volume[i] - b.ln_volume.front(), v = w * std::log((b.pressure[i] + pt) / (pb + pt));
+        uv += u * v;
+        vv += v * v;
+      }
+    }
+    kh = vv > 0 ? -uv / vv : 0;
+    double sse = 0;
+    for (const UnloadingBranch& b : branches) {
+      const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
+      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+        const double r = b.ln_volume[i] - b.ln_volume.front() + kh * w * std::log((b.pressure[i] + pt) / (pb + pt));
+        sse += r * r;
+      }
+    }
+    return sse;
+  };
+  const double lo = std::log(chi_lo), hi = std::log(1e3);
+  double kh = 0;
+  bool chi_bound = false;
+  const auto best_chi = [&](double m) {
+    const ScanMinimum c = minimise_scan_golden([&](double l) { return fit(std::exp(l), m, kh); }, lo, hi, 60, 60);
+    chi_bound = c.at_bound;
+    return std::exp(c.x);
+  };
+  const ScanMinimum mm = minimise_scan_golden([&](double m) { return fit(best_chi(m), m, kh); }, 0, 1, 20, 40);
+  TiedPorousFit f;
+  f.modulus_exponent = mm.x;
+  f.tensile_limit_ratio = best_chi(mm.x);
+  f.ratio_at_bound = chi_bound;
+  f.exponent_at_bound = mm.at_bound;
+  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit_ratio, f.modulus_exponent, f.kappa_hat) / double(n));
+  f.reference_pressure = p_hi;
+  f.rows = n;
   return f;
 }
 
@@ -299,6 +358,40 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
       pj["hardening_table"] = write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak,
                                                     points, porous_hardening_csv);
       pj["hardening_measures"] = "log_kirchhoff";
+    }
+    // The law tied to the yield pressure where the branches' peaks identify it.
+    const auto [lowest, highest] = std::minmax_element(
+        branches.begin(), branches.end(),
+        [](const UnloadingBranch& a, const UnloadingBranch& b) { return a.pressure.front() < b.pressure.front(); });
+    if (highest->pressure.front() >= 2 * lowest->pressure.front()) {
+      const TiedPorousFit t = fit_tied_porous_unloading(branches);
+      nlohmann::json tj = {{"kappa_hat", t.kappa_hat},
+                           {"tensile_limit_ratio", t.tensile_limit_ratio},
+                           {"tensile_limit_ratio_at_search_bound", t.ratio_at_bound},
+                           {"modulus_exponent", t.modulus_exponent},
+                           {"modulus_exponent_at_search_bound", t.exponent_at_bound},
+                           {"reference_pressure_Pa", t.reference_pressure},
+                           {"rms_ln_volume", t.rms_ln_volume},
+                           {"unloading_rows", t.rows}};
+      if (pj.contains("e0")) tj["kappa"] = t.kappa_hat * (1 + pj["e0"].get<double>());
+      if (!porous_hardening_csv.empty()) {
+        // On the normal consolidation line p_c = tau and the elastic part is kappa_hat(tau)
+        // ln(1 + 1/chi), relative to the stage's start.
+        const auto kh = [&](double tau) { return t.kappa_hat * std::pow(tau / t.reference_pressure, 1 - t.modulus_exponent); };
+        const double lnr = std::log(1 + 1 / t.tensile_limit_ratio);
+        std::vector<double> lepl(peak + 1), tau(peak + 1), leps(peak + 1);
+        for (std::size_t i = 0; i <= peak; ++i) {
+          const double J = 1 - eps[i];
+          tau[i] = std::max(J * p[i], p0);
+          leps[i] = -std::log(J);
+          lepl[i] = leps[i] - (kh(tau[i]) - kh(p0)) * lnr;
+        }
+        std::filesystem::path tied_csv = porous_hardening_csv;
+        tied_csv.replace_filename(porous_hardening_csv.stem().string() + "_tied.csv");
+        tj["hardening_table"] =
+            write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak, points, tied_csv);
+      }
+      pj["tied"] = tj;
     }
     j["porous_elasticity"] = pj;
   }

@@ -64,6 +64,23 @@ struct UnloadingBranch {
 /// leaves it loose. Throws as above for any branch, and without branches.
 PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches);
 
+/// Porous elasticity tied to the yield pressure (Cam Clay's `tensile_limit_ratio`,
+/// `modulus_exponent`, `reference_pressure`) through unloading branches from different
+/// peaks, each peak taken as the yield pressure p_c it unloads from: branch b follows the
+/// porous law with p_t = chi p_b and kappa_hat (p_b / p_ref)^(1 - m), p_ref the highest peak.
+/// kappa_hat by linear least squares for each (chi, m); m by a scan over [0, 1] with golden
+/// sections, chi likewise over [1e-3, 1e3] (log) inside it. `at_bound` when chi or m ends at
+/// an end of its range.
+struct TiedPorousFit {
+  double kappa_hat = 0, tensile_limit_ratio = 0, modulus_exponent = 1, reference_pressure = 0;
+  double rms_ln_volume = 0;
+  std::size_t rows = 0;
+  bool ratio_at_bound = false, exponent_at_bound = false;
+};
+/// Throws fe2dem::Error as fit_porous_unloading does, and unless the highest peak is at
+/// least twice the lowest (the exponent is not identified otherwise).
+TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& branches);
+
 /// Triaxial test: sides servo-held, bottom fixed, top strain-controlled. Writes `csv`
 /// and returns M = q/p averaged over the last quarter of the axial strain (the critical
 /// state), the peak q/p and how well the lateral stress was held.

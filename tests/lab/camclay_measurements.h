@@ -56,11 +56,13 @@ inline StageRecord camclay_hydrostatic(const std::shared_ptr<CamClayParams>& c, 
     const double J = std::exp(-ec);
     r.add({1 - J, pressure(res.P * F.transpose()) / J, nu0 / J});
   };
-  const double kh = c->porous->kappa_hat(), pt = c->porous->tensile_limit;
   // From the log compaction `top` on the normal consolidation line, elastically down to the
-  // fraction f of its pressure in `rows` records: -ln J = e_pl + kappa_hat ln((p + p_t)/p_t).
+  // fraction f of its pressure in `rows` records: -ln J = e_pl + kappa_hat ln((p + p_t)/p_t)
+  // (the constants at the peak's p_c where the law is tied to it).
   const auto unload = [&](double top, double f, int rows) {
     const double e_pl = m.plastic_volumetric_strain(), p_top = c->hardening.p_c(e_pl);
+    const CamClayParams::PorousConstants pc = c->porous_constants(e_pl);
+    const double kh = pc.kappa_hat, pt = pc.tensile_limit;
     const double end = e_pl + kh * std::log((f * p_top + pt) / pt);
     for (int i = 1; i <= rows; ++i) record(top - (top - end) * i / rows);
     return end;

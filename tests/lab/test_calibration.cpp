@@ -104,6 +104,57 @@ TEST(Calibration, RecoversCamClayFromItsOwnTests) {
 // seed's M from the critical state line; flow_M 3-4 % low at 24 steps a probe,
 // tests/lab/test_yield_surface.cpp), no longer "not identified"; a probe that stops before
 // yielding is counted as not found.
+// Two "seeds" whose porous law is tied to the yield pressure (p_t/p_c = 0.5 and 0.6, m = 0.4,
+// kappa = 0.02 at 1 MPa), hydrostatic tests with two cycles: with `elasticity: tied` the
+// material carries chi's mean, m and kappa at the seeds' reference pressure, and the
+// hardening table is the models' p_c.
+TEST(Calibration, RecoversAnElasticityTiedToTheYieldPressure) {
+  CalibrationRuns runs;
+  runs.pressures = {6e5};
+  runs.triaxial.resize(1);
+  for (const double chi : {0.5, 0.6}) {
+    auto c = test::porous_cam_clay(0.02, 0.9);
+    c->porous->tensile_limit = 0;
+    c->porous->tensile_limit_ratio = chi;
+    c->porous->modulus_exponent = 0.4;
+    c->porous->reference_pressure = 1e6;
+    c->validate("test");
+    const std::string tag = "tied" + std::to_string(chi);
+    runs.hydrostatic.push_back(analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25, {0.10, 0.18}), 41,
+                                                   scratch("h" + tag + ".csv"), scratch("t" + tag + ".csv"),
+                                                   scratch("tp" + tag + ".csv")));
+    runs.triaxial[0].push_back(analyse_triaxial(test::camclay_triaxial(c, 6e5, 0.6, 300), scratch("x" + tag + ".csv")));
+  }
+  CalibrationOptions opt{0.3, 11};
+  opt.tied_elasticity = true;
+  const nlohmann::json j = calibrate_cam_clay(runs, opt);
+  const nlohmann::json& t = j["tied_elasticity"];
+  EXPECT_NEAR(t["tensile_limit_ratio"]["mean"].get<double>(), 0.55, 1e-3);
+  EXPECT_NEAR(t["modulus_exponent"]["mean"].get<double>(), 0.4, 1e-3);
+  const double p_ref = t["reference_pressure_Pa"].get<double>();
+  EXPECT_NEAR(t["kappa"]["mean"].get<double>(), 0.02 * std::pow(p_ref / 1e6, 0.6), 1e-3 * 0.02);
+  const nlohmann::json& el = j["material"]["elasticity"];
+  EXPECT_EQ(el["tensile_limit_ratio"], t["tensile_limit_ratio"]["mean"]);
+  EXPECT_EQ(el["reference_pressure"], p_ref);
+  EXPECT_FALSE(el.contains("tensile_limit"));
+  const auto c = test::porous_cam_clay(0.02, 0.9);
+  const nlohmann::json& pts = j["material"]["hardening"]["points"];
+  for (std::size_t k = 1; k < pts.size(); ++k) {
+    const double e = pts[k][0].get<double>(), expect = c->hardening.p_c(e);
+    EXPECT_NEAR(pts[k][1].get<double>(), expect, 1.5e-2 * expect) << "point " << k + 1;
+  }
+  // Without cycles there is no tied fit, and the calibration says why.
+  CalibrationRuns plain = runs;
+  plain.hydrostatic[0] = analyse_hydrostatic(test::camclay_hydrostatic(test::porous_cam_clay(0.02, 0.9), 0.25), 41,
+                                             scratch("hplain.csv"), scratch("tplain.csv"), scratch("tpplain.csv"));
+  try {
+    calibrate_cam_clay(plain, opt);
+    ADD_FAILURE() << "a tied calibration without cycles was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("a factor 2 apart"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Calibration, YieldProbesGiveTheMaterialItsBetaKAndFlow) {
   const double M = 0.9;
   const std::vector<double> kappas = {0.010, 0.011}, pressures = {3e5, 1e6};

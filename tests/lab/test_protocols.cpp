@@ -111,6 +111,41 @@ TEST(Protocols, HydrostaticCalibrationRecoversAPorousCamClay) {
   EXPECT_GT(j["plastic_volumetric_strain_max"].get<double>() - (1 - std::exp(-e_pl)), 0.05);
 }
 
+// A Cam Clay whose porous law is tied to the yield pressure (p_t = 0.5 p_c, kappa = 0.02 at
+// 1 MPa, the modulus at the peak as p_c^0.4), with the same two cycles: the tied fit returns
+// chi, m and kappa_hat at the highest peak, and its hardening table is the model's; the
+// untied law through the three branches misfits them.
+TEST(Protocols, HydrostaticCyclesReturnAnElasticityTiedToTheYieldPressure) {
+  auto c = test::porous_cam_clay(0.02, 0.6);
+  c->porous->tensile_limit = 0;
+  c->porous->tensile_limit_ratio = 0.5;
+  c->porous->modulus_exponent = 0.4;
+  c->porous->reference_pressure = 1e6;
+  c->validate("test");
+  const nlohmann::json j = analyse_hydrostatic(test::camclay_hydrostatic(c, 0.25, {0.10, 0.18}), 11,
+                                               scratch("hydro_tied.csv"), scratch("hardening_tied.csv"),
+                                               scratch("hardening_porous_tied_cc.csv"));
+  const nlohmann::json& pe = j["porous_elasticity"];
+  ASSERT_EQ(pe["branches"].size(), 3u);
+  ASSERT_TRUE(pe.contains("tied")) << pe;
+  const nlohmann::json& t = pe["tied"];
+  const double p_ref = t["reference_pressure_Pa"].get<double>();
+  EXPECT_NEAR(p_ref, pe["branches"][2]["peak_Pa"].get<double>(), 1e-9 * p_ref);
+  const double kh = 0.02 / 1.8 * std::pow(p_ref / 1e6, 0.6);
+  EXPECT_NEAR(t["kappa_hat"].get<double>(), kh, 1e-4 * kh);
+  EXPECT_NEAR(t["kappa"].get<double>(), kh * 1.8, 1e-4 * kh * 1.8);
+  EXPECT_NEAR(t["tensile_limit_ratio"].get<double>(), 0.5, 1e-3);
+  EXPECT_NEAR(t["modulus_exponent"].get<double>(), 0.4, 1e-3);
+  EXPECT_FALSE(t["tensile_limit_ratio_at_search_bound"].get<bool>());
+  EXPECT_FALSE(t["modulus_exponent_at_search_bound"].get<bool>());
+  EXPECT_LT(t["rms_ln_volume"].get<double>(), 1e-6);
+  EXPECT_GT(pe["rms_ln_volume"].get<double>(), 100 * t["rms_ln_volume"].get<double>());
+  const auto h = read_csv(scratch("hardening_porous_tied_cc_tied.csv"));
+  ASSERT_EQ(h.size(), 11u);
+  for (std::size_t k = 1; k < h.size(); ++k)
+    EXPECT_NEAR(h[k][2], c->hardening.p_c(h[k][1]), 2e-3 * c->hardening.p_c(h[k][1])) << "point " << k + 1;
+}
+
 // The same with two load-unload cycles on the way (at log compactions 0.10 and 0.18, each
 // down to 10 % of its pressure): three unloading branches, each fitted alone and all at once
 // give the model's kappa_hat and p_t, and the hardening table is the one without cycles.
