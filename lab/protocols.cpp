@@ -137,7 +137,7 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
   }
   // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v, over every branch
   // from its own peak.
-  const auto fit = [&](double pt, double& kh) {
+  const auto fit = [&](double pt, double& kh, std::vector<double>* per_branch = nullptr) {
     double uv = 0, vv = 0;
     for (const UnloadingBranch& b : branches)
       for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
@@ -148,12 +148,16 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
       }
     kh = vv > 0 ? -uv / vv : 0;
     double sse = 0;
-    for (const UnloadingBranch& b : branches)
+    for (const UnloadingBranch& b : branches) {
+      double sb = 0;
       for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
         const double r = b.ln_volume[i] - b.ln_volume.front() +
                          kh * std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
-        sse += r * r;
+        sb += r * r;
       }
+      if (per_branch) per_branch->push_back(std::sqrt(sb / double(b.ln_volume.size())));
+      sse += sb;
+    }
     return sse;
   };
   // p_t > -min(p) keeps every logarithm defined (an adhesive branch goes below zero).
@@ -164,7 +168,7 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
   const ScanMinimum m = minimise_scan_golden([&](double l) { return fit(std::exp(l), kh); }, lo, hi, 120, 100);
   PorousFit f;
   f.tensile_limit = std::exp(m.x);
-  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit, f.kappa_hat) / double(n));
+  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit, f.kappa_hat, &f.branch_rms) / double(n));
   f.rows = n;
   f.at_bound = m.at_bound;
   return f;
@@ -185,7 +189,7 @@ TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& bran
   FE2DEM_CHECK(p_hi >= 2 * p_lo, "tied porous elasticity needs unloading branches from peaks at least a factor 2 "
                                  "apart (got " << p_lo << " to " << p_hi << " Pa)");
   // u = -kappa_hat w v over every branch: linear in kappa_hat for given chi and m.
-  const auto fit = [&](double chi, double m, double& kh) {
+  const auto fit = [&](double chi, double m, double& kh, std::vector<double>* per_branch = nullptr) {
     double uv = 0, vv = 0;
     for (const UnloadingBranch& b : branches) {
       const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
@@ -199,10 +203,13 @@ TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& bran
     double sse = 0;
     for (const UnloadingBranch& b : branches) {
       const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
+      double sb = 0;
       for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
         const double r = b.ln_volume[i] - b.ln_volume.front() + kh * w * std::log((b.pressure[i] + pt) / (pb + pt));
-        sse += r * r;
+        sb += r * r;
       }
+      if (per_branch) per_branch->push_back(std::sqrt(sb / double(b.ln_volume.size())));
+      sse += sb;
     }
     return sse;
   };
@@ -220,7 +227,7 @@ TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& bran
   f.tensile_limit_ratio = best_chi(mm.x);
   f.ratio_at_bound = chi_bound;
   f.exponent_at_bound = mm.at_bound;
-  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit_ratio, f.modulus_exponent, f.kappa_hat) / double(n));
+  f.rms_ln_volume = std::sqrt(fit(f.tensile_limit_ratio, f.modulus_exponent, f.kappa_hat, &f.branch_rms) / double(n));
   f.reference_pressure = p_hi;
   f.rows = n;
   return f;
@@ -328,11 +335,12 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
   if (!branches.empty()) {
     const PorousFit f = fit_porous_unloading(branches);
     nlohmann::json each = nlohmann::json::array();
-    for (const UnloadingBranch& b : branches) {
+    for (std::size_t k = 0; k < branches.size(); ++k) {
+      const UnloadingBranch& b = branches[k];
       const PorousFit g = fit_porous_unloading(b.ln_volume, b.pressure);
       each.push_back({{"peak_Pa", b.pressure.front()}, {"rows", g.rows}, {"kappa_hat", g.kappa_hat},
                       {"tensile_limit_Pa", g.tensile_limit}, {"tensile_limit_at_search_bound", g.at_bound},
-                      {"rms_ln_volume", g.rms_ln_volume}});
+                      {"rms_ln_volume", g.rms_ln_volume}, {"rms_ln_volume_of_the_joint_law", f.branch_rms[k]}});
     }
     nlohmann::json pj = {{"kappa_hat", f.kappa_hat},
                          {"tensile_limit_Pa", f.tensile_limit},
@@ -374,6 +382,8 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
                            {"rms_ln_volume", t.rms_ln_volume},
                            {"unloading_rows", t.rows}};
       if (pj.contains("e0")) tj["kappa"] = t.kappa_hat * (1 + pj["e0"].get<double>());
+      for (std::size_t k = 0; k < branches.size(); ++k)
+        pj["branches"][k]["rms_ln_volume_of_the_tied_law"] = t.branch_rms[k];
       if (!porous_hardening_csv.empty()) {
         // On the normal consolidation line p_c = tau and the elastic part is kappa_hat(tau)
         // ln(1 + 1/chi), relative to the stage's start.

@@ -48,6 +48,7 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
 struct PorousFit {
   double kappa_hat = 0, tensile_limit = 0;
   double rms_ln_volume = 0;  ///< RMS misfit of ln V
+  std::vector<double> branch_rms;  ///< per branch, in the order given
   std::size_t rows = 0;
   bool at_bound = false;
 };
@@ -74,6 +75,7 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches);
 struct TiedPorousFit {
   double kappa_hat = 0, tensile_limit_ratio = 0, modulus_exponent = 1, reference_pressure = 0;
   double rms_ln_volume = 0;
+  std::vector<double> branch_rms;  ///< per branch, in the order given
   std::size_t rows = 0;
   bool ratio_at_bound = false, exponent_at_bound = false;
 };

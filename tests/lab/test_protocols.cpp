@@ -140,6 +140,11 @@ TEST(Protocols, HydrostaticCyclesReturnAnElasticityTiedToTheYieldPressure) {
   EXPECT_FALSE(t["modulus_exponent_at_search_bound"].get<bool>());
   EXPECT_LT(t["rms_ln_volume"].get<double>(), 1e-6);
   EXPECT_GT(pe["rms_ln_volume"].get<double>(), 100 * t["rms_ln_volume"].get<double>());
+  for (const auto& b : pe["branches"]) {
+    EXPECT_LT(b["rms_ln_volume_of_the_tied_law"].get<double>(), 1e-6) << b;
+    EXPECT_LT(b["rms_ln_volume"].get<double>(), 1e-6) << b;  // each branch is a porous law of its own
+  }
+  EXPECT_GT(pe["branches"][0]["rms_ln_volume_of_the_joint_law"].get<double>(), 1e-4);
   const auto h = read_csv(scratch("hardening_porous_tied_cc_tied.csv"));
   ASSERT_EQ(h.size(), 11u);
   for (std::size_t k = 1; k < h.size(); ++k)
