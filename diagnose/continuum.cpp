@@ -355,6 +355,26 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
     lin.params.push_back({"nu", "1", "Poisson's ratio", 0.3, 0, 0.45, false});
     lin.replaces_porous = true;
     out.push_back(lin);
+
+    // The porous law with its tensile limit tied to the yield pressure reached, p_t = chi
+    // p_c. Its slope's exponent m stays 1 (kappa constant): paths whose unloadings start
+    // within a factor of a few in pressure do not identify it (a calibration through
+    // branches from 2 to 100 MPa does, lab/protocols.h).
+    ContinuumCandidate tied = b;
+    tied.name = "tied_elasticity";
+    tied.cause = "the unloading stiffness depends on the pressure the packing was loaded to (its density and "
+                 "contact network), not on the current pressure alone: each unloading branch is a porous law, "
+                 "but its tensile limit follows the yield pressure reached (p_t = chi p_c)";
+    tied.params.push_back({"tensile_limit_ratio", "1", "the porous law's tensile limit over the yield pressure",
+                           1, 1e-2, 1e2, true});
+    if (m.porous->tied())
+      tied.not_applicable = "the material's elasticity is tied to the yield pressure already";
+    else if (std::none_of(d.paths.begin(), d.paths.end(), [](const ContinuumPath& p) {
+               return std::find(p.unloading.begin(), p.unloading.end(), true) != p.unloading.end();
+             }))
+      tied.not_applicable = "no path unloads, and the elasticity's tie to the yield pressure acts on unloading "
+                            "branches: a load-unload cycle would inform it";
+    out.push_back(tied);
   }
 
   // K acts where the third invariant's ratio r/q is not 1: a simple shear (axisymmetric
@@ -387,6 +407,7 @@ CamClayParams ContinuumCandidate::material(const std::vector<double>& v, const C
     if (n == "ocr") ocr = v[i];
     if (n == "K") m.flow_stress_ratio = v[i];
     if (n == "flow_ratio") flow_ratio = v[i];
+    if (n == "tensile_limit_ratio") m.porous->tensile_limit_ratio = v[i];
   }
   m.flow_M = flow_ratio == 1 ? 0 : flow_ratio * m.M;
   if (replaces_porous) m.porous.reset();

@@ -186,7 +186,8 @@ TEST(MaterialPaths, MoldIsTheFiniteElementModelsOneElement) {
 /// A mold compaction, an isotropic load-unload and a drained triaxial made by the FE solver
 /// with `set` in the calibrated material, written as CSVs with a seeded 2 % noise, and a
 /// dataset on them.
-std::string fe_dataset(const std::vector<std::string>& set, const std::string& name, unsigned seed) {
+std::string fe_dataset(const std::vector<std::string>& set, const std::string& name, unsigned seed,
+                       const std::string& candidates) {
   const fs::path dir = fs::temp_directory_path() / ("fe2dem_continuum_data_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -248,14 +249,16 @@ std::string fe_dataset(const std::vector<std::string>& set, const std::string& n
         "  - {name: iso, kind: isotropic, curve: {file: iso.csv, strain: strain, channels: {p: p_Pa}}}\n"
         "  - {name: triaxial, kind: triaxial, confinement: 6e5, curve: {file: triaxial.csv, strain: strain, "
         "channels: {q: q_Pa}}}\n"
-        "diagnosis: {max_evaluations: 400, points_per_branch: 10, candidates: [nonassociated_flow, wet_side_shape]}\n";
+        "diagnosis: {max_evaluations: 400, points_per_branch: 10, candidates: ["
+     << candidates << "]}\n";
   return (dir / "dataset.yaml").string();
 }
 
 /// The diagnosis of fe_dataset(set, name, seed); its material's M in *M.
 nlohmann::json diagnose_fe_data(const std::vector<std::string>& set, const std::string& name, unsigned seed,
-                                double* M = nullptr) {
-  const std::string file = fe_dataset(set, name, seed);
+                                double* M = nullptr,
+                                const std::string& candidates = "nonassociated_flow, wet_side_shape") {
+  const std::string file = fe_dataset(set, name, seed, candidates);
   const ContinuumDataset d = read_continuum_dataset(file);
   if (M) *M = d.material.M;
   const fs::path out = fs::path(file).parent_path() / "out";
@@ -291,6 +294,20 @@ TEST(ContinuumDiagnosis, NamesAWetSideShapeHiddenInTheFiniteElementModelsData) {
   // by more than its standard error (measured 0.588 +- 0.033), so the check is on 20 %.
   const auto [beta, se] = fitted(s, "wet_side_shape", "beta");
   EXPECT_NEAR(beta, 0.5, 0.1) << "beta " << beta << " +- " << se;
+}
+
+TEST(ContinuumDiagnosis, NamesAnElasticityTiedToTheYieldPressureHiddenInTheFiniteElementModelsData) {
+  // The calibrated material with p_t = 2 p_c in place of its 3.4e7 Pa: the mold unloads
+  // from about 1e7 Pa, the isotropic test from about 2e5 Pa, so no one p_t fits both.
+  const nlohmann::json s =
+      diagnose_fe_data({"'elasticity={model: porous, kappa: 0.5164885239, e0: 1.092906857, tensile_limit_ratio: 2, "
+                        "shear_modulus: 64850842.69}'"},
+                       "tied", 11, nullptr, "tied_elasticity, wet_side_shape");
+  ASSERT_EQ(s["cause"], "tied_elasticity") << s.dump(1);
+  const auto [chi, se] = fitted(s, "tied_elasticity", "tensile_limit_ratio");
+  EXPECT_NEAR(chi, 2, 2 * se) << "chi " << chi << " +- " << se;
+  EXPECT_LT(se, 0.3 * chi);
+  EXPECT_GT(s["heldout_gain"].get<double>(), 0.3);
 }
 
 TEST(ContinuumDiagnosis, TheCalibratedMaterialsOwnDataShowNoDiscrepancy) {
