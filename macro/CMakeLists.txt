@@ -4,6 +4,7 @@
 add_library(fe2dem_macro
   material/hardening.cpp
   material/cam_clay.cpp
+  material/cam_clay_subloading.cpp
   material/cam_clay_material.cpp
   material/registry.cpp
   fe/element.cpp

@@ -19,6 +19,7 @@ add_executable(fe2dem_tests
   lab/test_units_check.cpp
   macro/material/test_cam_clay.cpp
   macro/material/test_cam_clay_tied.cpp
+  macro/material/test_cam_clay_subloading.cpp
   macro/fe/test_solid.cpp
   macro/fe/test_drum.cpp
   macro/fe/test_ranks.cpp

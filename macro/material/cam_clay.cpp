@@ -49,6 +49,8 @@ void CamClayParams::validate(const std::string& where) const {
                          "section is not convex)");
   if (!(tensile_strength >= 0))
     FE2DEM_FAIL(where << ": tensile_strength = " << tensile_strength << " Pa, expected >= 0");
+  if (!(subloading_u >= 0))
+    FE2DEM_FAIL(where << ": subloading_u = " << subloading_u << ", expected > 0 (or 0: no subloading surface)");
   if (!(initial_plastic_strain >= 0))
     FE2DEM_FAIL(where << ": initial_plastic_strain = " << initial_plastic_strain
                       << ", expected >= 0");
@@ -278,7 +280,8 @@ void surface_gradient(const CamClayParams& c, const Vec3& tau, double a, double 
 
 }  // namespace
 
-PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double eps_vol_pl_n) {
+PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, double eps_vol_pl_n, double R_n) {
+  if (c.plastic && c.subloading_u > 0) return subloading_return(c, e_trial, eps_vol_pl_n, R_n);
   const CamClayParams::Elastic trial = c.elastic(e_trial, eps_vol_pl_n);
   PrincipalReturn r;
   r.e_elastic = e_trial;
@@ -314,17 +317,18 @@ PrincipalReturn cam_clay_return(const CamClayParams& c, const Vec3& e_trial, dou
     R[3] = y.F / s;
     R[4] = eps_vol_pl - eps_vol_pl_n + dl * g.n.sum();
     // The plastic strain acts through the surface's size a and, with an elasticity tied to
-    // the plastic state, through the stress at fixed elastic strain (el.dtau_dk).
-    const Vec3 dn_dk = g.H * el.dtau_dk + g.h * ap;
+    // the plastic state, through the stress at fixed elastic strain (el.dtau_dk; the terms
+    // are added last so that without it they add exact zeros).
+    const Vec3 dn_dk_tied = g.H * el.dtau_dk;
     J.setZero();
     J.topLeftCorner<3, 3>() = Mat3::Identity() + dl * g.H * C;
     J.block<3, 1>(0, 3) = g.n;
-    J.block<3, 1>(0, 4) = dl * dn_dk;
+    J.block<3, 1>(0, 4) = dl * g.h * ap + dl * dn_dk_tied;
     J.block<1, 3>(3, 0) = (y.n.transpose() * C) / s;
-    J(3, 4) = (y.n.dot(el.dtau_dk) + y.F_a * ap) / s;
+    J(3, 4) = y.F_a * ap / s + y.n.dot(el.dtau_dk) / s;
     J.block<1, 3>(4, 0) = dl * one.transpose() * g.H * C;
     J(4, 3) = g.n.sum();
-    J(4, 4) = 1 + dl * one.dot(dn_dk);
+    J(4, 4) = 1 + dl * one.dot(g.h) * ap + dl * one.dot(dn_dk_tied);
     const double strain_tol = 1e-13 * std::max(1.0, e_trial.cwiseAbs().maxCoeff());
     // Phi cannot be resolved better than the round-off of the stress computed from
     // e = e_trial - dlambda n, i.e. (lambda + 2 mu) eps |e_trial|.
@@ -399,7 +403,11 @@ double log_divided_difference(double x, double y) {
 }  // namespace
 
 HenckyCamClay::HenckyCamClay(std::shared_ptr<const CamClayParams> p)
-    : p_(std::move(p)), eps_vol_pl_(p_->initial_plastic_strain), eps_vol_pl_trial_(eps_vol_pl_) {}
+    : p_(std::move(p)), eps_vol_pl_(p_->initial_plastic_strain), eps_vol_pl_trial_(eps_vol_pl_) {
+  // The unstressed state lies on every subloading surface when there is no tensile
+  // strength (the centre of similarity): R starts at its floor then.
+  if (p_->plastic && p_->subloading_u > 0) R_ = R_trial_ = fe2dem::subloading_ratio(*p_, Vec3::Zero(), p_->a(eps_vol_pl_));
+}
 
 MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const double detF = F.determinant();
@@ -412,7 +420,7 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   const Mat3 Q = es.eigenvectors();
   Vec3 e_tr;
   for (int i = 0; i < 3; ++i) e_tr[i] = 0.5 * std::log(lb[i]);
-  const PrincipalReturn ret = cam_clay_return(*p_, e_tr, eps_vol_pl_);
+  const PrincipalReturn ret = cam_clay_return(*p_, e_tr, eps_vol_pl_, R_);
 
   const Mat3 tau = Q * ret.tau.asDiagonal() * Q.transpose();
   const Mat3 Finv = F.inverse();
@@ -433,6 +441,7 @@ MaterialResponse HenckyCamClay::trial(const Mat3& F, double) {
   Cp_inv_trial_ = Finv * (Q * be.asDiagonal() * Q.transpose()) * Finv.transpose();
   Cp_inv_trial_ = 0.5 * (Cp_inv_trial_ + Cp_inv_trial_.transpose()).eval();
   eps_vol_pl_trial_ = ret.eps_vol_pl;
+  R_trial_ = ret.subloading_ratio;
   has_trial_ = true;
   return out;
 }
@@ -488,19 +497,23 @@ void HenckyCamClay::commit() {
   FE2DEM_CHECK(has_trial_, "commit() without a trial");
   Cp_inv_ = Cp_inv_trial_;
   eps_vol_pl_ = eps_vol_pl_trial_;
+  R_ = R_trial_;
 }
 
 void HenckyCamClay::pack(std::vector<double>& out) const {
   out.insert(out.end(), Cp_inv_.data(), Cp_inv_.data() + 9);
   out.push_back(eps_vol_pl_);
+  if (p_->subloading_u > 0) out.push_back(R_);  // both sides know the material
 }
 
 const double* HenckyCamClay::unpack(const double* in, const double* end) {
-  FE2DEM_CHECK(end - in >= 10, "packed Cam Clay state is truncated");
+  const std::ptrdiff_t n = p_->subloading_u > 0 ? 11 : 10;
+  FE2DEM_CHECK(end - in >= n, "packed Cam Clay state is truncated");
   Cp_inv_ = Eigen::Map<const Mat3>(in);
   eps_vol_pl_ = in[9];
+  if (n == 11) R_ = in[10];
   has_trial_ = false;
-  return in + 10;
+  return in + n;
 }
 
 }  // namespace fe2dem

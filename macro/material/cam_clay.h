@@ -86,6 +86,16 @@ struct CamClayParams {
   /// compression (the deviatoric section's shape, eq. 36), not a bulk modulus.
   double flow_stress_ratio = 1;
   double initial_plastic_strain = 0;  ///< Abaqus's eps_in^pl: where on the table a sample starts
+  /// Hashiguchi's subloading surface (fe2dem's extension; 0: off, Abaqus's model): the
+  /// stress lies on a surface similar to the yield surface about the tension point (p = -X,
+  /// q = 0), of size R a, 0 < R <= 1, and loading on it is plastic: R grows with the plastic
+  /// strain, dR = U(R) |deps_pl|, U = -u ln R, towards the yield surface (R = 1, where the
+  /// model is Cam Clay again), and follows the stress down on unloading. So a sample yields
+  /// gradually instead of at a kink, and a reloading inside the yield surface compacts and
+  /// dissipates: a closed stress cycle ratchets. u is this member; larger u, sharper yield.
+  double subloading_u = 0;
+  /// The smallest R (the unstressed state's, whose R is 0 without a tensile strength).
+  static constexpr double kSubloadingRatioMin = 1e-6;
   /// Hydrostatic tensile strength X = -p_t >= 0 (Pa; Abaqus's tension hardening, here a
   /// constant): the ellipse spans p in [-X, p_c] instead of [0, p_c], so the unstressed
   /// state lies inside the elastic domain. 0 (the default) is the thesis's model.
@@ -153,11 +163,18 @@ struct PrincipalReturn {
   Mat3 D = Mat3::Zero();          ///< dtau_A / de_trial_B (algorithmic)
   double eps_vol_pl = 0;               ///< plastic volumetric strain after the step
   double dlambda = 0;
+  double subloading_ratio = 1;  ///< R after the step (1 without a subloading surface)
   bool plastic = false;
   int iterations = 0;
 };
-/// Throws fe2dem::Error when the local Newton does not converge.
-PrincipalReturn cam_clay_return(const CamClayParams& p, const Vec3& e_trial, double eps_vol_pl_n);
+/// Throws fe2dem::Error when the local Newton does not converge. R_n: the subloading
+/// surface's ratio at the step's start (unused without one).
+PrincipalReturn cam_clay_return(const CamClayParams& p, const Vec3& e_trial, double eps_vol_pl_n, double R_n = 1);
+/// The return with the subloading surface (macro/material/cam_clay_subloading.cpp).
+PrincipalReturn subloading_return(const CamClayParams& p, const Vec3& e_trial, double eps_vol_pl_n, double R_n);
+/// The subloading ratio R of the surface through the principal stresses tau at surface size
+/// a (F(tau, R a) = 0 by bisection), in [kSubloadingRatioMin, 1].
+double subloading_ratio(const CamClayParams& p, const Vec3& tau, double a);
 
 /// Mean stress and equivalent stresses of a (Kirchhoff or Cauchy) stress tensor,
 /// tension-positive: p = -tr/3, q = Mises, t = q/g.
@@ -184,13 +201,16 @@ class HenckyCamClay final : public MaterialPoint {
   /// times stiffness_scale()), since a loose layer yields as soon as a tool touches it.
   double contact_modulus() const override;
   double plastic_volumetric_strain() const { return eps_vol_pl_; }
+  double subloading_ratio() const { return R_; }
 
  private:
   std::shared_ptr<const CamClayParams> p_;
   Mat3 Cp_inv_ = Mat3::Identity();  ///< committed inverse plastic right Cauchy-Green tensor
   double eps_vol_pl_ = 0;                ///< committed plastic volumetric strain
+  double R_ = 1;                         ///< committed subloading ratio
   Mat3 Cp_inv_trial_ = Mat3::Identity();
   double eps_vol_pl_trial_ = 0;
+  double R_trial_ = 1;
   bool has_trial_ = false;
   /// What the last trial's tangent is computed from.
   struct Trial {

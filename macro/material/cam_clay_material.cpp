@@ -50,6 +50,7 @@ std::shared_ptr<const CamClayParams> read_cam_clay_params(InputMap& m, const std
     p->beta = m.number("beta", dims::none, Range::positive(), 1.0);
     p->flow_stress_ratio = m.number("K", dims::none, Range{0.778, 1.0}, 1.0);
     p->flow_M = m.number("flow_M", dims::none, Range::non_negative(), 0.0);
+    p->subloading_u = m.number("subloading_u", dims::none, Range::non_negative(), 0.0);
     if (m.has("initial_plastic_strain") && m.has("initial_yield_pressure"))
       m.fail("initial_yield_pressure", "either initial_plastic_strain or initial_yield_pressure, not both");
     p->initial_plastic_strain =
