@@ -337,6 +337,13 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
                           "(on the dry side): its yield pressure is a multiple of that pressure, so it is stiff at "
                           "first, peaks and dilates in shear",
                           {"ocr", "1", "initial yield pressure over the preparation pressure", 2, 1, 100, true, 1}));
+  out.push_back(extension("subloading",
+                          "the packing yields gradually and goes on compacting under repeated loading inside its "
+                          "yield surface: plastic strain on a subloading surface through the stress (Hashiguchi), "
+                          "whose size follows the plastic strain towards the yield surface's, so a reloading "
+                          "ratchets and a closed stress cycle dissipates",
+                          {"subloading_u", "1", "the subloading surface's rate u (dR = -u ln R |deps_pl|)", 10, 0.3,
+                           1e4, true, 1e4}));
   out.push_back(extension("nonassociated_flow",
                           "the plastic flow is not normal to the yield surface: the packing's dilatancy at a stress "
                           "ratio differs from what the ellipse's normal gives, which sets the mold's lateral stress "
@@ -408,6 +415,7 @@ CamClayParams ContinuumCandidate::material(const std::vector<double>& v, const C
     if (n == "K") m.flow_stress_ratio = v[i];
     if (n == "flow_ratio") flow_ratio = v[i];
     if (n == "tensile_limit_ratio") m.porous->tensile_limit_ratio = v[i];
+    if (n == "subloading_u") m.subloading_u = v[i];
   }
   m.flow_M = flow_ratio == 1 ? 0 : flow_ratio * m.M;
   if (replaces_porous) m.porous.reset();
