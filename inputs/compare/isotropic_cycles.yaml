@@ -10,7 +10,9 @@
 # sample's volume fraction (0.607: the sample is denser than the loose sample passing
 # 6e5 Pa, 0.596; docs/compare.md), and with the elasticity tied to the yield pressure that
 # the same test through two cycles calibrates
-# (data/calibrated/thesis_material_periodic_tied_camclay.yaml), the yield surface again at 1.0e6 Pa; and
+# (data/calibrated/thesis_material_periodic_tied_camclay.yaml), the yield surface again at 1.0e6 Pa,
+# and the same with a subloading surface (subloading_u = 1800: the value at which its second
+# cycle ratchets as much as the DEM seeds' mean, 0.0022; docs/compare.md); and
 # FE2's material point, the same sample as an RVE driven quasi-statically, its isotropic
 # stretch solved for at every step (inputs/rve/probe_isotropic_cycles.yaml). The curve is p
 # against the volumetric strain from the sample's prepared state; comparison_branches.csv has
@@ -62,4 +64,9 @@ models:
     command: probe
     deck: ../thesis/camclay_probe_isotropic_cycles.yaml
     set: ["material={include: ../../data/calibrated/thesis_material_periodic_tied_camclay.yaml, set: [initial_yield_pressure=1.0e6]}"]
+    curve: {file: probe.csv, strain: eps_vol, stress: p}
+  - name: Cam Clay periodic tied elasticity subloading
+    command: probe
+    deck: ../thesis/camclay_probe_isotropic_cycles.yaml
+    set: ["material={include: ../../data/calibrated/thesis_material_periodic_tied_camclay.yaml, set: [initial_yield_pressure=1.0e6, subloading_u=1800]}"]
     curve: {file: probe.csv, strain: eps_vol, stress: p}
