@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <utility>
 
 #include "base/error.h"
 #include "base/output.h"
@@ -21,6 +23,39 @@ std::size_t check_branch(const UnloadingBranch& b) {
                "porous elasticity needs an unloading branch whose pressure falls from a positive "
                "peak (peak " << b.pressure.front() << " Pa, last " << b.pressure.back() << " Pa)");
   return b.ln_volume.size();
+}
+
+/// A porous law through every branch from its own peak, ln V - ln V_peak = -kappa_hat w_b
+/// ln((p + t_b)/(p_b + t_b)), with each branch's weight w_b and tensile limit t_b from `law`:
+/// kappa_hat by linear least squares (into kh); returns the SSE of ln V, and each branch's
+/// RMS into per_branch when given.
+double fit_branches(const std::vector<UnloadingBranch>& branches,
+                    const std::function<std::pair<double, double>(const UnloadingBranch&)>& law, double& kh,
+                    std::vector<double>* per_branch = nullptr) {
+  double uv = 0, vv = 0;
+  for (const UnloadingBranch& b : branches) {
+    const auto [w, pt] = law(b);
+    for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+      const double u = b.ln_volume[i] - b.ln_volume.front(),
+                   v = w * std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
+      uv += u * v;
+      vv += v * v;
+    }
+  }
+  kh = vv > 0 ? -uv / vv : 0;
+  double sse = 0;
+  for (const UnloadingBranch& b : branches) {
+    const auto [w, pt] = law(b);
+    double sb = 0;
+    for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
+      const double r = b.ln_volume[i] - b.ln_volume.front() +
+                       kh * w * std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
+      sb += r * r;
+    }
+    if (per_branch) per_branch->push_back(std::sqrt(sb / double(b.ln_volume.size())));
+    sse += sb;
+  }
+  return sse;
 }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -135,30 +170,9 @@ PorousFit fit_porous_unloading(const std::vector<UnloadingBranch>& branches) {
     y_min = std::min(y_min, *std::min_element(b.pressure.begin(), b.pressure.end()));
     y_top = std::max(y_top, b.pressure.front());
   }
-  // For a given p_t the law is linear in kappa_hat: u = -kappa_hat v, over every branch
-  // from its own peak.
+  // One p_t for every branch, weight 1.
   const auto fit = [&](double pt, double& kh, std::vector<double>* per_branch = nullptr) {
-    double uv = 0, vv = 0;
-    for (const UnloadingBranch& b : branches)
-      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
-        const double u = b.ln_volume[i] - b.ln_volume.front(),
-                     v = std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
-        uv += u * v;
-        vv += v * v;
-      }
-    kh = vv > 0 ? -uv / vv : 0;
-    double sse = 0;
-    for (const UnloadingBranch& b : branches) {
-      double sb = 0;
-      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
-        const double r = b.ln_volume[i] - b.ln_volume.front() +
-                         kh * std::log((b.pressure[i] + pt) / (b.pressure.front() + pt));
-        sb += r * r;
-      }
-      if (per_branch) per_branch->push_back(std::sqrt(sb / double(b.ln_volume.size())));
-      sse += sb;
-    }
-    return sse;
+    return fit_branches(branches, [pt](const UnloadingBranch&) { return std::pair{1.0, pt}; }, kh, per_branch);
   };
   // p_t > -min(p) keeps every logarithm defined (an adhesive branch goes below zero).
   const double lo = std::log(std::max(1e-6 * y_top, -y_min + 1e-9 * y_top));
@@ -188,30 +202,15 @@ TiedPorousFit fit_tied_porous_unloading(const std::vector<UnloadingBranch>& bran
   }
   FE2DEM_CHECK(p_hi >= 2 * p_lo, "tied porous elasticity needs unloading branches from peaks at least a factor 2 "
                                  "apart (got " << p_lo << " to " << p_hi << " Pa)");
-  // u = -kappa_hat w v over every branch: linear in kappa_hat for given chi and m.
+  // Branch b's weight (p_b / p_ref)^(1 - m) and tensile limit chi p_b.
   const auto fit = [&](double chi, double m, double& kh, std::vector<double>* per_branch = nullptr) {
-    double uv = 0, vv = 0;
-    for (const UnloadingBranch& b : branches) {
-      const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
-      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
-        const double u = b.ln_volume[i] - b.ln_volume.front(), v = w * std::log((b.pressure[i] + pt) / (pb + pt));
-        uv += u * v;
-        vv += v * v;
-      }
-    }
-    kh = vv > 0 ? -uv / vv : 0;
-    double sse = 0;
-    for (const UnloadingBranch& b : branches) {
-      const double pb = b.pressure.front(), w = std::pow(pb / p_hi, 1 - m), pt = chi * pb;
-      double sb = 0;
-      for (std::size_t i = 0; i < b.ln_volume.size(); ++i) {
-        const double r = b.ln_volume[i] - b.ln_volume.front() + kh * w * std::log((b.pressure[i] + pt) / (pb + pt));
-        sb += r * r;
-      }
-      if (per_branch) per_branch->push_back(std::sqrt(sb / double(b.ln_volume.size())));
-      sse += sb;
-    }
-    return sse;
+    return fit_branches(
+        branches,
+        [&](const UnloadingBranch& b) {
+          const double pb = b.pressure.front();
+          return std::pair{std::pow(pb / p_hi, 1 - m), chi * pb};
+        },
+        kh, per_branch);
   };
   const double lo = std::log(chi_lo), hi = std::log(1e3);
   double kh = 0;
@@ -353,18 +352,23 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
       pj["e0"] = e0;
       pj["kappa"] = f.kappa_hat * (1 + e0);
     }
-    if (!porous_hardening_csv.empty()) {
-      // Log compaction less the porous elastic part, relative to the stage's start.
-      const double pt = f.tensile_limit;
+    // The hardening table in the model's measures: the log compaction less an elastic part
+    // of the Kirchhoff pressure tau (relative to the stage's start), into `file`.
+    const auto table_less = [&](const std::function<double(double)>& elastic_part, const std::filesystem::path& file) {
       std::vector<double> lepl(peak + 1), tau(peak + 1), leps(peak + 1);
       for (std::size_t i = 0; i <= peak; ++i) {
         const double J = 1 - eps[i];
         tau[i] = J * p[i];
         leps[i] = -std::log(J);
-        lepl[i] = leps[i] - f.kappa_hat * std::log(std::max(tau[i] + pt, 1e-300) / (p0 + pt));
+        lepl[i] = leps[i] - elastic_part(tau[i]);
       }
-      pj["hardening_table"] = write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak,
-                                                    points, porous_hardening_csv);
+      return write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak, points, file);
+    };
+    if (!porous_hardening_csv.empty()) {
+      const double pt = f.tensile_limit;
+      pj["hardening_table"] = table_less(
+          [&](double tau) { return f.kappa_hat * std::log(std::max(tau + pt, 1e-300) / (p0 + pt)); },
+          porous_hardening_csv);
       pj["hardening_measures"] = "log_kirchhoff";
     }
     // The law tied to the yield pressure where the branches' peaks identify it.
@@ -389,17 +393,10 @@ nlohmann::json analyse_hydrostatic(const StageRecord& r, int points, const std::
         // ln(1 + 1/chi), relative to the stage's start.
         const auto kh = [&](double tau) { return t.kappa_hat * std::pow(tau / t.reference_pressure, 1 - t.modulus_exponent); };
         const double lnr = std::log(1 + 1 / t.tensile_limit_ratio);
-        std::vector<double> lepl(peak + 1), tau(peak + 1), leps(peak + 1);
-        for (std::size_t i = 0; i <= peak; ++i) {
-          const double J = 1 - eps[i];
-          tau[i] = std::max(J * p[i], p0);
-          leps[i] = -std::log(J);
-          lepl[i] = leps[i] - (kh(tau[i]) - kh(p0)) * lnr;
-        }
         std::filesystem::path tied_csv = porous_hardening_csv;
         tied_csv.replace_filename(porous_hardening_csv.stem().string() + "_tied.csv");
         tj["hardening_table"] =
-            write_hardening_table(running_max(lepl, 0.0), running_max(tau, p0), leps, peak, points, tied_csv);
+            table_less([&](double tau) { return (kh(std::max(tau, p0)) - kh(p0)) * lnr; }, tied_csv);
       }
       pj["tied"] = tj;
     }
