@@ -367,13 +367,12 @@ std::vector<ContinuumCandidate> continuum_candidates(const ContinuumDataset& d) 
     // p_c. Its slope's exponent m stays 1 (kappa constant): paths whose unloadings start
     // within a factor of a few in pressure do not identify it (a calibration through
     // branches from 2 to 100 MPa does, lab/protocols.h).
-    ContinuumCandidate tied = b;
-    tied.name = "tied_elasticity";
-    tied.cause = "the unloading stiffness depends on the pressure the packing was loaded to (its density and "
-                 "contact network), not on the current pressure alone: each unloading branch is a porous law, "
-                 "but its tensile limit follows the yield pressure reached (p_t = chi p_c)";
-    tied.params.push_back({"tensile_limit_ratio", "1", "the porous law's tensile limit over the yield pressure",
-                           1, 1e-2, 1e2, true});
+    ContinuumCandidate tied = extension(
+        "tied_elasticity",
+        "the unloading stiffness depends on the pressure the packing was loaded to (its density and contact "
+        "network), not on the current pressure alone: each unloading branch is a porous law, but its tensile limit "
+        "follows the yield pressure reached (p_t = chi p_c)",
+        {"tensile_limit_ratio", "1", "the porous law's tensile limit over the yield pressure", 1, 1e-2, 1e2, true});
     if (m.porous->tied())
       tied.not_applicable = "the material's elasticity is tied to the yield pressure already";
     else if (std::none_of(d.paths.begin(), d.paths.end(), [](const ContinuumPath& p) {
