@@ -17,8 +17,9 @@ namespace fe2dem {
 namespace {
 
 // Steps of the central differences of the node kernel, relative to the drum's radius (and
-// in radians for the angle): the kernel is piecewise smooth with kinks only at contact
-// onset and at the stick/slip switch, so the derivatives are exact to ~1e-8 elsewhere.
+// in radians for the angle). The kernel is piecewise smooth, with kinks at contact onset
+// and at the stick/slip switch; the differences stay on the branch the node is on, so the
+// derivatives are that branch's (one-sided at a kink) and exact to ~1e-8.
 constexpr double kStep = 1e-8;
 
 // The root of a non-increasing function f(x) -> {value, slope, tolerance} from x0: Newton
@@ -188,7 +189,8 @@ double DrumContact::gap(const Vec3& x, double cv) const {
   return (ra * ra + e * (e - 2 * R)) / (std::hypot(ra, e - R) + R);
 }
 
-std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, double th, bool keep) const {
+std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, double th, bool keep, const Branch* on,
+                                          Branch* seen) const {
   const int v = dim_ - 1;
   const double R = spec_.radius;
   const double ra = x[0] - ca_, rv = x[v] - cv - R;
@@ -204,7 +206,9 @@ std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, dou
     n.tau[0] = n.tau[1] = 0;
     n.f.setZero();
   }
-  if (fn <= 0) return out;
+  const bool contact = on ? on->contact : fn > 0;
+  if (seen) *seen = Branch{contact, false};
+  if (!contact) return out;
   const double na = ra / d, nv = rv / d;
   const double ta = -nv, tv = na;  // the drum's surface direction, counter-clockwise
   double tau[2] = {0, 0};
@@ -215,8 +219,8 @@ std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, dou
     tau[0] = n.taun[0] - n.kt * (ta * dra + tv * drv - R * (th - thn_));
     if (dim_ == 3) tau[1] = n.taun[1] - n.kt * (x[1] - n.xn[1]);
     const double norm = std::hypot(tau[0], tau[1]), cap = spec_.friction * fn;
-    if (norm > cap) {
-      slip = true;
+    slip = on ? on->slip : norm > cap;
+    if (slip && norm > 0) {
       tau[0] *= cap / norm;
       tau[1] *= cap / norm;
     }
@@ -225,6 +229,7 @@ std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, dou
   out[v] = fn * nv + tau[0] * tv;
   if (dim_ == 3) out[1] = tau[1];
   out[3] = -R * tau[0];  // torque on the drum: its lever R n crossed with -(force on the body)
+  if (seen) seen->slip = slip;
   if (keep) {
     n.slip = slip;
     n.tau[0] = tau[0];
@@ -255,19 +260,20 @@ bool DrumContact::evaluate(Vec x, double t) {
   // + M, both non-increasing in the height and the angle; their Jacobian J by central
   // differences of the node kernels; the sum of the normal forces and the nodes in contact.
   struct Sweep {
-    double G[2], J[2][2], fsum, count, ksum;
+    double G[2], J[2][2], fsum, count, ksum, ktsum;
   };
   const auto sweep = [&](double c, double a, bool keep) {
-    double s[9] = {};
+    double s[10] = {};
     const double hv = kStep * R, ha = kStep;
     for (Node& n : nodes_) {
-      const std::array<double, 4> y = kernel(n, n.x, c, a, keep);
+      Branch b;
+      const std::array<double, 4> y = kernel(n, n.x, c, a, keep, nullptr, &b);
+      if (!b.contact) continue;
       const double fn = n.lam - n.kn * gap(n.x, c);
-      if (fn <= 0) continue;
       s[0] -= y[v];
       s[1] += y[3];
-      const std::array<double, 4> yp = kernel(n, n.x, c + hv, a, false), ym = kernel(n, n.x, c - hv, a, false);
-      const std::array<double, 4> zp = kernel(n, n.x, c, a + ha, false), zm = kernel(n, n.x, c, a - ha, false);
+      const std::array<double, 4> yp = kernel(n, n.x, c + hv, a, false, &b), ym = kernel(n, n.x, c - hv, a, false, &b);
+      const std::array<double, 4> zp = kernel(n, n.x, c, a + ha, false, &b), zm = kernel(n, n.x, c, a - ha, false, &b);
       s[2] -= (yp[v] - ym[v]) / (2 * hv);
       s[3] -= (zp[v] - zm[v]) / (2 * ha);
       s[4] += (yp[3] - ym[3]) / (2 * hv);
@@ -275,8 +281,9 @@ bool DrumContact::evaluate(Vec x, double t) {
       s[6] += fn;
       s[7] += 1;
       s[8] += n.kn;
+      s[9] += n.kt;
     }
-    MPI_Allreduce(MPI_IN_PLACE, s, 9, MPI_DOUBLE, MPI_SUM, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, s, 10, MPI_DOUBLE, MPI_SUM, comm_);
     if (spec_.abutments) {  // the same on every rank: added after the sum
       const double fa = abutment_force(c)[0] * width_;
       if (fa > 0) {
@@ -287,13 +294,19 @@ bool DrumContact::evaluate(Vec x, double t) {
         s[8] += abutment_stiffness_ * width_;
       }
     }
-    return Sweep{{s[0] - P, s[1] + M}, {{s[2], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8]};
+    return Sweep{{s[0] - P, s[1] + M}, {{s[2], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8], s[9]};
   };
   // The force is known to 1e-10 of the load, or to what the rounding of the heights allows
   // (the penalties times a few ulps of the coordinates).
   const double ulp = 8 * std::numeric_limits<double>::epsilon() * (std::abs(top_) + std::abs(cv_) + 1e-6 * R);
   const auto force_tol = [&](const Sweep& w) { return 1e-10 * std::max(P, w.fsum) + ulp * w.ksum + 1e-300; };
-  const auto torque_tol = [&](const Sweep& w) { return 1e-10 * R * (spec_.friction * w.fsum + std::abs(M)) + 1e-300; };
+  // The torque likewise, or to what the rounding of the angle a allows (a few ulps of it
+  // times the sticking nodes' k_t R^2: near lift-off, where the caps are small, one ulp
+  // can take a node from stick to slip, and 1e-10 of the load is below that jump).
+  const auto torque_tol = [&](const Sweep& w, double a) {
+    return 1e-10 * R * (spec_.friction * w.fsum + std::abs(M)) +
+           4 * std::numeric_limits<double>::epsilon() * std::abs(a) * w.ktsum * R * R + 1e-300;
+  };
   bool ok = true, inner_ok = true;
   // The angle for a given height (towed or driven drums); only the final one must succeed.
   const auto solve_angle = [&](double c, double a0, bool& ok) {
@@ -301,7 +314,7 @@ bool DrumContact::evaluate(Vec x, double t) {
     return monotone_root(
         [&](double a) {
           const Sweep w = sweep(c, a, false);
-          return std::array<double, 3>{w.G[1], w.J[1][1], torque_tol(w)};
+          return std::array<double, 3>{w.G[1], w.J[1][1], torque_tol(w, a)};
         },
         a0, 1e-6, 0.05, ok);
   };
@@ -370,17 +383,20 @@ void DrumContact::add_jacobian(Mat A) const {
   for (const Node& n0 : nodes_) {
     if (!n0.contact) continue;
     Node n = n0;
+    const Branch b{true, n0.slip};  // the last evaluation's
     rows.push_back(n.row);
     std::array<double, 12> Dx{};
     for (int j = 0; j < d; ++j) {
       Vec3 xp = n.x, xm = n.x;
       xp[j] += hx;
       xm[j] -= hx;
-      const std::array<double, 4> yp = kernel(n, xp, cv_, th_, false), ym = kernel(n, xm, cv_, th_, false);
+      const std::array<double, 4> yp = kernel(n, xp, cv_, th_, false, &b), ym = kernel(n, xm, cv_, th_, false, &b);
       for (int r = 0; r < 4; ++r) Dx[r * 3 + j] = (yp[r] - ym[r]) / (2 * hx);
     }
-    const std::array<double, 4> yp = kernel(n, n.x, cv_ + hv, th_, false), ym = kernel(n, n.x, cv_ - hv, th_, false);
-    const std::array<double, 4> zp = kernel(n, n.x, cv_, th_ + ha, false), zm = kernel(n, n.x, cv_, th_ - ha, false);
+    const std::array<double, 4> yp = kernel(n, n.x, cv_ + hv, th_, false, &b),
+                                ym = kernel(n, n.x, cv_ - hv, th_, false, &b);
+    const std::array<double, 4> zp = kernel(n, n.x, cv_, th_ + ha, false, &b),
+                                zm = kernel(n, n.x, cv_, th_ - ha, false, &b);
     for (int r = 0; r < 4; ++r) {
       dq.push_back((yp[r] - ym[r]) / (2 * hv));
       dq.push_back((zp[r] - zm[r]) / (2 * ha));

@@ -115,11 +115,18 @@ class DrumContact {
     double tau[2] = {0, 0}, gap = 0, fn = 0;
     bool contact = false, slip = false;
   };
+  /// A node's branch of the contact law: in contact or not, sticking or slipping.
+  struct Branch {
+    bool contact = false, slip = false;
+  };
   /// The node kernel: the force on the body (dim values) and the torque on the drum about
   /// its axis (last entry) for a node at position x, drum at ca_ with its lowest point at
-  /// height cv and angle th; fills the
-  /// node's trial tangential traction, gap and flags when `keep` is set.
-  std::array<double, 4> kernel(Node& n, const Vec3& x, double cv, double th, bool keep) const;
+  /// height cv and angle th; fills the node's trial tangential traction, gap and flags when
+  /// `keep` is set. With `on`, the node stays on that branch wherever x, cv and th put it
+  /// (for derivatives: at a kink a central difference would average two branches, and
+  /// Newton then converges linearly, as it did at the drum's turns); `seen` gets the branch.
+  std::array<double, 4> kernel(Node& n, const Vec3& x, double cv, double th, bool keep, const Branch* on = nullptr,
+                               Branch* seen = nullptr) const;
   /// The gap between a node at x and the drum with its lowest point at height cv.
   double gap(const Vec3& x, double cv) const;
   /// Height and angle prescribed at time t (where they are not unknowns).

@@ -63,10 +63,8 @@ PassRecorder::PassRecorder(const MacroDeck& deck, const Solid& solid, const std:
                                "sigma_vertical_Pa", "sigma_lateral_Pa"});
 }
 
-double PassRecorder::next_end(double t) const {
-  for (double e : ends_)
-    if (e > t * (1 + 1e-12) + 1e-300) return e;
-  return std::numeric_limits<double>::infinity();
+double PassRecorder::next_end() const {
+  return std::size_t(done_) < ends_.size() ? ends_[std::size_t(done_)] : std::numeric_limits<double>::infinity();
 }
 
 void PassRecorder::step(const DrumContact::Measures& m, double dt) {

@@ -31,8 +31,10 @@ class PassRecorder {
   /// For a deck whose drum follows a path of passes; files in `dir` (rank 0).
   PassRecorder(const MacroDeck& deck, const Solid& solid, const std::filesystem::path& dir, MPI_Comm comm);
 
-  /// The end of the first pass after t (+inf after the last), for the step control to land on.
-  double next_end(double t) const;
+  /// The end of the first pass not yet recorded (+inf after the last), for the step control
+  /// to land on. (Not "the first end after t": a step that ends within the step control's
+  /// tolerance short of an end records the pass, and must not land on that end again.)
+  double next_end() const;
   /// An accepted step of length dt: the drum's measures at its end accumulate into the pass.
   void step(const DrumContact::Measures& m, double dt);
   /// At t, the end of pass `pass` (1-based): the layer and the surface now (collective).

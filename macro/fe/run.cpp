@@ -550,7 +550,7 @@ void MacroJob::run_steps() {
   while (t_ < sc.end_time - eps_t_) {
     double dt_try = std::min(dt_, sc.end_time - t_);
     if (sc.output_interval > 0 && t_ + dt_try > next_output_ + eps_t_) dt_try = next_output_ - t_;
-    const double pass_end = passes_ ? passes_->next_end(t_) : INFINITY;
+    const double pass_end = passes_ ? passes_->next_end() : INFINITY;
     if (t_ + dt_try > pass_end + eps_t_) dt_try = pass_end - t_;  // land on the pass's end
     int attempt = 0;
     const Solid::StepResult r = step(dt_try, attempt);

@@ -146,6 +146,9 @@ void Solid::configure_solver(const std::string& options) {
   // -snes_atol, -snes_rtol, ... in the options override them.
   FE2DEM_PETSC(SNESSetTolerances(snes_, 1e-13 * force_scale_, 1e-10, 1e-14, max_iterations_, -1));
   FE2DEM_PETSC(SNESSetConvergenceTest(snes_, converged, this, nullptr));
+  // A Jacobian that form_jacobian could not evaluate stops the solve (PETSc checks only on
+  // request, and the linear solve would otherwise go on with a matrix never assembled).
+  FE2DEM_PETSC(SNESSetCheckJacobianDomainError(snes_, PETSC_TRUE));
   // Our defaults first, so that the deck's and the command line's options override them.
   FE2DEM_PETSC(PetscOptionsInsertString(nullptr, (defaults + options).c_str()));
   FE2DEM_PETSC(SNESSetFromOptions(snes_));
@@ -345,9 +348,10 @@ Solid::StepResult Solid::solve(double t, double dt, bool matrix_free) {
     FE2DEM_PETSC(SNESGetConvergedReason(snes_, &reason));
     r.converged = reason > 0;
     r.reason = SNESConvergedReasons[reason];
-    if (reason == SNES_DIVERGED_FUNCTION_DOMAIN && !integrator_->last_error().empty())
+    const bool domain = reason == SNES_DIVERGED_FUNCTION_DOMAIN || reason == SNES_DIVERGED_JACOBIAN_DOMAIN;
+    if (domain && !integrator_->last_error().empty())
       r.reason += " (" + integrator_->last_error() + ")";
-    else if (reason == SNES_DIVERGED_FUNCTION_DOMAIN && drum_ && !drum_->last_error().empty())
+    else if (domain && drum_ && !drum_->last_error().empty())
       r.reason += " (" + drum_->last_error() + ")";
     integrator_->clear_error();
     PetscInt its, nh;

@@ -170,6 +170,42 @@ TEST(Drum, RollingOverAnElasticLayer) {
   EXPECT_LT(std::abs(s["final"]["p_Pa"].get<double>()), 1e-6 * 3e4);  // 3e4 Pa under the drum
 }
 
+// There and back over the elastic layer (30 mm each way), then lifted. At the turn every
+// node stands still against the drum, and an edge node that slipped forwards sits exactly
+// at its Coulomb cap: with derivatives that averaged stick and slip across that kink,
+// Newton converged linearly (ratio 0.83-0.91, with the finite-difference Jacobian too) and
+// the step failed down to dt_min; near lift-off the towed drum's torque equation asked for
+// less than one ulp of its angle and its equilibrium was "not found". The output interval
+// ends a step 0.9 of the step control's tolerance short of the first pass's end: that pass
+// is recorded there, once (it was recorded again on a step of 1.4e-13, and every later row
+// shifted). The two passes of an elastic layer sink the drum alike, and the layer is
+// unstressed once the drum has left.
+TEST(Drum, BackAndForthOverAnElasticLayer) {
+  const fs::path d = test::scratch("drum_back_and_forth");
+  MacroRunOptions opt;
+  opt.out = d / "out";
+  const double end_time = 0.16, first_end = 0.08, shortfall = 0.9e-12 * end_time;
+  std::ostringstream interval;
+  interval.precision(17);
+  interval << "steps.output_interval=" << first_end - shortfall;
+  const nlohmann::json s = run_macro(
+      load_macro_deck(kRoller, {"drum.path.to=0.13", "steps.end_time=0.16", interval.str()}), opt, PETSC_COMM_WORLD);
+  const CsvTable pass = CsvTable::read((d / "out/passes.csv").string());
+  ASSERT_EQ(pass.rows().size(), 2u);
+  const auto pcol = [&](std::size_t r, const char* k) { return std::stod(pass.cell(pass.rows()[r], pass.column(k))); };
+  EXPECT_NEAR(pcol(0, "time"), first_end, 1e-12);
+  EXPECT_NEAR(pcol(1, "time"), 0.11, 1e-12);
+  const double sink = pcol(0, "max_sinkage_m");
+  EXPECT_GT(sink, 0.2e-3);                                              // measured 0.293 mm
+  EXPECT_NEAR(pcol(1, "max_sinkage_m"), sink, 1e-3 * sink);             // measured 5e-5
+  // The first pass's work is the landing's, stored in the layer; rolling on, the drum does
+  // none (measured 3e-5 of it).
+  EXPECT_LT(std::abs(pcol(1, "drum_work_J_per_m")), 1e-3 * pcol(0, "drum_work_J_per_m"));
+  EXPECT_EQ(s["passes"].size(), 2u);
+  EXPECT_EQ(s["final"]["drum"]["nodes_in_contact"].get<long>(), 0);
+  EXPECT_LT(std::abs(s["final"]["p_Pa"].get<double>()), 1e-6 * 3e4);  // 3e4 Pa under the drum
+}
+
 // A vibrating drum (an exciter's force on top of the line load, quasi-static) over the
 // elastic layer: force control holds the oscillating load at every step, and the sinkage
 // follows the load as an elastic layer's does - rising with it, and the plain drum's steady
