@@ -50,10 +50,14 @@ int calibrate(const std::vector<std::string>& args) {
   const CalibrationSpec spec = read_calibration(j.input, j.overrides);
   const auto jo = j.options.find("--jobs");
   const int jobs = job_count(jo == j.options.end() ? nullptr : &jo->second, spec.jobs, "calibrate");
-  std::vector<SweepCase> all = spec.hydrostatic;
+  // The first probe of each seed first (the others may read its sample), the short probes last.
+  std::vector<SweepCase> all;
+  if (!spec.yield_probes.empty()) all = spec.yield_probes.front();
+  all.insert(all.end(), spec.hydrostatic.begin(), spec.hydrostatic.end());
   for (const auto& [name, cases] : spec.further_hydrostatic) all.insert(all.end(), cases.begin(), cases.end());
   for (const auto& row : spec.triaxial) all.insert(all.end(), row.begin(), row.end());
-  for (const auto& row : spec.yield_probes) all.insert(all.end(), row.begin(), row.end());
+  for (std::size_t i = 1; i < spec.yield_probes.size(); ++i)
+    all.insert(all.end(), spec.yield_probes[i].begin(), spec.yield_probes[i].end());
   validate_cases(all, "dem", "calibrate " + j.input);
   OutputDir dir(j.out);
   if (!j.quiet)
@@ -96,9 +100,11 @@ int calibrate(const std::vector<std::string>& args) {
 
   // Provenance: the runs, their seeds, sizes and overrides.
   nlohmann::json prov = nlohmann::json::array();
-  for (std::size_t k = 0; k < all.size(); ++k)
+  for (std::size_t k = 0; k < all.size(); ++k) {
     prov.push_back({{"name", all[k].name}, {"deck", all[k].deck}, {"overrides", all[k].overrides},
                     {"parameters", all[k].parameters}, {"elapsed_s", runs[k].seconds}});
+    if (!all[k].after.empty()) prov.back()["sample_of"] = all[k].after;
+  }
   const int n_particles = cr.hydrostatic.front().value("n_particles", 0);
 
   // The material files: the material map, its provenance in comments; one per hydrostatic test.

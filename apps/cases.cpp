@@ -62,20 +62,55 @@ std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::s
   const auto t0 = clock::now();
   std::map<pid_t, std::pair<std::size_t, clock::time_point>> running;
   std::vector<CaseRun> out(n);
-  std::size_t next = 0, done = 0;
+  // A case that waits for another: that case's index. The first case in order that is
+  // ready starts next; one whose `after` failed does not run (status -1, as not run).
+  std::vector<std::ptrdiff_t> after(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (cases[k].after.empty()) continue;
+    for (std::size_t j = 0; j < n; ++j)
+      if (cases[j].name == cases[k].after) after[k] = std::ptrdiff_t(j);
+    FE2DEM_CHECK(after[k] >= 0 && std::size_t(after[k]) != k,
+                 "case '" << cases[k].name << "' waits for '" << cases[k].after << "', which is not another case here");
+  }
+  std::vector<char> started(n, 0), finished(n, 0);
+  const std::string cases_dir = dir.path("cases").string();
+  std::size_t done = 0;
   while (done < n) {
-    if (next < n && static_cast<int>(running.size()) < jobs) {
-      const SweepCase& c = cases[next];
+    std::ptrdiff_t ready = -1;
+    if (static_cast<int>(running.size()) < jobs)
+      for (std::size_t k = 0; k < n && ready < 0; ++k) {
+        if (started[k]) continue;
+        const std::ptrdiff_t a = after[k];
+        if (a >= 0 && finished[a] && out[a].status != 0) {  // its input failed: not run
+          started[k] = finished[k] = 1;
+          ++done;
+          if (!tag.empty())
+            std::printf("[%s] %s not run: '%s' failed\n", tag.c_str(), cases[k].name.c_str(),
+                        cases[k].after.c_str());
+          continue;
+        }
+        if (a < 0 || finished[a]) ready = std::ptrdiff_t(k);
+      }
+    if (ready >= 0) {
+      const std::size_t k = std::size_t(ready);
+      const SweepCase& c = cases[k];
       std::vector<std::string> argv = {exe, c.command.empty() ? command : c.command, c.deck, "--out",
                                        dir.path("cases/" + c.name).string(), "--quiet"};
-      for (const std::string& o : c.overrides) {
+      std::vector<std::string> sets = c.overrides;
+      for (std::string o : c.late_overrides) {
+        for (std::size_t at; (at = o.find("{cases}")) != std::string::npos;) o.replace(at, 7, cases_dir);
+        sets.push_back(o);
+      }
+      for (const std::string& o : sets) {
         argv.push_back("--set");
         argv.push_back(o);
       }
-      running[spawn(argv, dir.path("cases/" + c.name + ".log"))] = {next, clock::now()};
-      ++next;
+      running[spawn(argv, dir.path("cases/" + c.name + ".log"))] = {k, clock::now()};
+      started[k] = 1;
       continue;
     }
+    if (done == n) break;
+    FE2DEM_CHECK(!running.empty(), "the cases wait for each other in a circle");
     int st = 0;
     const pid_t pid = waitpid(-1, &st, 0);
     FE2DEM_CHECK(pid > 0, "waiting for the child runs failed");
@@ -85,6 +120,7 @@ std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::s
     out[k].seconds = seconds_since(it->second.second);
     out[k].status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
     running.erase(it);
+    finished[k] = 1;
     ++done;
     if (!tag.empty()) {
       const double el = seconds_since(t0);

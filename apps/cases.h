@@ -17,9 +17,10 @@ struct CaseRun {
 };
 
 /// Runs `fe2dem COMMAND DECK --out DIR/cases/NAME --quiet --set ...` for every case (its own
-/// command where it names one), `jobs`
-/// at a time, each logging to DIR/cases/NAME.log; prints a progress line per finished case
-/// prefixed by `[tag]` unless `tag` is empty.
+/// command where it names one; its overrides, then its late overrides), `jobs` at a time,
+/// each logging to DIR/cases/NAME.log; the first case in order whose `after` has succeeded
+/// starts next, and a case whose `after` failed is not run (status -1). Prints a progress
+/// line per finished case prefixed by `[tag]` unless `tag` is empty.
 std::vector<CaseRun> run_cases(const std::vector<SweepCase>& cases, const std::string& command,
                                const OutputDir& dir, int jobs, const std::string& tag);
 

@@ -164,9 +164,11 @@ nlohmann::json run_probe(const ProbeDeck& deck, const std::filesystem::path& out
   if (deck.rve) {
     const RveSpec& spec = *deck.rve;
     prepared_here = !spec.sample;
-    System sample = prepare_rve_sample(spec, log);
-    // A sample prepared here is kept, usable as `sample:` of later runs (as FE2 keeps it).
-    if (prepared_here) save_checkpoint(out.path("rve_sample.h5").string(), sample, RunPosition{});
+    // A sample prepared here is kept as read, usable as `sample:` of later runs: a probe
+    // of it repeats this one's bit for bit.
+    System as_read;
+    System sample = prepare_rve_sample(spec, log, prepared_here ? &as_read : nullptr);
+    if (prepared_here) save_checkpoint(out.path("rve_sample.h5").string(), as_read, RunPosition{});
     point = std::make_unique<DemRve>(std::move(sample), spec.settings);
   } else {
     point = deck.material->make_prototypes(MPI_COMM_SELF, log).front()->clone();

@@ -80,7 +80,7 @@ RveSpec variant_spec(const RveSpec& spec, int k) {
   return v;
 }
 
-System prepare_rve_sample(const RveSpec& spec, std::ostream* log) {
+System prepare_rve_sample(const RveSpec& spec, std::ostream* log, System* as_read) {
   Deck d = load_deck(spec.deck, spec.deck_overrides, spec.deck_settings);
   FE2DEM_CHECK(d.system.cell, spec.deck << ": an RVE sample needs a periodic boundary");
   std::string source = spec.sample ? *spec.sample : spec.deck;
@@ -96,6 +96,7 @@ System prepare_rve_sample(const RveSpec& spec, std::ostream* log) {
     adopt_sample(prep.system, d.system);
     source = "prepared from " + spec.deck;
   }
+  if (as_read) *as_read = d.system;
   d.system.initialize();
   if (log)
     *log << "[rve] sample " << source << ": " << d.system.particles.size() << " particles, volume fraction "

@@ -36,7 +36,11 @@ RveSpec read_rve_spec(InputMap& m, const std::filesystem::path& deck_dir, double
 
 /// The prepared sample as an initialised system: read from spec.sample, or made by
 /// running spec.deck in memory (its final state is the sample). Progress to `log`.
-System prepare_rve_sample(const RveSpec& spec, std::ostream* log);
+/// `as_read`, when given, gets the sample before it is initialised: the state to save for a
+/// later run's `sample:`. (Initialising evaluates the contacts once, which moves their
+/// tangential springs on by a time step; an initialised state saved and initialised again
+/// is not the same sample, and the packing's response then departs from this run's.)
+System prepare_rve_sample(const RveSpec& spec, std::ostream* log, System* as_read = nullptr);
 
 /// The spec of variant k: spec itself for k = 0, the deck re-seeded (its seed + k) else.
 RveSpec variant_spec(const RveSpec& spec, int k);

@@ -286,11 +286,23 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
       spec.triaxial.back().push_back(
           make("triaxial_" + folder_safe(c) + "_seed" + folder_safe(s), tdeck, tset, s, c));
   }
+  // Probes of a DEM RVE share their seed's sample: the first target's probe prepares it and
+  // keeps it as read (rve_sample.h5), the others read it (a probe of a kept sample repeats
+  // the one that prepared it bit for bit), so each seed's sample is prepared once.
+  bool share_sample = false;
+  if (!ydeck.empty()) {
+    InputMap pm = InputMap::load(ydeck, yset);
+    if (auto r = pm.optional_map("rve")) share_sample = !r->has("sample");
+  }
   for (std::size_t i = 0; i < spec.yield_targets.size(); ++i) {
     spec.yield_probes.emplace_back();
     for (const std::string& sd : spec.seeds) {
       SweepCase c;
       c.name = "yield_" + std::to_string(i + 1) + "_seed" + folder_safe(sd);
+      if (share_sample && i > 0) {
+        c.after = "yield_1_seed" + folder_safe(sd);
+        c.late_overrides.push_back("rve.sample={cases}/" + c.after + "/rve_sample.h5");
+      }
       c.deck = ydeck;
       c.command = "probe";
       c.overrides = yset;

@@ -19,6 +19,11 @@ struct SweepCase {
   std::vector<std::string> overrides;  ///< KEY=VALUE for --set
   nlohmann::json parameters;           ///< label -> value (the grid point)
   std::string command;                 ///< the subcommand, when not the runner's (dem, macro, probe)
+  std::string after;                   ///< a case that must succeed before this one starts ("": none)
+  /// Overrides added when the case starts, after `after` has finished (not when the decks are
+  /// checked beforehand: they may name what `after` writes); "{cases}" stands for the folder
+  /// of the runs' outputs.
+  std::vector<std::string> late_overrides;
 };
 
 struct SweepSpec {

@@ -220,5 +220,36 @@ TEST(Probe, ADeckWithTwoPointsOrAnRveCheckOnAMaterialIsRefused) {
   refused("material: {model: elastic, E: 1.0e7, nu: 0.25}\npath: [{kind: shear, strain: 0.1, steps: 1}]\n", "path[0].kind");
 }
 
+// A probe of a DEM RVE keeps the sample it prepared (rve_sample.h5) as it read it, before
+// initialising it, so that a probe given that file as `sample:` repeats the first bit for
+// bit (fe2dem calibrate runs every target but the first from its seed's kept sample). The
+// initialised state, which was kept before, carries one more evaluation of the contacts
+// (their tangential springs moved on by a step), and the packing's response departed:
+// 2e-5 of p at the first record, 4 % of the axial strain at the last (500 particles).
+TEST(Probe, AKeptRveSampleRepeatsTheProbeThatPreparedIt) {
+  const fs::path d = scratch("kept_sample");
+  const std::string deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/probe_yield.yaml";
+  const std::vector<std::string> small = {
+      "rve.set=[\"sample.generate.seed=1\",\"sample.generate.count=100\",\"boundary.periodic.box=[0.05,0.05,0.05]\","
+      "\"stages[0].duration=1\",\"stages[1].duration=0.5\",\"stages[2].duration=0.5\",\"stages[3].duration=1\","
+      "\"stages[4].duration=1\"]",
+      "rve.inertial_number=0.1", "rve.hold.max_steps=1000", "path[0].pressure=9.0e5", "path[0].steps=1",
+      "path[1].pressure=7.0e5", "path[2].steps=2"};
+  const nlohmann::json first = run_probe(load_probe_deck(deck, small), d / "first", nullptr);
+  ASSERT_TRUE(fs::exists(d / "first/rve_sample.h5"));
+  std::vector<std::string> again = small;
+  again.push_back("rve.sample=" + (d / "first/rve_sample.h5").string());
+  const nlohmann::json second = run_probe(load_probe_deck(deck, again), d / "second", nullptr);
+  EXPECT_TRUE(first["sample_prepared_here"].get<bool>());
+  EXPECT_FALSE(second["sample_prepared_here"].get<bool>());
+  const auto slurp = [](const fs::path& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string a = slurp(d / "first/probe.csv"), b = slurp(d / "second/probe.csv");
+  EXPECT_GT(a.size(), 500u);  // a header and 5 records
+  EXPECT_EQ(a, b);
+}
+
 }  // namespace
 }  // namespace fe2dem

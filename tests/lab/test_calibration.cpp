@@ -193,11 +193,12 @@ TEST(Calibration, YieldProbesGiveTheMaterialItsBetaKAndFlow) {
 
 // A calibration file with two named hydrostatic tests and yield probes: the cases' names and
 // overrides (the seed put into `seed_override`, each target into the probe segment's p and
-// q), and the errors of a repeated name and of a seed override without {seed}.
+// q; every target but the first reads its seed's sample from the first's run), and the errors of a repeated name and of a seed override without {seed}.
 TEST(Calibration, AFileWithTwoHydrostaticTestsAndYieldProbesMakesTheirRuns) {
   const fs::path d = scratch("file");
   fs::create_directories(d);
-  for (const char* f : {"h.yaml", "hp.yaml", "t.yaml", "probe.yaml"}) std::ofstream(d / f) << "# deck\n";
+  for (const char* f : {"h.yaml", "hp.yaml", "t.yaml"}) std::ofstream(d / f) << "# deck\n";
+  std::ofstream(d / "probe.yaml") << "rve: {deck: h.yaml}\n";  // a DEM RVE's probe: its seeds' samples are shared
   const std::string head = "hydrostatic:\n  - {name: walls, deck: h.yaml}\n  - {name: periodic, deck: hp.yaml, set: [a=1]}\n"
                            "triaxial: {deck: t.yaml, confinement_keys: [c], confinements: [1, 2]}\n"
                            "seeds: {key: seed, values: [4, 5]}\nset: [n=3]\n";
@@ -216,6 +217,10 @@ TEST(Calibration, AFileWithTwoHydrostaticTestsAndYieldProbesMakesTheirRuns) {
   EXPECT_EQ(y.name, "yield_2_seed5");
   EXPECT_EQ(y.command, "probe");
   EXPECT_EQ(y.overrides, (std::vector<std::string>{"rve.set[0]=s=5", "path[2].p=1500000", "path[2].q=-500000"}));
+  // It reads the sample its seed's first probe prepared and kept.
+  EXPECT_EQ(y.after, "yield_1_seed5");
+  EXPECT_EQ(y.late_overrides, (std::vector<std::string>{"rve.sample={cases}/yield_1_seed5/rve_sample.h5"}));
+  EXPECT_TRUE(spec.yield_probes[0][1].after.empty());
   const auto refused = [&](const std::string& text, const std::string& needle) {
     std::ofstream(d / "bad.yaml") << text;
     try {
