@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "coupling/dem_rve_material.h"
 
+#include "base/error.h"
 #include "micro/io/checkpoint.h"
 
 namespace fe2dem {
 
 Prototypes DemRveMaterial::make_prototypes(MPI_Comm comm, std::ostream* log) const {
-  std::vector<System> samples = prepare_rve_samples(spec_, comm, log);
+  as_read_.clear();
+  std::vector<System> samples = prepare_rve_samples(spec_, comm, log, &as_read_);
   Prototypes p;
   for (System& s : samples) p.push_back(std::make_unique<DemRve>(std::move(s), spec_.settings));
   return p;
@@ -14,10 +16,11 @@ Prototypes DemRveMaterial::make_prototypes(MPI_Comm comm, std::ostream* log) con
 
 void DemRveMaterial::write_outputs(const Prototypes& p, const std::filesystem::path& dir) const {
   if (spec_.sample) return;
+  FE2DEM_CHECK(as_read_.size() == p.size(), "dem_rve: the samples as read are not those of these prototypes");
   for (std::size_t k = 0; k < p.size(); ++k)
     save_checkpoint((dir / (k == 0 ? std::string("rve_sample.h5") : "rve_sample_" + std::to_string(k) + ".h5"))
                         .string(),
-                    dynamic_cast<const DemRve&>(*p[k]).committed_system(), RunPosition{});
+                    as_read_[k], RunPosition{});
 }
 
 nlohmann::json DemRveMaterial::counters(MPI_Comm comm) const {

@@ -13,8 +13,8 @@ class DemRveMaterial final : public MaterialModel {
   std::string name() const override { return "dem_rve"; }
   /// The samples of every variant, prepared per rank in scratch folders and broadcast.
   Prototypes make_prototypes(MPI_Comm comm, std::ostream* log) const override;
-  /// Samples prepared for the run are kept (rve_sample.h5, rve_sample_1.h5, ...), usable as
-  /// `sample:` of later runs.
+  /// Samples prepared for the run are kept as read (rve_sample.h5, rve_sample_1.h5, ...),
+  /// usable as `sample:` of later runs: a run of the kept sample repeats this one.
   void write_outputs(const Prototypes& p, const std::filesystem::path& dir) const override;
   /// "rve": particles, variants, tangent and the trials that did not settle (all ranks).
   nlohmann::json summary(const Prototypes& p, MPI_Comm comm) const override;
@@ -26,6 +26,7 @@ class DemRveMaterial final : public MaterialModel {
 
  private:
   RveSpec spec_;
+  mutable std::vector<System> as_read_;  ///< make_prototypes' samples before initialising, to keep
 };
 
 /// Adds `dem_rve` to the registry.

@@ -104,7 +104,8 @@ System prepare_rve_sample(const RveSpec& spec, std::ostream* log, System* as_rea
   return std::move(d.system);
 }
 
-std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log) {
+std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log,
+                                        std::vector<System>* as_read) {
   int rank, size;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -115,10 +116,11 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std:
     std::vector<double> packed;
     std::optional<System> mine;
     std::string error;
+    System read;
     if (rank == owner) {
       try {
-        mine = prepare_rve_sample(vk, rank == 0 ? log : nullptr);
-        pack_system(*mine, packed);
+        mine = prepare_rve_sample(vk, rank == 0 ? log : nullptr, &read);
+        pack_system(read, packed);
       } catch (const std::exception& e) {
         error = e.what();
       }
@@ -135,8 +137,11 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std:
       Deck d = load_deck(vk.deck, vk.deck_overrides, vk.deck_settings);
       const double* end = unpack_system(packed.data(), packed.data() + packed.size(), d.system);
       FE2DEM_CHECK(end == packed.data() + packed.size(), "RVE sample " << k << ": packed state mismatch");
+      read = d.system;
+      d.system.initialize();
       mine = std::move(d.system);
     }
+    if (as_read) as_read->push_back(std::move(read));
     samples.push_back(std::move(*mine));
   }
   return samples;

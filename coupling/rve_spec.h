@@ -46,8 +46,10 @@ System prepare_rve_sample(const RveSpec& spec, std::ostream* log, System* as_rea
 RveSpec variant_spec(const RveSpec& spec, int k);
 
 /// The prepared samples of every variant, on every rank of `comm`: variant k is prepared
-/// (or read, for a given sample) by rank k mod size and broadcast packed, so that the
-/// ranks need no shared file system.
-std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log);
+/// (or read, for a given sample) by rank k mod size and broadcast packed as read, so that
+/// the ranks need no shared file system; every rank initialises it. `as_read`, when given,
+/// gets them before that (what a later run's `sample:` is to read).
+std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std::ostream* log,
+                                        std::vector<System>* as_read = nullptr);
 
 }  // namespace fe2dem

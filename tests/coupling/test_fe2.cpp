@@ -338,5 +338,29 @@ TEST(Fe2, RestartFromACheckpointContinuesIdentically) {
   EXPECT_EQ(a.number(a.rows()[2], lin, -1, 2), 0.0) << "step 2 did not run the DEM";
 }
 
+// A run that prepares its RVE sample keeps it as read (rve_sample.h5, before it is
+// initialised), and a run given that file as `sample:` repeats the first bit for bit. The
+// initialised state, which was kept before, carries one more evaluation of the contacts
+// (their tangential springs moved on by a step), and the rerun's curve departed from the
+// first's at the first record.
+TEST(Fe2, AKeptRveSampleRepeatsTheRunThatPreparedIt) {
+  const std::string deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/examples/fe2_one_element.yaml";
+  std::vector<std::string> sets = {"material.set=[\"sample.generate.count=100\",\"boundary.periodic.box=[0.032,0.032,0.032]\"]",
+                                   "steps.end_time=0.1", "material.hold.max_steps=3000"};
+  MacroRunOptions first;
+  first.out = test::scratch("fe2_kept_first");
+  run_macro(load_macro_deck(deck, sets), first, PETSC_COMM_WORLD);
+  ASSERT_TRUE(std::filesystem::exists(first.out / "rve_sample.h5"));
+  sets.push_back("material.sample=" + (first.out / "rve_sample.h5").string());
+  MacroRunOptions again;
+  again.out = test::scratch("fe2_kept_again");
+  run_macro(load_macro_deck(deck, sets), again, PETSC_COMM_WORLD);
+  const CsvTable a = CsvTable::read((first.out / "curve.csv").string());
+  const CsvTable b = CsvTable::read((again.out / "curve.csv").string());
+  ASSERT_EQ(a.rows().size(), 3u);
+  ASSERT_EQ(b.rows().size(), 3u);
+  for (std::size_t i = 0; i < a.rows().size(); ++i) EXPECT_EQ(a.rows()[i].cells, b.rows()[i].cells) << "row " << i;
+}
+
 }  // namespace
 }  // namespace fe2dem
