@@ -294,13 +294,16 @@ CalibrationSpec read_calibration(const std::string& file, const std::vector<std:
     InputMap pm = InputMap::load(ydeck, yset);
     if (auto r = pm.optional_map("rve")) share_sample = !r->has("sample");
   }
+  const auto probe_name = [](std::size_t i, const std::string& seed) {
+    return "yield_" + std::to_string(i + 1) + "_seed" + folder_safe(seed);
+  };
   for (std::size_t i = 0; i < spec.yield_targets.size(); ++i) {
     spec.yield_probes.emplace_back();
     for (const std::string& sd : spec.seeds) {
       SweepCase c;
-      c.name = "yield_" + std::to_string(i + 1) + "_seed" + folder_safe(sd);
+      c.name = probe_name(i, sd);
       if (share_sample && i > 0) {
-        c.after = "yield_1_seed" + folder_safe(sd);
+        c.after = probe_name(0, sd);
         c.late_overrides.push_back("rve.sample={cases}/" + c.after + "/rve_sample.h5");
       }
       c.deck = ydeck;
