@@ -137,7 +137,7 @@ std::vector<System> prepare_rve_samples(const RveSpec& spec, MPI_Comm comm, std:
       Deck d = load_deck(vk.deck, vk.deck_overrides, vk.deck_settings);
       const double* end = unpack_system(packed.data(), packed.data() + packed.size(), d.system);
       FE2DEM_CHECK(end == packed.data() + packed.size(), "RVE sample " << k << ": packed state mismatch");
-      read = d.system;
+      if (as_read) read = d.system;
       d.system.initialize();
       mine = std::move(d.system);
     }

@@ -13,6 +13,7 @@
 #include "base/csv_table.h"
 #include "base/error.h"
 #include "coupling/probe.h"
+#include "tests/macro/fe/macro_helpers.h"
 
 namespace fe2dem {
 namespace {
@@ -242,11 +243,7 @@ TEST(Probe, AKeptRveSampleRepeatsTheProbeThatPreparedIt) {
   const nlohmann::json second = run_probe(load_probe_deck(deck, again), d / "second", nullptr);
   EXPECT_TRUE(first["sample_prepared_here"].get<bool>());
   EXPECT_FALSE(second["sample_prepared_here"].get<bool>());
-  const auto slurp = [](const fs::path& f) {
-    std::ifstream in(f);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string a = slurp(d / "first/probe.csv"), b = slurp(d / "second/probe.csv");
+  const std::string a = test::slurp(d / "first/probe.csv"), b = test::slurp(d / "second/probe.csv");
   EXPECT_GT(a.size(), 500u);  // a header and 5 records
   EXPECT_EQ(a, b);
 }

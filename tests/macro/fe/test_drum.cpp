@@ -17,6 +17,7 @@
 
 #include "base/csv_table.h"
 #include "base/error.h"
+#include "base/format.h"
 #include "base/hdf5_file.h"
 #include "macro/fe/deck.h"
 #include "macro/fe/run.h"
@@ -185,11 +186,10 @@ TEST(Drum, BackAndForthOverAnElasticLayer) {
   MacroRunOptions opt;
   opt.out = d / "out";
   const double end_time = 0.16, first_end = 0.08, shortfall = 0.9e-12 * end_time;
-  std::ostringstream interval;
-  interval.precision(17);
-  interval << "steps.output_interval=" << first_end - shortfall;
-  const nlohmann::json s = run_macro(
-      load_macro_deck(kRoller, {"drum.path.to=0.13", "steps.end_time=0.16", interval.str()}), opt, PETSC_COMM_WORLD);
+  const nlohmann::json s = run_macro(load_macro_deck(kRoller, {"drum.path.to=0.13", "steps.end_time=0.16",
+                                                               "steps.output_interval=" +
+                                                                   format_number(first_end - shortfall, 17)}),
+                                     opt, PETSC_COMM_WORLD);
   const CsvTable pass = CsvTable::read((d / "out/passes.csv").string());
   ASSERT_EQ(pass.rows().size(), 2u);
   const auto pcol = [&](std::size_t r, const char* k) { return std::stod(pass.cell(pass.rows()[r], pass.column(k))); };
