@@ -21,6 +21,7 @@ add_executable(fe2dem_tests
   macro/material/test_cam_clay_tied.cpp
   macro/material/test_cam_clay_subloading.cpp
   macro/fe/test_solid.cpp
+  macro/fe/test_fbar.cpp
   macro/fe/test_drum.cpp
   macro/fe/test_ranks.cpp
   macro/fe/test_run.cpp

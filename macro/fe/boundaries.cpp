@@ -83,12 +83,13 @@ std::vector<char> select_nodes(const BoundarySpec& s, const MacroDeck& deck, con
     if (count == 0)
       FE2DEM_FAIL(deck.file << ": boundary '" << s.name << "': face_set " << s.face_set
                             << " has no faces in " << deck.mesh.file);
-  } else {
-    const VertexCoordinates coords(mesh.dm());
-    for (PetscInt v = vstart; v < vend; ++v) {
-      const PetscScalar* xv = coords(v);
+  }
+  const VertexCoordinates coords(mesh.dm());
+  for (PetscInt v = vstart; v < vend; ++v) {
+    const PetscScalar* xv = coords(v);
+    bool hit = on[v - vstart];
+    if (s.face_set < 0) {
       const double x = xv[s.axis];
-      bool hit = false;
       switch (s.side) {
         case BoundarySpec::Side::Min: hit = std::abs(x - lo[s.axis]) < tol; break;
         case BoundarySpec::Side::Max: hit = std::abs(x - hi[s.axis]) < tol; break;
@@ -97,11 +98,11 @@ std::vector<char> select_nodes(const BoundarySpec& s, const MacroDeck& deck, con
           break;
         case BoundarySpec::Side::At: hit = std::abs(x - s.at) < tol; break;
       }
-      for (int i = 0; i < dim_; ++i)
-        if (s.within[i] && (xv[i] < (*s.within[i])[0] - tol || xv[i] > (*s.within[i])[1] + tol))
-          hit = false;
-      on[v - vstart] = hit;
     }
+    for (int i = 0; i < dim_; ++i)
+      if (s.within[i] && (xv[i] < (*s.within[i])[0] - tol || xv[i] > (*s.within[i])[1] + tol))
+        hit = false;
+    on[v - vstart] = hit;
   }
   long count = std::count(on.begin(), on.end(), 1);
   MPI_Allreduce(MPI_IN_PLACE, &count, 1, MPI_LONG, MPI_SUM, comm_);

@@ -78,7 +78,6 @@ void read_where(InputMap& w, int dim, BoundarySpec& s) {
                 w.misspelling_hint({"x", "y", "z", "face_set"}));
   if (key == "face_set") {
     s.face_set = static_cast<int>(w.integer("face_set", 0, 1 << 30));
-    if (w.has("within")) w.fail("within", "ranges only with a coordinate plane, not a face set");
   } else {
     s.axis = key == "x" ? 0 : key == "y" ? 1 : 2;
     if (s.axis >= dim) w.fail(key, "an axis of the " + std::to_string(dim) + "D mesh");
@@ -317,6 +316,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
     b.finish();
   }
   mesh.finish();
+  ms.fbar = root.choice("element", {"standard", "fbar"}, "standard") == "fbar";
 
   InputMap mat = root.map("material");
   d.material = read_material(mat, dir);

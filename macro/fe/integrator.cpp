@@ -12,8 +12,9 @@
 namespace fe2dem {
 
 ElementIntegrator::ElementIntegrator(const FeMesh& mesh,
-                                     const std::vector<std::unique_ptr<MaterialPoint>>& prototypes)
-    : mesh_(mesh) {
+                                     const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
+                                     bool fbar)
+    : mesh_(mesh), fbar_(fbar) {
   FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
   const int dim = mesh.dim(), nn = mesh.nodes_per_cell(), nq = mesh.gauss_points_per_cell();
   const double L = mesh.size();
@@ -33,24 +34,52 @@ ElementIntegrator::ElementIntegrator(const FeMesh& mesh,
   }
   resp_.resize(mp_.size());
   F_.assign(mp_.size(), Mat3::Identity());
+  Fm_ = F_;
+  alpha_.assign(mp_.size(), 1.0);
+  F0_.assign(static_cast<std::size_t>(mesh.local_cells()), Mat3::Identity());
 }
+
+namespace {
+
+/// F = I + grad u from the element's nodal displacements and dN/dX (column-major nodes x dim).
+Mat3 deformation_gradient(const PetscScalar* u, const PetscInt* ldof, const double* G, int nn, int dim) {
+  Mat3 F = Mat3::Identity();
+  for (int a = 0; a < nn; ++a) {
+    const PetscScalar* ua = u + ldof[a];
+    for (int i = 0; i < dim; ++i)
+      for (int J = 0; J < dim; ++J) F(i, J) += ua[i] * G[J * nn + a];
+  }
+  return F;
+}
+
+}  // namespace
 
 bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
   const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
   const std::vector<PetscInt>& ldof = mesh_.cell_local_dofs();
-  for (int c = 0; c < mesh_.local_cells(); ++c)
-    for (int g = 0; g < nq; ++g) {
-      const double* G = mesh_.dNdX(c, g);  // column-major nodes x dim
-      Mat3 F = Mat3::Identity();
-      for (int a = 0; a < nn; ++a) {
-        const PetscScalar* ua = u + ldof[c * nn + a];
-        for (int i = 0; i < dim; ++i)
-          for (int J = 0; J < dim; ++J) F(i, J) += ua[i] * G[J * nn + a];
-      }
-      F_[static_cast<std::size_t>(c * nq + g)] = F;
+  for (int c = 0; c < mesh_.local_cells(); ++c) {
+    const PetscInt* ld = &ldof[static_cast<std::size_t>(c * nn)];
+    double J0 = 1;
+    if (fbar_) {
+      F0_[c] = deformation_gradient(u, ld, mesh_.dNdX_centre(c), nn, dim);
+      J0 = F0_[c].determinant();  // in plane strain F_33 = 1: the in-plane determinant
     }
+    for (int g = 0; g < nq; ++g) {
+      const std::size_t k = static_cast<std::size_t>(c * nq + g);
+      F_[k] = Fm_[k] = deformation_gradient(u, ld, mesh_.dNdX(c, g), nn, dim);
+      if (!fbar_) continue;
+      const double J = F_[k].determinant();
+      if (!(J > 0 && J0 > 0)) {
+        last_error_ = "an element inverted (det F = " + std::to_string(J) + " at a Gauss point, " +
+                      std::to_string(J0) + " at its centre)";
+        return false;
+      }
+      alpha_[k] = std::pow(J0 / J, 1.0 / dim);
+      Fm_[k].topLeftCorner(dim, dim) *= alpha_[k];
+    }
+  }
   try {
-    parallel_for(mp_.size(), threads_, [&](std::size_t k) { resp_[k] = mp_[k]->trial(F_[k], dt); });
+    parallel_for(mp_.size(), threads_, [&](std::size_t k) { resp_[k] = mp_[k]->trial(Fm_[k], dt); });
   } catch (const Error& e) {
     last_error_ = e.what();
     return false;
@@ -95,7 +124,7 @@ double ElementIntegrator::assemble_force(Vec f) const {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       const double* G = mesh_.dNdX(c, g);
       const Mat3& P = resp_[k].P;
-      const double w = mesh_.weight(k);
+      const double w = mesh_.weight(k) * alpha_[k];  // F-bar's nominal stress alpha P(F_bar)
       for (int a = 0; a < nn; ++a)
         for (int i = 0; i < dim; ++i) {
           double s = 0;
@@ -118,14 +147,53 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
   FE2DEM_PETSC(MatZeroEntries(A));
   std::vector<PetscInt> idx(static_cast<std::size_t>(nd));
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Ke(nd, nd);
+  Mat9 Dbar;
+  Eigen::VectorXd qa(nd), r0(nd);
   for (int c = 0; c < mesh_.local_cells(); ++c) {
     Ke.setZero();
+    if (fbar_) {  // r0_(b k) = F_0^-T : dF_0 / du_(b k) = sum_L F_0^-T(k, L) dN_b/dX_L at the centre
+      const Mat3 F0iT = F0_[c].inverse().transpose();
+      const double* G0 = mesh_.dNdX_centre(c);
+      for (int b = 0; b < nn; ++b)
+        for (int kk = 0; kk < dim; ++kk) {
+          double s = 0;
+          for (int L = 0; L < dim; ++L) s += F0iT(kk, L) * G0[L * nn + b];
+          r0[b * dim + kk] = s;
+        }
+    }
     for (int g = 0; g < nq; ++g) {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       const double* G = mesh_.dNdX(c, g);
       FE2DEM_CHECK(!resp_[k].tangent_deferred, "assemble_jacobian: the tangents are not complete");
-      const Mat9& D = resp_[k].dPdF;
       const double w = mesh_.weight(k);
+      const Mat9* Dp = &resp_[k].dPdF;
+      if (fbar_) {
+        // d(alpha P(F_bar)) = alpha^2 D dF + (alpha/d) Q (F_0^-T : dF_0 - F^-T : dF), with
+        // Q = P + alpha D : F (in-plane sums in 2D) and D the material's dP/dF at F_bar.
+        const double a = alpha_[k];
+        const Mat9& D = resp_[k].dPdF;
+        const Mat3 FiT = F_[k].inverse().transpose();
+        Mat3 Q = resp_[k].P;
+        for (int i = 0; i < dim; ++i)
+          for (int J = 0; J < dim; ++J)
+            for (int kk = 0; kk < dim; ++kk)
+              for (int L = 0; L < dim; ++L) Q(i, J) += a * D(voigt9(i, J), voigt9(kk, L)) * F_[k](kk, L);
+        Dbar = a * a * D;
+        for (int i = 0; i < dim; ++i)
+          for (int J = 0; J < dim; ++J)
+            for (int kk = 0; kk < dim; ++kk)
+              for (int L = 0; L < dim; ++L) Dbar(voigt9(i, J), voigt9(kk, L)) -= a / dim * Q(i, J) * FiT(kk, L);
+        Dp = &Dbar;
+        // The coupling to the centre: K_(a i),(b k) += w (alpha/d) (sum_J Q_iJ dN_a/dX_J) r0_(b k).
+        for (int an = 0; an < nn; ++an)
+          for (int i = 0; i < dim; ++i) {
+            double s = 0;
+            for (int J = 0; J < dim; ++J) s += Q(i, J) * G[J * nn + an];
+            qa[an * dim + i] = s * w * a / dim;
+          }
+        Ke.noalias() += qa * r0.transpose();
+      }
+      const Mat9& D = *Dp;
       // B_a(i, J) = dN_a/dX_J; K_(a i),(b k) = sum_JL B_a,J D(iJ, kL) B_b,L w
       for (int a = 0; a < nn; ++a)
         for (int i = 0; i < dim; ++i) {
@@ -158,8 +226,8 @@ std::vector<ElementIntegrator::CellIntegral> ElementIntegrator::cell_integrals()
     for (int g = 0; g < nq; ++g) {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       const double w = mesh_.weight(k);
-      ci.tau += resp_[k].P * F_[k].transpose() * w;
-      ci.F += F_[k] * w;
+      ci.tau += resp_[k].P * Fm_[k].transpose() * w;
+      ci.F += Fm_[k] * w;
       ci.volume += F_[k].determinant() * w;
       ci.volume0 += w;
       ci.plastic_volumetric_strain += resp_[k].plastic_volumetric_strain * w;

@@ -4,6 +4,16 @@
 // hyperelastic model apart from its nonlinear form integrator): one MaterialPoint per Gauss
 // point of the local cells, deformation gradients from the nodal displacements, the trials,
 // and the element forces and consistent stiffness assembled from their responses.
+//
+// Two element formulations: the standard displacement element (full integration), and
+// F-bar (de Souza Neto, Peric, Dutko & Owen 1996), whose material points see
+// F_bar = (J_0 / J)^(1/d) F (in plane strain the in-plane block, d = 2): the volume change
+// of the cell's centre J_0 = det F_0 at every point, which removes the volumetric locking
+// of full integration under isochoric flow (a Cam Clay layer at its critical state,
+// near-incompressible elasticity). The internal forces are those of the Kirchhoff stress
+// tau(F_bar) with the spatial gradients of the actual F, i.e. the nominal stress
+// (J_0 / J)^(1/d) P(F_bar); its linearisation (non-symmetric, with a rank-one coupling to
+// F_0) is exact, so that Newton stays quadratic.
 #include <petscmat.h>
 #include <petscvec.h>
 
@@ -23,7 +33,9 @@ class ElementIntegrator {
   /// point draws one by a hash of its cell's centroid (rounded to 1e-9 of the mesh's size)
   /// and its index in the cell, so that the draw depends neither on the cell numbering nor
   /// on the number of ranks.
-  ElementIntegrator(const FeMesh& mesh, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes);
+  ElementIntegrator(const FeMesh& mesh, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
+                    bool fbar = false);
+  bool fbar() const { return fbar_; }
 
   /// Trials at every local Gauss point for the local displacement vector `u` (step dt), on
   /// threads() threads (each point's trial is independent, so the results do not depend
@@ -48,11 +60,12 @@ class ElementIntegrator {
   void assemble_jacobian(Mat A) const;
 
   /// Integrals over one cell's deformed volume of the last trials: tau = integral of the
-  /// Cauchy stress (sum of P F^T w), the deformed and reference volumes, and the reference
-  /// integrals of the plastic volumetric strain and of the stored elastic energy.
+  /// Cauchy stress (sum of the points' Kirchhoff stresses P F^T w, with the F their
+  /// material saw), the deformed and reference volumes, and the reference integrals of the
+  /// plastic volumetric strain and of the stored elastic energy.
   struct CellIntegral {
     Mat3 tau = Mat3::Zero();
-    Mat3 F = Mat3::Zero();  ///< the integral of F over the reference cell
+    Mat3 F = Mat3::Zero();  ///< the integral over the reference cell of the F the points saw (F_bar)
     double volume = 0, volume0 = 0, plastic_volumetric_strain = 0, stored_energy = 0;
     int points = 0, linearised = 0;  ///< Gauss points, and those answered by linearisation
   };
@@ -68,7 +81,11 @@ class ElementIntegrator {
   const FeMesh& mesh_;
   std::vector<std::unique_ptr<MaterialPoint>> mp_;
   std::vector<MaterialResponse> resp_;
-  std::vector<Mat3> F_;
+  std::vector<Mat3> F_;     ///< the deformation gradient at each point
+  std::vector<Mat3> Fm_;    ///< the one its material saw (F_bar, or F)
+  std::vector<double> alpha_;  ///< (J_0 / J)^(1/d) (1 for the standard element)
+  std::vector<Mat3> F0_;    ///< F at each cell's centre (F-bar)
+  bool fbar_ = false;
   std::string last_error_;  ///< of the last failed trial on this rank
   int threads_ = 1;
 };

@@ -146,6 +146,7 @@ void FeMesh::reference_geometry() {
   cell_ldof_.resize(cell_vertices_.size());
   cell_gdof_.resize(cell_vertices_.size());
   dNdX_.resize(static_cast<std::size_t>(ncells_ * nq_ * nn * dim_));
+  dNdX0_.resize(static_cast<std::size_t>(ncells_ * nn * dim_));
   wdet_.resize(static_cast<std::size_t>(ncells_ * nq_));
   const VertexCoordinates coords(dm_);
   Eigen::VectorXd N;
@@ -175,13 +176,18 @@ void FeMesh::reference_geometry() {
       const PetscScalar* x = coords(cell_vertices_[c * nn + b]);
       for (int i = 0; i < dim_; ++i) Xe(b, i) = x[i];
     }
-    for (int g = 0; g < nq_; ++g) {
-      ref_->shape(ref_->gauss_xi[g], N, dN);
+    for (int g = 0; g <= nq_; ++g) {  // the Gauss points, then the centre
+      ref_->shape(g < nq_ ? ref_->gauss_xi[g] : Eigen::Vector3d::Zero(), N, dN);
       const Eigen::MatrixXd J0 = Xe.transpose() * dN;  // dX/dxi (dim x dim)
       const double det = J0.determinant();
-      FE2DEM_CHECK(det > 0, "cell " << c << " has det J = " << det
-                                    << " at a Gauss point (inverted or badly ordered element)");
+      FE2DEM_CHECK(det > 0, "cell " << c << " has det J = " << det << " at "
+                                    << (g < nq_ ? "a Gauss point" : "its centre")
+                                    << " (inverted or badly ordered element)");
       const Eigen::MatrixXd G = dN * J0.inverse();  // dN/dX (nodes x dim)
+      if (g == nq_) {
+        std::copy(G.data(), G.data() + nn * dim_, &dNdX0_[c * nn * dim_]);
+        break;
+      }
       std::copy(G.data(), G.data() + nn * dim_, &dNdX_[((c * nq_ + g) * nn) * dim_]);
       wdet_[c * nq_ + g] = ref_->gauss_w[g] * det;
     }

@@ -2,7 +2,7 @@
 #pragma once
 // The distributed mesh of the solid: a DMPlex (box, graded layer or Gmsh file) with one
 // displacement vector on every vertex, the local cells' connectivity and their reference
-// geometry at the Gauss points (dN/dX, weight * det J0).
+// geometry at the Gauss points and cell centres (dN/dX, weight * det J0).
 #include <petscdmplex.h>
 
 #include <string>
@@ -70,6 +70,11 @@ class FeMesh {
     return &dNdX_[static_cast<std::size_t>(((c * nq_ + g) * ref_->nodes) * dim_)];
   }
   double weight(std::size_t k) const { return wdet_[k]; }
+  /// dN/dX at the centre of cell c (natural coordinates 0; column-major nodes x dim), for
+  /// the F-bar element's centroid deformation gradient.
+  const double* dNdX_centre(int c) const {
+    return &dNdX0_[static_cast<std::size_t>(c * ref_->nodes * dim_)];
+  }
   const std::vector<double>& weights() const { return wdet_; }
 
  private:
@@ -86,7 +91,7 @@ class FeMesh {
   PetscSection lsec_ = nullptr, gsec_ = nullptr;
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   std::vector<PetscInt> cell_vertices_, cell_ldof_, cell_gdof_;
-  std::vector<double> dNdX_, wdet_;
+  std::vector<double> dNdX_, dNdX0_, wdet_;
 };
 
 }  // namespace fe2dem

@@ -38,7 +38,7 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
   for (Vec* v : {&Xn_, &Xprev_, &R_, &fext_}) FE2DEM_PETSC(VecDuplicate(X_, v));
   FE2DEM_PETSC(DMCreateLocalVector(mesh_->dm(), &Xloc_));
   for (Vec v : {X_, Xn_, Xprev_, fext_}) FE2DEM_PETSC(VecSet(v, 0));
-  integrator_ = std::make_unique<ElementIntegrator>(*mesh_, prototypes);
+  integrator_ = std::make_unique<ElementIntegrator>(*mesh_, prototypes, deck.mesh.fbar);
   bnd_ = std::make_unique<Boundaries>(deck, *mesh_);
   if (deck.drum) {
     drum_ = std::make_unique<DrumContact>(deck, *mesh_, *prototypes[0]);

@@ -41,7 +41,7 @@ MacroDeck deck_from(const std::string& name, const std::string& text,
   return load_macro_deck(test::write_file(dir / "deck.yaml", text));
 }
 
-void patch_test(int dim, const char* material, double scale) {
+void patch_test(int dim, const char* material, double scale, const char* element = "standard") {
   // u = t G X on every boundary of a distorted mesh: the exact solution is homogeneous.
   Mat3 G;
   if (dim == 3)
@@ -55,7 +55,8 @@ void patch_test(int dim, const char* material, double scale) {
     g << (i ? ", " : "") << "[" << G(i, 0) << ", " << G(i, 1) << ", " << G(i, 2) << "]";
   g << "]";
   std::ostringstream d;
-  d << "mesh: {gmsh: {file: mesh.msh, dim: " << dim << "}}\n" << material << "boundary:\n";
+  d << "mesh: {gmsh: {file: mesh.msh, dim: " << dim << "}}\nelement: " << element << "\n"
+    << material << "boundary:\n";
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < dim; ++i)
     d << "  - {name: b" << axes[i] << ", where: {" << axes[i]
@@ -101,6 +102,9 @@ TEST(MacroSolid, PatchTest3DElastic) { patch_test(3, kElastic, 1.0); }
 TEST(MacroSolid, PatchTest3DCamClayPlastic) { patch_test(3, kCamClay, 2.0); }
 TEST(MacroSolid, PatchTest2DElastic) { patch_test(2, kElastic, 1.0); }
 TEST(MacroSolid, PatchTest2DCamClayPlastic) { patch_test(2, kCamClay, 2.0); }
+// F-bar's points all see the centre's volume change, which a homogeneous field has too.
+TEST(MacroSolid, PatchTest3DCamClayPlasticFbar) { patch_test(3, kCamClay, 2.0, "fbar"); }
+TEST(MacroSolid, PatchTest2DCamClayPlasticFbar) { patch_test(2, kCamClay, 2.0, "fbar"); }
 
 TEST(MacroSolid, TractionBalancesReactionAndFaceSetsSelectTheFace) {
   // Bottom fixed, uniform nominal traction on the top: the bottom reaction is minus the
