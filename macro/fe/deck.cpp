@@ -316,7 +316,14 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
     b.finish();
   }
   mesh.finish();
-  ms.fbar = root.choice("element", {"standard", "fbar"}, "standard") == "fbar";
+  if (root.has("element") && !root.is_scalar("element")) {
+    InputMap e = root.map("element");
+    ms.fbar = e.number("fbar", dims::none, Range{0, 1});
+    if (ms.fbar == 0) e.fail("fbar", "a share in (0, 1] (element: standard is the standard element)");
+    e.finish();
+  } else {
+    ms.fbar = root.choice("element", {"standard", "fbar"}, "standard") == "fbar" ? 1.0 : 0.0;
+  }
 
   InputMap mat = root.map("material");
   d.material = read_material(mat, dir);

@@ -106,7 +106,9 @@ struct MeshSpec {
   Vec3 lower = Vec3::Zero(), upper = Vec3::Ones();
   double grading = 1;  ///< layer: ratio of the top cell's thickness to the bottom cell's
   std::string file;    ///< gmsh: the .msh file (path as resolved from the deck's folder)
-  bool fbar = false;   ///< the deck's `element: fbar` (macro/fe/integrator.h), else standard
+  /// The element (macro/fe/integrator.h): F-bar's share theta of the volume change taken
+  /// from the cell's centre (`element: fbar`: 1, `{fbar: theta}`), or 0: the standard one.
+  double fbar = 0;
 };
 
 struct StepControl {

@@ -13,8 +13,8 @@ namespace fe2dem {
 
 ElementIntegrator::ElementIntegrator(const FeMesh& mesh,
                                      const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
-                                     bool fbar)
-    : mesh_(mesh), fbar_(fbar) {
+                                     double fbar)
+    : mesh_(mesh), theta_(fbar), fbar_(fbar > 0) {
   FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
   const int dim = mesh.dim(), nn = mesh.nodes_per_cell(), nq = mesh.gauss_points_per_cell();
   const double L = mesh.size();
@@ -74,7 +74,7 @@ bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
                       std::to_string(J0) + " at its centre)";
         return false;
       }
-      alpha_[k] = std::pow(J0 / J, 1.0 / dim);
+      alpha_[k] = std::pow(J0 / J, theta_ / dim);
       Fm_[k].topLeftCorner(dim, dim) *= alpha_[k];
     }
   }
@@ -168,9 +168,9 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
       const double w = mesh_.weight(k);
       const Mat9* Dp = &resp_[k].dPdF;
       if (fbar_) {
-        // d(alpha P(F_bar)) = alpha^2 D dF + (alpha/d) Q (F_0^-T : dF_0 - F^-T : dF), with
-        // Q = P + alpha D : F (in-plane sums in 2D) and D the material's dP/dF at F_bar.
-        const double a = alpha_[k];
+        // d(alpha P(F_bar)) = alpha^2 D dF + c Q (F_0^-T : dF_0 - F^-T : dF), c = theta alpha / d,
+        // with Q = P + alpha D : F (in-plane sums in 2D) and D the material's dP/dF at F_bar.
+        const double a = alpha_[k], ca = theta_ * a / dim;
         const Mat9& D = resp_[k].dPdF;
         const Mat3 FiT = F_[k].inverse().transpose();
         Mat3 Q = resp_[k].P;
@@ -182,14 +182,14 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
         for (int i = 0; i < dim; ++i)
           for (int J = 0; J < dim; ++J)
             for (int kk = 0; kk < dim; ++kk)
-              for (int L = 0; L < dim; ++L) Dbar(voigt9(i, J), voigt9(kk, L)) -= a / dim * Q(i, J) * FiT(kk, L);
+              for (int L = 0; L < dim; ++L) Dbar(voigt9(i, J), voigt9(kk, L)) -= ca * Q(i, J) * FiT(kk, L);
         Dp = &Dbar;
-        // The coupling to the centre: K_(a i),(b k) += w (alpha/d) (sum_J Q_iJ dN_a/dX_J) r0_(b k).
+        // The coupling to the centre: K_(a i),(b k) += w c (sum_J Q_iJ dN_a/dX_J) r0_(b k).
         for (int an = 0; an < nn; ++an)
           for (int i = 0; i < dim; ++i) {
             double s = 0;
             for (int J = 0; J < dim; ++J) s += Q(i, J) * G[J * nn + an];
-            qa[an * dim + i] = s * w * a / dim;
+            qa[an * dim + i] = s * w * ca;
           }
         Ke.noalias() += qa * r0.transpose();
       }

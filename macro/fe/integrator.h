@@ -7,13 +7,15 @@
 //
 // Two element formulations: the standard displacement element (full integration), and
 // F-bar (de Souza Neto, Peric, Dutko & Owen 1996), whose material points see
-// F_bar = (J_0 / J)^(1/d) F (in plane strain the in-plane block, d = 2): the volume change
-// of the cell's centre J_0 = det F_0 at every point, which removes the volumetric locking
-// of full integration under isochoric flow (a Cam Clay layer at its critical state,
-// near-incompressible elasticity). The internal forces are those of the Kirchhoff stress
-// tau(F_bar) with the spatial gradients of the actual F, i.e. the nominal stress
-// (J_0 / J)^(1/d) P(F_bar); its linearisation (non-symmetric, with a rank-one coupling to
-// F_0) is exact, so that Newton stays quadratic.
+// F_bar = (J_0 / J)^(theta/d) F (in plane strain the in-plane block, d = 2): with theta = 1
+// the volume change of the cell's centre J_0 = det F_0 at every point, which removes the
+// volumetric locking of full integration under isochoric flow (a Cam Clay layer at its
+// critical state, near-incompressible elasticity); theta < 1 keeps the share 1 - theta of
+// each point's own volume change, a stiffness against the modes whose volume changes
+// cancel at the centre (docs/macro.md, "Elements"). The internal forces are those of the
+// Kirchhoff stress tau(F_bar) with the spatial gradients of the actual F, i.e. the nominal
+// stress (J_0 / J)^(theta/d) P(F_bar); its linearisation (non-symmetric, with a rank-one
+// coupling to F_0) is exact, so that Newton stays quadratic.
 #include <petscmat.h>
 #include <petscvec.h>
 
@@ -33,9 +35,9 @@ class ElementIntegrator {
   /// point draws one by a hash of its cell's centroid (rounded to 1e-9 of the mesh's size)
   /// and its index in the cell, so that the draw depends neither on the cell numbering nor
   /// on the number of ranks.
+  /// `fbar`: F-bar's theta (0: the standard element).
   ElementIntegrator(const FeMesh& mesh, const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
-                    bool fbar = false);
-  bool fbar() const { return fbar_; }
+                    double fbar = 0);
 
   /// Trials at every local Gauss point for the local displacement vector `u` (step dt), on
   /// threads() threads (each point's trial is independent, so the results do not depend
@@ -83,8 +85,9 @@ class ElementIntegrator {
   std::vector<MaterialResponse> resp_;
   std::vector<Mat3> F_;     ///< the deformation gradient at each point
   std::vector<Mat3> Fm_;    ///< the one its material saw (F_bar, or F)
-  std::vector<double> alpha_;  ///< (J_0 / J)^(1/d) (1 for the standard element)
+  std::vector<double> alpha_;  ///< (J_0 / J)^(theta/d) (1 for the standard element)
   std::vector<Mat3> F0_;    ///< F at each cell's centre (F-bar)
+  double theta_ = 0;        ///< F-bar's share (0: the standard element)
   bool fbar_ = false;
   std::string last_error_;  ///< of the last failed trial on this rank
   int threads_ = 1;

@@ -56,7 +56,7 @@ double lame_pressure(double E, double nu, double a, double b, double u0) {
 
 /// The pressure the inner arc carries in the FE solution: the x reaction of its nodes off
 /// the y axis (the node on it shares its x dof with the symmetry plane) over a.
-double fe_pressure(const char* element, double nu, int nr, int nt) {
+double fe_pressure(const std::string& element, double nu, int nr, int nt) {
   const double a = 0.1, b = 0.2, g = 1e-4;  // u = g X on the inner arc: u0 = g a
   std::ostringstream d;
   d << "mesh: {gmsh: {file: mesh.msh, dim: 2}}\n"
@@ -70,7 +70,7 @@ double fe_pressure(const char* element, double nu, int nr, int nt) {
     << "  - {name: inner_off_axis, where: {face_set: 1, within: {x: [0.001, 1]}}, displacement: {gradient: [[" << g
     << ", 0, 0], [0, " << g << ", 0], [0, 0, 0]]}}\n"
     << "steps: {end_time: 1, dt: 1}\n";
-  const auto dir = test::scratch(std::string("fbar_cylinder_") + element);
+  const auto dir = test::scratch("fbar_cylinder");
   test::write_file(dir / "mesh.msh", quarter_annulus(a, b, nr, nt));
   const MacroDeck deck = load_macro_deck(test::write_file(dir / "deck.yaml", d.str()));
   HenckyCamClay proto(test::cam_clay_params(deck));
@@ -90,6 +90,10 @@ TEST(Fbar, ANearlyIncompressibleCylinderDoesNotLockAndConverges) {
   EXPECT_LT(std::abs(fine / p - 1), 0.5 * std::abs(coarse / p - 1)) << "coarse " << coarse << ", fine " << fine;
   // Full integration locks: the same mesh is 5 times too stiff (16.5 on 4 x 6, 2.0 on 16 x 24).
   EXPECT_GT(standard / p, 3) << "standard " << standard << " Pa against " << p;
+  // A share theta < 1 locks in part: x1.40 at 0.9 (x1.038 at 0.99, x1.20 at 0.95).
+  const double partial = fe_pressure("{fbar: 0.9}", nu, 8, 12);
+  EXPECT_GT(partial / p, 1.3);
+  EXPECT_LT(partial / p, 1.5);
 }
 
 TEST(Fbar, ACompressibleCylinderGivesWhatTheStandardElementGives) {
@@ -117,11 +121,12 @@ const char* kCamClayFooting = R"(material:
 /// by a fifth of it over half its width, in 4 steps: every element deforms differently, so
 /// the centre's coupling enters every Newton update. Newton's iterations must converge at
 /// rate two, r_(k+1) <= C r_k^2 / r_0 (from 1e-2 r_0 on), in every step.
-void footing_converges_quadratically(int dim, const char* material, double push, double C) {
+void footing_converges_quadratically(int dim, const char* material, double push, double C,
+                                     const char* element = "fbar") {
   const char* up = dim == 3 ? "z" : "y";
   std::ostringstream d;
   d << "mesh: {gmsh: {file: mesh.msh, dim: " << dim << "}}\n"
-    << "element: fbar\n"
+    << "element: " << element << "\n"
     << material << "boundary:\n"
     << "  - {name: base, where: {" << up << ": min}, displacement: {x: 0, y: 0" << (dim == 3 ? ", z: 0" : "") << "}}\n"
     << "  - {name: load, where: {" << up << ": max, within: {x: [0, 0.5]}}, displacement: {x: {rate: "
@@ -150,6 +155,8 @@ void footing_converges_quadratically(int dim, const char* material, double push,
 TEST(Fbar, NewtonConvergesQuadraticallyUnderLargeElasticStrains) {
   // Hencky elasticity, strains up to ~20 %: no branch changes, so the constant is small.
   for (int dim : {2, 3}) footing_converges_quadratically(dim, kHencky, 0.2, 10);
+  // A share theta < 1 of the centre's volume change.
+  footing_converges_quadratically(2, kHencky, 0.2, 10, "{fbar: 0.9}");
 }
 
 TEST(Fbar, NewtonConvergesQuadraticallyOnAPlasticFooting) {
