@@ -14,7 +14,7 @@ namespace fe2dem {
 ElementIntegrator::ElementIntegrator(const FeMesh& mesh,
                                      const std::vector<std::unique_ptr<MaterialPoint>>& prototypes,
                                      double fbar)
-    : mesh_(mesh), theta_(fbar), fbar_(fbar > 0) {
+    : mesh_(mesh), theta_(fbar) {
   FE2DEM_CHECK(!prototypes.empty(), "a solid needs at least one material prototype");
   const int dim = mesh.dim(), nn = mesh.nodes_per_cell(), nq = mesh.gauss_points_per_cell();
   const double L = mesh.size();
@@ -60,14 +60,14 @@ bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
   for (int c = 0; c < mesh_.local_cells(); ++c) {
     const PetscInt* ld = &ldof[static_cast<std::size_t>(c * nn)];
     double J0 = 1;
-    if (fbar_) {
+    if (theta_ > 0) {
       F0_[c] = deformation_gradient(u, ld, mesh_.dNdX_centre(c), nn, dim);
       J0 = F0_[c].determinant();  // in plane strain F_33 = 1: the in-plane determinant
     }
     for (int g = 0; g < nq; ++g) {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
       F_[k] = Fm_[k] = deformation_gradient(u, ld, mesh_.dNdX(c, g), nn, dim);
-      if (!fbar_) continue;
+      if (theta_ == 0) continue;
       const double J = F_[k].determinant();
       if (!(J > 0 && J0 > 0)) {
         last_error_ = "an element inverted (det F = " + std::to_string(J) + " at a Gauss point, " +
@@ -151,7 +151,7 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
   Eigen::VectorXd qa(nd), r0(nd);
   for (int c = 0; c < mesh_.local_cells(); ++c) {
     Ke.setZero();
-    if (fbar_) {  // r0_(b k) = F_0^-T : dF_0 / du_(b k) = sum_L F_0^-T(k, L) dN_b/dX_L at the centre
+    if (theta_ > 0) {  // r0_(b k) = F_0^-T : dF_0 / du_(b k) = sum_L F_0^-T(k, L) dN_b/dX_L at the centre
       const Mat3 F0iT = F0_[c].inverse().transpose();
       const double* G0 = mesh_.dNdX_centre(c);
       for (int b = 0; b < nn; ++b)
@@ -167,7 +167,7 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
       FE2DEM_CHECK(!resp_[k].tangent_deferred, "assemble_jacobian: the tangents are not complete");
       const double w = mesh_.weight(k);
       const Mat9* Dp = &resp_[k].dPdF;
-      if (fbar_) {
+      if (theta_ > 0) {
         // d(alpha P(F_bar)) = alpha^2 D dF + c Q (F_0^-T : dF_0 - F^-T : dF), c = theta alpha / d,
         // with Q = P + alpha D : F (in-plane sums in 2D) and D the material's dP/dF at F_bar.
         const double a = alpha_[k], ca = theta_ * a / dim;

@@ -88,7 +88,6 @@ class ElementIntegrator {
   std::vector<double> alpha_;  ///< (J_0 / J)^(theta/d) (1 for the standard element)
   std::vector<Mat3> F0_;    ///< F at each cell's centre (F-bar)
   double theta_ = 0;        ///< F-bar's share (0: the standard element)
-  bool fbar_ = false;
   std::string last_error_;  ///< of the last failed trial on this rank
   int threads_ = 1;
 };

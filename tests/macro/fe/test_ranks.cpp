@@ -87,6 +87,16 @@ TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
   fs::remove_all(b);
 }
 
+// F-bar couples each cell's points to its centre only: no more communication than the
+// standard element's.
+TEST(MacroRanks, FbarOnOneAndTwoRanksGivesTheSameCurves) {
+  const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 --set element=fbar";
+  const fs::path a = run_ranks(1, "macro_tilted_platen", sets), b = run_ranks(2, "macro_tilted_platen", sets);
+  expect_same_curves(a, b, 1e-8);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 // A towed rough drum rolling over an elastic layer (the contact nodes split between the
 // ranks, the drum's unknowns coupling them): the same curves to the Newton tolerance.
 TEST(MacroRanks, DrumOnOneAndTwoRanksGivesTheSameCurves) {

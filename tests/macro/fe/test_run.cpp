@@ -164,6 +164,8 @@ TEST(MacroRun, BadDecksAreRefusedWithFileKeyAndValue) {
                  "nowhere.msh");
   expect_refused(mesh + "material: {model: elastic, E: 1, nu: 0}\nboundary:\n  - {name: b, where: {w: min}, displacement: {z: 0}}\n" + steps,
                  "where");
+  expect_refused(mesh + "element: fbar_2\n" + elastic + bc + steps, "expected one of: standard, fbar");
+  expect_refused(mesh + "element: {fbar: 0}\n" + elastic + bc + steps, "element.fbar");
 }
 
 // `material: {include: FILE}` reads FILE's material map (paths in it relative to FILE); a
