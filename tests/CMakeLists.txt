@@ -36,6 +36,7 @@ add_executable(fe2dem_tests
   diagnose/test_continuum.cpp
   test_inputs.cpp
   register_materials.cpp
+  private_tmpdir.cpp
 )
 fe2dem_include_root(fe2dem_tests tests)
 target_link_libraries(fe2dem_tests PRIVATE fe2dem_base fe2dem_micro fe2dem_macro fe2dem_coupling fe2dem_lab
