@@ -22,6 +22,19 @@ inline std::shared_ptr<const CamClayParams> cam_clay_params(const MacroDeck& dec
   return dynamic_cast<const CamClayMaterial&>(*deck.material).params();
 }
 
+/// A Cam Clay material map (E = 1e8 Pa, M = 1, yield at 1e5 Pa) for small macro decks.
+inline const char* const kCamClay = R"(
+material:
+  model: cam_clay
+  E: 1.0e8
+  nu: 0.3
+  M: 1.0
+  beta: 0.8
+  K: 0.9
+  hardening:
+    points: [[0, 1.0e5], [0.05, 1.0e6], [0.5, 2.0e7]]
+)";
+
 /// PETSc (and MPI) once for the whole test binary.
 class PetscEnvironment : public ::testing::Environment {
  public:

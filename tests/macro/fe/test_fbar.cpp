@@ -106,16 +106,6 @@ TEST(Fbar, ACompressibleCylinderGivesWhatTheStandardElementGives) {
 
 const char* kHencky = R"(material: {model: elastic, E: 1.0e8, nu: 0.45}
 )";
-const char* kCamClayFooting = R"(material:
-  model: cam_clay
-  E: 1.0e8
-  nu: 0.3
-  M: 1.0
-  beta: 0.8
-  K: 0.9
-  hardening:
-    points: [[0, 1.0e5], [0.05, 1.0e6], [0.5, 2.0e7]]
-)";
 
 /// A distorted 2D or 3D mesh, the base fixed, the top pushed down by `push` and sideways
 /// by a fifth of it over half its width, in 4 steps: every element deforms differently, so
@@ -163,7 +153,7 @@ TEST(Fbar, NewtonConvergesQuadraticallyOnAPlasticFooting) {
   // Cam Clay beyond yield: the plastic zone moves within a step, so the constant is larger
   // (the standard element shows the same, about 50-90); a tangent without the centre's
   // coupling does not converge at all.
-  for (int dim : {2, 3}) footing_converges_quadratically(dim, kCamClayFooting, 0.02, 200);
+  for (int dim : {2, 3}) footing_converges_quadratically(dim, test::kCamClay, 0.02, 200);
 }
 
 }  // namespace

@@ -76,35 +76,34 @@ void expect_same_curves(const fs::path& a, const fs::path& b, double rtol, const
   }
 }
 
+/// Runs an example on 1 and 2 ranks and compares their curve.csv (and `file2` if given).
+void expect_ranks_agree(const std::string& example, const std::string& sets, double rtol,
+                        const std::string& file2 = "") {
+  const fs::path a = run_ranks(1, example, sets), b = run_ranks(2, example, sets);
+  expect_same_curves(a, b, rtol);
+  if (!file2.empty()) expect_same_curves(a, b, rtol, file2);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
 TEST(MacroRanks, OneAndTwoRanksGiveTheSameCurves) {
   // History points at opposite corners: their cells on different ranks.
   const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 "
                            "--set 'history=[{name: a, at: [0, 0, 0]}, {name: b, at: [9, 9, 9]}]'";
-  const fs::path a = run_ranks(1, "macro_tilted_platen", sets), b = run_ranks(2, "macro_tilted_platen", sets);
-  expect_same_curves(a, b, 1e-8);
-  expect_same_curves(a, b, 1e-8, "history.csv");
-  fs::remove_all(a);
-  fs::remove_all(b);
+  expect_ranks_agree("macro_tilted_platen", sets, 1e-8, "history.csv");
 }
 
 // F-bar couples each cell's points to its centre only: no more communication than the
 // standard element's.
 TEST(MacroRanks, FbarOnOneAndTwoRanksGivesTheSameCurves) {
-  const std::string sets = "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 --set element=fbar";
-  const fs::path a = run_ranks(1, "macro_tilted_platen", sets), b = run_ranks(2, "macro_tilted_platen", sets);
-  expect_same_curves(a, b, 1e-8);
-  fs::remove_all(a);
-  fs::remove_all(b);
+  expect_ranks_agree("macro_tilted_platen", "--set 'mesh.box.cells=[4,4,3]' --set steps.end_time=0.5 --set element=fbar",
+                     1e-8);
 }
 
 // A towed rough drum rolling over an elastic layer (the contact nodes split between the
 // ranks, the drum's unknowns coupling them): the same curves to the Newton tolerance.
 TEST(MacroRanks, DrumOnOneAndTwoRanksGivesTheSameCurves) {
-  const std::string sets = "--set drum.path.passes=1 --set steps.end_time=0.1";
-  const fs::path a = run_ranks(1, "roller_elastic_layer", sets), b = run_ranks(2, "roller_elastic_layer", sets);
-  expect_same_curves(a, b, 1e-7);
-  fs::remove_all(a);
-  fs::remove_all(b);
+  expect_ranks_agree("roller_elastic_layer", "--set drum.path.passes=1 --set steps.end_time=0.1", 1e-7);
 }
 
 // FE2 on two cells, each on its own rank with its 8 RVEs (the stick-state triaxial case of

@@ -17,17 +17,7 @@ namespace {
 const ::testing::Environment* const kPetsc =
     ::testing::AddGlobalTestEnvironment(new test::PetscEnvironment);
 
-const char* kCamClay = R"(
-material:
-  model: cam_clay
-  E: 1.0e8
-  nu: 0.3
-  M: 1.0
-  beta: 0.8
-  K: 0.9
-  hardening:
-    points: [[0, 1.0e5], [0.05, 1.0e6], [0.5, 2.0e7]]
-)";
+using test::kCamClay;
 
 const char* kElastic = R"(
 material: {model: elastic, E: 1.0e6, nu: 0.3}
