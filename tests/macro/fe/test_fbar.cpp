@@ -110,8 +110,9 @@ const char* kHencky = R"(material: {model: elastic, E: 1.0e8, nu: 0.45}
 /// A distorted 2D or 3D mesh, the base fixed, the top pushed down by `push` and sideways
 /// by a fifth of it over half its width, in 4 steps: every element deforms differently, so
 /// the centre's coupling enters every Newton update. Newton's iterations must converge at
-/// rate two, r_(k+1) <= C r_k^2 / r_0 (from 1e-2 r_0 on), in every step.
-void footing_converges_quadratically(int dim, const char* material, double push, double C,
+/// rate two, r_(k+1) <= C r_k^2 / r_0 (from 1e-2 r_0 on), in every step. Returns the mean
+/// plastic volumetric strain.
+double footing_converges_quadratically(int dim, const char* material, double push, double C,
                                      const char* element = "fbar") {
   const char* up = dim == 3 ? "z" : "y";
   std::ostringstream d;
@@ -130,7 +131,8 @@ void footing_converges_quadratically(int dim, const char* material, double push,
   int checked = 0;
   for (int k = 1; k <= 4; ++k) {
     const Solid::StepResult r = s.solve(0.25 * k, 0.25);
-    ASSERT_TRUE(r.converged) << r.reason << " at step " << k << " (" << dim << "D)";
+    EXPECT_TRUE(r.converged) << r.reason << " at step " << k << " (" << dim << "D)";
+    if (!r.converged) return 0;
     s.accept();
     const auto& h = r.residual_norms;
     for (std::size_t i = 1; i + 1 < h.size(); ++i) {
@@ -140,6 +142,7 @@ void footing_converges_quadratically(int dim, const char* material, double push,
     }
   }
   EXPECT_GE(checked, 4) << dim << "D";
+  return s.averages().plastic_volumetric_strain;
 }
 
 TEST(Fbar, NewtonConvergesQuadraticallyUnderLargeElasticStrains) {
@@ -153,7 +156,10 @@ TEST(Fbar, NewtonConvergesQuadraticallyOnAPlasticFooting) {
   // Cam Clay beyond yield: the plastic zone moves within a step, so the constant is larger
   // (the standard element shows the same, about 50-90); a tangent without the centre's
   // coupling does not converge at all.
-  for (int dim : {2, 3}) footing_converges_quadratically(dim, test::kCamClay, 0.02, 200);
+  for (int dim : {2, 3}) {
+    // the path is plastic: the layer dilates under the footing's shear (measured -0.015, -0.037)
+    EXPECT_LT(footing_converges_quadratically(dim, test::kCamClay, 0.02, 200), -1e-3) << dim << "D";
+  }
 }
 
 }  // namespace
