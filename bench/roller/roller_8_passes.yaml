@@ -7,10 +7,12 @@
 # more than 10 contact lengths of ~0.14 m, and the turns stay 0.2 m from the ends. (Rolling
 # over the ends onto abutments instead, the drum could not get off the pile of shoved
 # material against the far end in the fifth pass.)
-# Mesh: 200 x 8 cells (10 mm along the path, graded to 2.3 mm under the surface; the
-# contact spans ~14 cells). Against 10 mm -> 5 mm cells the first pass of the 1.5 m layer
-# between abutments differed by 3.9 % in the zone's volumetric strain, 1.2 % in the rut,
-# 2.8 % in the sinkage and 8 % in the bow wave.
+# Mesh: 200 x 8 cells (10 mm along the path, graded from 8.6 mm at the base to 4.3 mm under
+# the surface; the contact spans ~14 cells). Against 10 mm -> 5 mm cells the first pass of
+# the 1.5 m layer between abutments differed by 3.9 % in the zone's volumetric strain,
+# 1.2 % in the rut, 2.8 % in the sinkage and 8 % in the bow wave. The standard element
+# locks where the layer flows: with `element: {fbar: 0.9}` the first two passes compact
+# 7-9 % more and the 8 passes end at the same density (docs/roller.md, "Locking").
 #
 # run: fe2dem macro bench/roller/roller_8_passes.yaml --out out/roller_8_passes
 title: Eight roller passes over a loose Cam Clay layer

@@ -7,6 +7,8 @@
 # A hydrostatic tensile strength of 20 kPa (the mastic's cohesion; Abaqus's tension
 # hardening) keeps the unstressed surface off the yield surface's apex; the contact penalty
 # is the material's compaction modulus (docs/roller.md: what the loose surface needs).
+# The standard element locks where the layer flows: `--set 'element={fbar: 0.9}'` (F-bar)
+# compacts the first pass 1.9 times as much (docs/roller.md, "Locking").
 #
 # run: fe2dem macro inputs/examples/roller_camclay.yaml --out out/roller_camclay
 # test: --set drum.path.passes=1 --set drum.path.to=0.05 --set steps.end_time=0.12
