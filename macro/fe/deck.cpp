@@ -318,8 +318,7 @@ MacroDeck load_macro_deck(const std::string& file, const std::vector<std::string
   mesh.finish();
   if (root.has("element") && !root.is_scalar("element")) {
     InputMap e = root.map("element");
-    ms.fbar = e.number("fbar", dims::none, Range{0, 1});
-    if (ms.fbar == 0) e.fail("fbar", "a share in (0, 1] (element: standard is the standard element)");
+    ms.fbar = e.number("fbar", dims::none, Range{0, 1, true, false});
     e.finish();
   } else {
     ms.fbar = root.choice("element", {"standard", "fbar"}, "standard") == "fbar" ? 1.0 : 0.0;

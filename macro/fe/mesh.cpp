@@ -176,21 +176,23 @@ void FeMesh::reference_geometry() {
       const PetscScalar* x = coords(cell_vertices_[c * nn + b]);
       for (int i = 0; i < dim_; ++i) Xe(b, i) = x[i];
     }
-    for (int g = 0; g <= nq_; ++g) {  // the Gauss points, then the centre
-      ref_->shape(g < nq_ ? ref_->gauss_xi[g] : Eigen::Vector3d::Zero(), N, dN);
+    double det = 0;
+    // dN/dX (nodes x dim) at natural coordinates xi, and det(dX/dxi) in `det`.
+    const auto gradients = [&](const Eigen::Vector3d& xi, const char* where) {
+      ref_->shape(xi, N, dN);
       const Eigen::MatrixXd J0 = Xe.transpose() * dN;  // dX/dxi (dim x dim)
-      const double det = J0.determinant();
-      FE2DEM_CHECK(det > 0, "cell " << c << " has det J = " << det << " at "
-                                    << (g < nq_ ? "a Gauss point" : "its centre")
+      det = J0.determinant();
+      FE2DEM_CHECK(det > 0, "cell " << c << " has det J = " << det << " at " << where
                                     << " (inverted or badly ordered element)");
-      const Eigen::MatrixXd G = dN * J0.inverse();  // dN/dX (nodes x dim)
-      if (g == nq_) {
-        std::copy(G.data(), G.data() + nn * dim_, &dNdX0_[c * nn * dim_]);
-        break;
-      }
+      return Eigen::MatrixXd(dN * J0.inverse());
+    };
+    for (int g = 0; g < nq_; ++g) {
+      const Eigen::MatrixXd G = gradients(ref_->gauss_xi[g], "a Gauss point");
       std::copy(G.data(), G.data() + nn * dim_, &dNdX_[((c * nq_ + g) * nn) * dim_]);
       wdet_[c * nq_ + g] = ref_->gauss_w[g] * det;
     }
+    const Eigen::MatrixXd G0 = gradients(Eigen::Vector3d::Zero(), "its centre");
+    std::copy(G0.data(), G0.data() + nn * dim_, &dNdX0_[c * nn * dim_]);
   }
 }
 
