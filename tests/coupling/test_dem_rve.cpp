@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The DEM RVE as a material point: trial/commit semantics, state packing, the condensed
-// tangent against finite differences of the RVE, Hill-Mandel.
+// tangent against finite differences of the RVE, Hill-Mandel, the roller's unstressed
+// sample.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "coupling/dem_rve.h"
@@ -197,6 +199,57 @@ TEST(DemRve, HillMandelMacroWorkEqualsContactWorkInTheQuasiStaticLimit) {
   const double fast = contact_over_macro_work(1e-3), slow = contact_over_macro_work(1e-4);
   EXPECT_NEAR(slow, 1.0, 0.04);
   EXPECT_LT(std::abs(slow - 1), 0.5 * std::abs(fast - 1));
+}
+
+/// inputs/rve/sample_roller.yaml at 100 particles, run to `dir`; its summary.
+nlohmann::json run_roller_sample(const std::filesystem::path& dir,
+                                 std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(),
+                   {"sample.generate.count=100", "boundary.periodic.box=[0.05,0.05,0.05]"});
+  Deck deck = load_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample_roller.yaml",
+                        overrides);
+  RunOptions opt;
+  opt.out = dir;
+  return run_dem(deck, opt);
+}
+
+const nlohmann::json& stage(const nlohmann::json& summary, const std::string& name) {
+  for (const auto& s : summary.at("stages"))
+    if (s.at("name") == name) return s;
+  throw Error("no stage " + name);
+}
+
+// The FE2 roller's sample, precompacted to 1e5 Pa and unloaded: jammed (static, with
+// more than 3 contacts per non-rattler) at no stress, a fixed cell holds it there, and a
+// 1 % compaction meets resistance. Unloaded 25 times faster, its contacts fly apart.
+TEST(DemRve, TheRollerSampleIsJammedWithoutStress) {
+  const auto dir = std::filesystem::temp_directory_path() / "fe2dem_roller_sample";
+  const nlohmann::json slow = run_roller_sample(dir);
+  const double p_pre = stage(slow, "settle").at("pressure_Pa");
+  EXPECT_NEAR(p_pre, 1e5, 0.05e5);
+  const nlohmann::json& held = stage(slow, "hold");
+  EXPECT_TRUE(held.at("solid").at("solid").get<bool>());
+  EXPECT_GT(held.at("coordination_nonrattler").get<double>(), 3.5);
+  EXPECT_LT(std::abs(held.at("pressure_Pa").get<double>()), 1e-3 * p_pre);
+  EXPECT_LT(held.at("deviatoric_stress_Pa").get<double>(), 1e-3 * p_pre);
+
+  RveSpec spec;
+  spec.deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample_roller.yaml";
+  spec.sample = (dir / "final.h5").string();
+  DemRve rve(prepare_rve_sample(spec, nullptr), std::make_shared<DemRveSettings>());
+  const MaterialResponse rest = rve.trial(Mat3::Identity(), 1);
+  EXPECT_LT(rest.P.norm(), 1e-3 * p_pre);
+  const MaterialResponse pressed = rve.trial(0.99 * Mat3::Identity(), 1);
+  EXPECT_LT(pressed.P.trace() / 3, -0.1 * p_pre);  // compressive, tension positive
+
+  const nlohmann::json fast =
+      run_roller_sample(dir / "fast", {"stages[5].cell.servo.rate=0.05"});
+  EXPECT_LT(stage(fast, "hold").at("coordination_nonrattler").get<double>(), 3);
+  EXPECT_FALSE(stage(fast, "hold").at("solid").at("solid").get<bool>());
+  std::cout << "roller sample: Z* = " << held.at("coordination_nonrattler") << " (fast unload "
+            << stage(fast, "hold").at("coordination_nonrattler") << "), |P| at rest "
+            << rest.P.norm() << " Pa, p at 1 % compaction " << -pressed.P.trace() / 3
+            << " Pa\n";
 }
 
 }  // namespace
