@@ -207,7 +207,7 @@ std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, dou
     n.f.setZero();
   }
   const bool contact = on ? on->contact : fn > 0;
-  if (seen) *seen = Branch{contact, false};
+  if (seen) *seen = Branch{contact, false, fn};
   if (!contact) return out;
   const double na = ra / d, nv = rv / d;
   const double ta = -nv, tv = na;  // the drum's surface direction, counter-clockwise
@@ -269,7 +269,6 @@ bool DrumContact::evaluate(Vec x, double t) {
       Branch b;
       const std::array<double, 4> y = kernel(n, n.x, c, a, keep, nullptr, &b);
       if (!b.contact) continue;
-      const double fn = n.lam - n.kn * gap(n.x, c);
       s[0] -= y[v];
       s[1] += y[3];
       const std::array<double, 4> yp = kernel(n, n.x, c + hv, a, false, &b), ym = kernel(n, n.x, c - hv, a, false, &b);
@@ -278,7 +277,7 @@ bool DrumContact::evaluate(Vec x, double t) {
       s[3] -= (zp[v] - zm[v]) / (2 * ha);
       s[4] += (yp[3] - ym[3]) / (2 * hv);
       s[5] += (zp[3] - zm[3]) / (2 * ha);
-      s[6] += fn;
+      s[6] += b.fn;
       s[7] += 1;
       s[8] += n.kn;
       s[9] += n.kt;

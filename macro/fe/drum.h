@@ -115,9 +115,11 @@ class DrumContact {
     double tau[2] = {0, 0}, gap = 0, fn = 0;
     bool contact = false, slip = false;
   };
-  /// A node's branch of the contact law: in contact or not, sticking or slipping.
+  /// A node's branch of the contact law: in contact or not, sticking or slipping; and the
+  /// normal force (multiplier plus penalty; positive in contact) the kernel found there.
   struct Branch {
     bool contact = false, slip = false;
+    double fn = 0;
   };
   /// The node kernel: the force on the body (dim values) and the torque on the drum about
   /// its axis (last entry) for a node at position x, drum at ca_ with its lowest point at
