@@ -97,6 +97,7 @@ class DemRve final : public MaterialPoint {
   const double* unpack(const double* in, const double* end) override;
   double stiffness_scale() const override;
   double stress_resolution() const override;
+  double stress_floor() const override { return settings_->pressure_floor; }
   std::unique_ptr<MaterialPoint> clone() const override { return std::make_unique<DemRve>(*this); }
 
   /// The tangent of the last trial by `method` (finite differences re-run trials from the

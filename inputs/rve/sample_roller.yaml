@@ -1,14 +1,15 @@
-# The RVE of the FE2 roller (docs/roller.md, "FE2 roller"): the material of
+# The RVE of the FE2 roller (docs/roller.md, "The FE2 roller"): the material of
 # inputs/rve/sample_thesis_material.yaml (Table 6 laws with k1 = 30e5 N/m, radii 1-4.5 mm,
-# friction 0.2 in preparation and 0.1 after it) at the state of a mat behind the paver:
-# precompacted to 1e5 Pa (the screed), then unloaded to no stress. Swelling, pressure
-# control by the cell servo to 1e5 Pa, a 1 % isotropic compaction that jams the packing and
-# a settling stage servoed to 1e5 Pa with no shear, as the thesis-material sample is made;
-# then the servo takes every stress component to zero, slowly, so that the packing stays
-# jammed: the contacts keep the plastic overlap of the precompaction and Luding's adhesion
-# holds them (an unload 25 times faster lets the contacts fly apart, Z 4.5 -> 1.0, and
-# leaves a gas). A last stage at a fixed cell shows it static. A layer of it has a free
-# surface at rest, as the Cam Clay layer of the roller has.
+# friction 0.2 in preparation and 0.1 after it) as a mat with no stress at rest, which a
+# layer with a free surface needs: precompacted to 6e5 Pa, then unloaded to no stress.
+# Swelling, pressure control by the cell servo to 6e5 Pa, a 1 % isotropic compaction that
+# jams the packing and a settling stage servoed to 6e5 Pa with no shear, as the
+# thesis-material sample is made; then the servo takes every stress component to zero,
+# slowly, and the packing stays jammed: its contacts keep the plastic overlap of the
+# precompaction and Luding's adhesion holds them. A last stage at a fixed cell shows it
+# static. Precompacted to 1e5 Pa instead (--set stages[1].cell.pressure=1 ... ), it is
+# jammed at rest too but has no quasi-static stress when it is loaded again: every hold
+# of a reload runs to its cap and the stress depends on the hold.
 #
 # run: fe2dem dem inputs/rve/sample_roller.yaml --out out/sample_roller
 # test: --set sample.generate.count=100 --set boundary.periodic.box=[0.05,0.05,0.05]
@@ -32,14 +33,14 @@ stages:
     duration: 3
     species: {particle: {sliding: {mu: 0.2}}}
     cell:
-      pressure: 1
+      pressure: 6
       stress: {xy: 0, xz: 0, yz: 0}
       servo: {rate: 0.5}
   - name: relaxation
     duration: 2
     species: {particle: {sliding: {mu: 0.2}}}
     cell:
-      pressure: 1
+      pressure: 6
       stress: {xy: 0, xz: 0, yz: 0}
       servo: {rate: 0.5}
   - name: jamming
@@ -48,7 +49,7 @@ stages:
   - name: settle
     duration: 5
     cell:
-      pressure: 1
+      pressure: 6
       stress: {xy: 0, xz: 0, yz: 0}
       servo: {rate: 0.05, stress_scale: 1}
   # The cell's strain rate is rate x clamp(sigma / stress_scale, -1, 1) in 1/time unit: at
@@ -57,7 +58,7 @@ stages:
     duration: 5
     cell:
       stress: {xx: 0, yy: 0, zz: 0, xy: 0, xz: 0, yz: 0}
-      servo: {rate: 0.002, stress_scale: 1}
+      servo: {rate: 0.002, stress_scale: 6}
   - name: unstressed
     duration: 3
     cell:

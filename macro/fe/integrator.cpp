@@ -141,6 +141,23 @@ double ElementIntegrator::assemble_force(Vec f) const {
   return flux;
 }
 
+double ElementIntegrator::unit_stress_flux() const {
+  const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
+  double flux = 0;
+  std::vector<double> fe(static_cast<std::size_t>(nn * dim));
+  for (int c = 0; c < mesh_.local_cells(); ++c) {
+    std::fill(fe.begin(), fe.end(), 0.0);
+    for (int g = 0; g < nq; ++g) {
+      const double* G = mesh_.dNdX(c, g);
+      const double w = mesh_.weight(static_cast<std::size_t>(c * nq + g));
+      for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < dim; ++i) fe[a * dim + i] += G[i * nn + a] * w;
+    }
+    for (double v : fe) flux += v * v;
+  }
+  return flux;
+}
+
 void ElementIntegrator::assemble_jacobian(Mat A) const {
   const int dim = mesh_.dim(), nn = mesh_.nodes_per_cell(), nq = mesh_.gauss_points_per_cell();
   const int nd = nn * dim;

@@ -57,6 +57,9 @@ class ElementIntegrator {
   /// Internal forces of the last trials into f (zeroed first, assembled); returns the sum
   /// over the local elements of |f_e|^2.
   double assemble_force(Vec f) const;
+  /// The sum over the local elements of |f_e|^2 that a uniform unit nominal stress P = I
+  /// gives on the reference mesh: the scale of the element forces of a given stress.
+  double unit_stress_flux() const;
   /// The consistent stiffness of the last trials into A (zeroed first, assembled); their
   /// tangents must be complete (complete_tangents()).
   void assemble_jacobian(Mat A) const;

@@ -68,6 +68,11 @@ Solid::Solid(const MacroDeck& deck, const std::vector<std::unique_ptr<MaterialPo
   // A trial's stress is known to its stress resolution; the residual cannot be resolved
   // below that fraction of the element forces, and Newton stops at a few times it.
   force_tolerance_ = deck.steps.force_tolerance.value_or(3 * prototype.stress_resolution());
+  // Below the material's stress floor the resolution is absolute: the element forces of a
+  // stress of that size (an unstressed FE2 layer at t = 0 has element forces near zero).
+  double unit_flux = integrator_->unit_stress_flux();
+  MPI_Allreduce(MPI_IN_PLACE, &unit_flux, 1, MPI_DOUBLE, MPI_SUM, comm_);
+  force_floor_ = prototype.stress_floor() * std::sqrt(unit_flux);
   configure_solver(deck.petsc_options + " " + extra_petsc_options);
 }
 
@@ -226,14 +231,15 @@ void Solid::residual(Vec x, Vec f) {
 // only to a relative accuracy (a DEM RVE's hold tolerance), ||R|| <= force_tolerance times
 // the norm of the element force vectors - the forces that flow through the nodes, which
 // do not cancel at equilibrium as the assembled internal forces do (Abaqus' criterion
-// compares the residual with a time-averaged element force in the same spirit).
+// compares the residual with a time-averaged element force in the same spirit), added in
+// quadrature to those of a stress at the material's stress floor.
 PetscErrorCode Solid::converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
                                 PetscReal fnorm, SNESConvergedReason* reason, void* ctx) {
   PetscFunctionBeginUser;
   PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
   const auto* s = static_cast<const Solid*>(ctx);
   if (*reason == SNES_CONVERGED_ITERATING && s->force_tolerance_ > 0 &&
-      fnorm <= s->force_tolerance_ * s->force_flux_)
+      fnorm <= s->force_tolerance_ * std::hypot(s->force_flux_, s->force_floor_))
     *reason = SNES_CONVERGED_FNORM_ABS;
   PetscFunctionReturn(0);
 }

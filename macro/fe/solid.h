@@ -181,6 +181,7 @@ class Solid {
   double t_solve_ = 0;
   double force_scale_ = 1;
   double force_tolerance_ = 0;  ///< of ||R|| relative to force_flux_ (0: off)
+  double force_floor_ = 0;      ///< element-force norm of a stress at the material's stress floor
   double force_flux_ = 0;       ///< (sum over elements of |f_e|^2)^(1/2) at the last residual
   double bc_scale_ = 1;  ///< diagonal of the constrained rows
   int max_iterations_ = 25;

@@ -64,6 +64,10 @@ class MaterialPoint {
   /// cannot reduce the residual below this fraction of the forces the elements carry, and
   /// the solver accepts a residual of that size.
   virtual double stress_resolution() const { return 0; }
+  /// The stress (Pa) below which that accuracy stops scaling with the stress: a trial's
+  /// stress is known to stress_resolution() x max(|stress|, stress_floor()). 0 for Cam Clay;
+  /// a DEM RVE's hold measures its stress window against its pressure floor.
+  virtual double stress_floor() const { return 0; }
   /// The modulus (Pa) of a contact penalty that a rigid tool pressed into the material
   /// meets, per unit of element size: 10 E by default. A material that yields under the
   /// tool offers much less than E, and a penalty that stiff stalls Newton (docs/roller.md).

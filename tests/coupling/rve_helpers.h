@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Helpers of the coupling tests: a small prepared RVE sample (inputs/rve/sample.yaml at
-// 100 particles), made once per test process.
+// 100 particles), made once per test process; the FE2 roller's unstressed sample.
 #include <unistd.h>
 
 #include <filesystem>
@@ -45,6 +45,19 @@ inline const System& small_sample() {
     return std::make_unique<System>(prepare_rve_sample(spec, nullptr));
   }();
   return *s;
+}
+
+/// inputs/rve/sample_roller.yaml (the FE2 roller's sample, unstressed) at 100 particles,
+/// with `overrides` after the size's, run to `dir` (its final.h5 the sample); its summary.
+inline nlohmann::json run_roller_sample(const std::filesystem::path& dir,
+                                        std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(),
+                   {"sample.generate.count=100", "boundary.periodic.box=[0.05,0.05,0.05]"});
+  Deck deck = load_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample_roller.yaml",
+                        overrides);
+  RunOptions opt;
+  opt.out = dir;
+  return run_dem(deck, opt);
 }
 
 }  // namespace fe2dem::test

@@ -201,55 +201,65 @@ TEST(DemRve, HillMandelMacroWorkEqualsContactWorkInTheQuasiStaticLimit) {
   EXPECT_LT(std::abs(slow - 1), 0.5 * std::abs(fast - 1));
 }
 
-/// inputs/rve/sample_roller.yaml at 100 particles, run to `dir`; its summary.
-nlohmann::json run_roller_sample(const std::filesystem::path& dir,
-                                 std::vector<std::string> overrides = {}) {
-  overrides.insert(overrides.begin(),
-                   {"sample.generate.count=100", "boundary.periodic.box=[0.05,0.05,0.05]"});
-  Deck deck = load_deck(std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample_roller.yaml",
-                        overrides);
-  RunOptions opt;
-  opt.out = dir;
-  return run_dem(deck, opt);
-}
-
 const nlohmann::json& stage(const nlohmann::json& summary, const std::string& name) {
   for (const auto& s : summary.at("stages"))
     if (s.at("name") == name) return s;
   throw Error("no stage " + name);
 }
 
-// The FE2 roller's sample, precompacted to 1e5 Pa and unloaded: jammed (static, with
-// more than 3 contacts per non-rattler) at no stress, a fixed cell holds it there, and a
-// 1 % compaction meets resistance. Unloaded 25 times faster, its contacts fly apart.
-TEST(DemRve, TheRollerSampleIsJammedWithoutStress) {
-  const auto dir = std::filesystem::temp_directory_path() / "fe2dem_roller_sample";
-  const nlohmann::json slow = run_roller_sample(dir);
-  const double p_pre = stage(slow, "settle").at("pressure_Pa");
-  EXPECT_NEAR(p_pre, 1e5, 0.05e5);
-  const nlohmann::json& held = stage(slow, "hold");
-  EXPECT_TRUE(held.at("solid").at("solid").get<bool>());
-  EXPECT_GT(held.at("coordination_nonrattler").get<double>(), 3.5);
-  EXPECT_LT(std::abs(held.at("pressure_Pa").get<double>()), 1e-3 * p_pre);
-  EXPECT_LT(held.at("deviatoric_stress_Pa").get<double>(), 1e-3 * p_pre);
-
+/// The roller sample's RVE (its final.h5 in `dir`) reloaded oedometrically by 0.2 % twice:
+/// the mean stresses (compression positive) and the number of trials whose hold reached its
+/// step cap.
+struct Reload {
+  double rest, p1, p2;
+  long unsettled;
+};
+Reload reload(const std::filesystem::path& dir) {
   RveSpec spec;
   spec.deck = std::string(FE2DEM_SOURCE_DIR) + "/inputs/rve/sample_roller.yaml";
   spec.sample = (dir / "final.h5").string();
   DemRve rve(prepare_rve_sample(spec, nullptr), std::make_shared<DemRveSettings>());
-  const MaterialResponse rest = rve.trial(Mat3::Identity(), 1);
-  EXPECT_LT(rest.P.norm(), 1e-3 * p_pre);
-  const MaterialResponse pressed = rve.trial(0.99 * Mat3::Identity(), 1);
-  EXPECT_LT(pressed.P.trace() / 3, -0.1 * p_pre);  // compressive, tension positive
+  const long before = DemRve::unsettled_trials();
+  Reload r;
+  r.rest = rve.trial(Mat3::Identity(), 1).P.norm();
+  r.p1 = -rve.trial(diag(1, 1, 0.998), 1).P.trace() / 3;
+  rve.commit();
+  r.p2 = -rve.trial(diag(1, 1, 0.996), 1).P.trace() / 3;
+  r.unsettled = DemRve::unsettled_trials() - before;
+  return r;
+}
 
-  const nlohmann::json fast =
-      run_roller_sample(dir / "fast", {"stages[5].cell.servo.rate=0.05"});
-  EXPECT_LT(stage(fast, "hold").at("coordination_nonrattler").get<double>(), 3);
-  EXPECT_FALSE(stage(fast, "hold").at("solid").at("solid").get<bool>());
-  std::cout << "roller sample: Z* = " << held.at("coordination_nonrattler") << " (fast unload "
-            << stage(fast, "hold").at("coordination_nonrattler") << "), |P| at rest "
-            << rest.P.norm() << " Pa, p at 1 % compaction " << -pressed.P.trace() / 3
-            << " Pa\n";
+// The FE2 roller's sample, precompacted to 6e5 Pa and unloaded: jammed (static, with more
+// than 3 contacts per non-rattler) at no stress, a fixed cell holds it there, and reloaded
+// it is a solid: every hold settles and the stress rises. Precompacted to 1e5 Pa it is
+// jammed at rest too, but reloaded its holds run to their cap (the packing creeps).
+TEST(DemRve, TheRollerSampleIsJammedWithoutStressAndReloadsQuasiStatically) {
+  const auto dir = std::filesystem::temp_directory_path() / "fe2dem_roller_sample";
+  const nlohmann::json summary = test::run_roller_sample(dir);
+  const double p_pre = stage(summary, "settle").at("pressure_Pa");
+  EXPECT_NEAR(p_pre, 6e5, 0.05 * 6e5);
+  const nlohmann::json& held = stage(summary, "hold");
+  EXPECT_TRUE(held.at("solid").at("solid").get<bool>());
+  EXPECT_GT(held.at("coordination_nonrattler").get<double>(), 3.5);
+  EXPECT_LT(std::abs(held.at("pressure_Pa").get<double>()), 1e-3 * p_pre);
+  EXPECT_LT(held.at("deviatoric_stress_Pa").get<double>(), 1e-3 * p_pre);
+  const Reload r = reload(dir);
+  EXPECT_LT(r.rest, 1e-3 * p_pre);
+  EXPECT_EQ(r.unsettled, 0);
+  EXPECT_GT(r.p1, 0.05 * p_pre);
+  EXPECT_GT(r.p2, 1.5 * r.p1);
+
+  const auto loose = dir / "precompacted_1e5";
+  const nlohmann::json s1 = test::run_roller_sample(
+      loose, {"stages[1].cell.pressure=1", "stages[2].cell.pressure=1",
+              "stages[4].cell.pressure=1", "stages[5].cell.servo.stress_scale=1"});
+  EXPECT_NEAR(stage(s1, "settle").at("pressure_Pa").get<double>(), 1e5, 0.05e5);
+  EXPECT_TRUE(stage(s1, "hold").at("solid").at("solid").get<bool>());
+  const Reload r1 = reload(loose);
+  EXPECT_EQ(r1.unsettled, 2);
+  std::cout << "roller sample: Z* at rest " << held.at("coordination_nonrattler") << "; reloaded by 0.2, 0.4 %: p = "
+            << r.p1 << ", " << r.p2 << " Pa (precompacted to 1e5 Pa: " << r1.p1 << ", " << r1.p2
+            << " Pa, " << r1.unsettled << " holds at the cap)\n";
 }
 
 }  // namespace

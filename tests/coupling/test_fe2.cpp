@@ -264,6 +264,35 @@ TEST(Fe2, AdaptiveEvaluationSkipsThePointsFarFromAFooting) {
   }
 }
 
+// A layer of the roller's unstressed sample with a free surface: at t = 0 its element
+// forces are near zero, and the residual can only be resolved to what the RVE's stress
+// floor allows (the hold measures its window against the pressure floor). Against the
+// element forces alone t = 0 took 4 iterations here, and on the 480-point roller layer it
+// stalled near 2e-3 N for more than 6.
+TEST(Fe2, AnUnstressedLayerIsInEquilibriumAtTZeroToItsStressFloor) {
+  const auto dir = std::filesystem::temp_directory_path() / "fe2dem_roller_sample_fe2";
+  (void)test::run_roller_sample(dir);
+  const auto work = test::scratch("fe2_unstressed");
+  const std::string file = test::write_file(work / "layer.yaml", R"(
+mesh:
+  box: {dim: 2, cells: [4, 1], lower: [0, 0], upper: [0.04, 0.01]}
+material: {model: dem_rve, deck: )" + std::string(FE2DEM_SOURCE_DIR) + R"(/inputs/rve/sample_roller.yaml, sample: )" +
+                                                                 (dir / "final.h5").string() + R"(}
+boundary:
+  - {name: base, where: {y: min}, displacement: {x: 0, y: 0}}
+steps: {end_time: 1, dt: 1}
+)");
+  const MacroDeck deck = load_macro_deck(file, {});
+  const auto& spec = dynamic_cast<const DemRveMaterial&>(*deck.material).spec();
+  std::vector<std::unique_ptr<MaterialPoint>> proto;
+  proto.push_back(std::make_unique<DemRve>(prepare_rve_sample(spec, nullptr), spec.settings));
+  EXPECT_EQ(proto[0]->stress_floor(), 1e3);
+  Solid solid(deck, proto, PETSC_COMM_WORLD);
+  const Solid::StepResult r = solid.solve(0.0, 0.0);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.iterations, 2);
+}
+
 // RVE variants: each Gauss point draws one of the prototypes by a hash of its position -
 // all of them in use, the same draw for the same mesh - and re-seeded variants are
 // prepared from the deck with sample.generate.seed + k.
