@@ -2,14 +2,13 @@
 # study yet. A towed drum (R = 0.6 m, 25 kN/m, Coulomb friction 0.5) set down at
 # x = 0.06 m on a 0.3 m x 50 mm layer of 30 x 4 cells (480 Gauss points), each a periodic
 # DEM RVE of inputs/rve/sample_roller.yaml at 100 particles - the thesis material
-# precompacted to 1e5 Pa and unloaded, jammed at no stress, so the layer has a free surface
-# at rest - and rolled 2 passes between 0.06 and 0.24 m. The contact penalty is 0.05 x the
-# RVE's stiffness scale (the packing yields as soon as the drum touches it). Measured on 1
-# thread beside other jobs: equilibrium at t = 0 in 3 Newton iterations; the first load
-# increment (a tenth of the line load) then took about 4 minutes per Newton iteration, with
-# RVEs under the drum holding to their 20000-step limit (a packing that flows does not
-# settle), and its residual fell by only 10 % in the first iteration. At that rate (80
-# steps a pass, ~10 iterations a step on Cam Clay) a pass would take about 50 hours.
+# precompacted to 6e5 Pa and unloaded, jammed at no stress, so the layer has a free surface
+# at rest - and rolled 2 passes between 0.06 and 0.24 m. Contact penalty 0.005 x the
+# material's stiffness scale: the calibrated Cam Clay on this deck
+# (--set 'material={include: ../../data/calibrated/thesis_material_probed_camclay.yaml,
+# set: [initial_yield_pressure=6.0e5]}') sets down at 0.005, and not at 0.05. Measured on
+# 1 thread beside other jobs: t = 0 in 1 Newton iteration; the first load step (a tenth of
+# the line load) converges linearly at about 50 s an iteration (1202 -> 223 N in 3).
 #
 # run: fe2dem macro bench/roller/roller_fe2.yaml --out out/roller_fe2
 title: FE2 roller - two passes over a layer of unstressed DEM RVEs
@@ -28,6 +27,6 @@ drum:
   line_load: 25.0e3
   friction: 0.5
   rotation: towed
-  penalty: 0.05
+  penalty: 0.005
 steps: {end_time: 0.41, dt: 0.005, max_iterations: 50, output_interval: 0.05}
 initial_volume_fraction: 0.5966
