@@ -257,9 +257,10 @@ TEST(DemRve, TheRollerSampleIsJammedWithoutStressAndReloadsQuasiStatically) {
   EXPECT_TRUE(stage(s1, "hold").at("solid").at("solid").get<bool>());
   const Reload r1 = reload(loose);
   EXPECT_EQ(r1.unsettled, 2);
-  std::cout << "roller sample: Z* at rest " << held.at("coordination_nonrattler") << "; reloaded by 0.2, 0.4 %: p = "
-            << r.p1 << ", " << r.p2 << " Pa (precompacted to 1e5 Pa: " << r1.p1 << ", " << r1.p2
-            << " Pa, " << r1.unsettled << " holds at the cap)\n";
+  std::cout << "roller sample: Z* at rest " << held.at("coordination_nonrattler")
+            << "; reloaded by 0.2, 0.4 %: p = " << r.p1 << ", " << r.p2
+            << " Pa (precompacted to 1e5 Pa: " << r1.p1 << ", " << r1.p2 << " Pa, "
+            << r1.unsettled << " holds at the cap)\n";
 }
 
 }  // namespace

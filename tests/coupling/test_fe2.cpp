@@ -273,15 +273,16 @@ TEST(Fe2, AnUnstressedLayerIsInEquilibriumAtTZeroToItsStressFloor) {
   const auto dir = std::filesystem::temp_directory_path() / "fe2dem_roller_sample_fe2";
   (void)test::run_roller_sample(dir);
   const auto work = test::scratch("fe2_unstressed");
-  const std::string file = test::write_file(work / "layer.yaml", R"(
-mesh:
-  box: {dim: 2, cells: [4, 1], lower: [0, 0], upper: [0.04, 0.01]}
-material: {model: dem_rve, deck: )" + std::string(FE2DEM_SOURCE_DIR) + R"(/inputs/rve/sample_roller.yaml, sample: )" +
-                                                                 (dir / "final.h5").string() + R"(}
-boundary:
-  - {name: base, where: {y: min}, displacement: {x: 0, y: 0}}
-steps: {end_time: 1, dt: 1}
-)");
+  const std::string src = FE2DEM_SOURCE_DIR;
+  const std::string file = test::write_file(
+      work / "layer.yaml",
+      "mesh:\n"
+      "  box: {dim: 2, cells: [4, 1], lower: [0, 0], upper: [0.04, 0.01]}\n"
+      "material: {model: dem_rve, deck: " + src + "/inputs/rve/sample_roller.yaml, sample: " +
+          (dir / "final.h5").string() + "}\n"
+      "boundary:\n"
+      "  - {name: base, where: {y: min}, displacement: {x: 0, y: 0}}\n"
+      "steps: {end_time: 1, dt: 1}\n");
   const MacroDeck deck = load_macro_deck(file, {});
   const auto& spec = dynamic_cast<const DemRveMaterial&>(*deck.material).spec();
   std::vector<std::unique_ptr<MaterialPoint>> proto;
