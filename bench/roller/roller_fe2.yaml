@@ -8,7 +8,8 @@
 # (--set 'material={include: ../../data/calibrated/thesis_material_probed_camclay.yaml,
 # set: [initial_yield_pressure=6.0e5]}') sets down at 0.005, and not at 0.05. Measured on
 # 1 thread beside other jobs: t = 0 in 1 Newton iteration; the first load step (a tenth of
-# the line load) converges linearly at about 50 s an iteration (1202 -> 223 N in 3).
+# the line load) converges linearly at about 50 s an iteration (1202 -> 223 N in 3, 28 N
+# in 13) and then stalls (27.6 N at 14). It was stopped there.
 #
 # run: fe2dem macro bench/roller/roller_fe2.yaml --out out/roller_fe2
 title: FE2 roller - two passes over a layer of unstressed DEM RVEs
