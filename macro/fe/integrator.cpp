@@ -52,6 +52,17 @@ Mat3 deformation_gradient(const PetscScalar* u, const PetscInt* ldof, const doub
   return F;
 }
 
+/// Adds a point's share of the element forces, fe_(a i) += w sum_J P_iJ dN_a/dX_J, for a
+/// nominal stress P at a point with dN/dX G (column-major nodes x dim).
+void add_point_forces(const Mat3& P, const double* G, double w, int nn, int dim, double* fe) {
+  for (int a = 0; a < nn; ++a)
+    for (int i = 0; i < dim; ++i) {
+      double s = 0;
+      for (int J = 0; J < dim; ++J) s += P(i, J) * G[J * nn + a];
+      fe[a * dim + i] += s * w;
+    }
+}
+
 }  // namespace
 
 bool ElementIntegrator::evaluate(const PetscScalar* u, double dt) {
@@ -122,15 +133,8 @@ double ElementIntegrator::assemble_force(Vec f) const {
     std::fill(fe.begin(), fe.end(), 0.0);
     for (int g = 0; g < nq; ++g) {
       const std::size_t k = static_cast<std::size_t>(c * nq + g);
-      const double* G = mesh_.dNdX(c, g);
-      const Mat3& P = resp_[k].P;
-      const double w = mesh_.weight(k) * alpha_[k];  // F-bar's nominal stress alpha P(F_bar)
-      for (int a = 0; a < nn; ++a)
-        for (int i = 0; i < dim; ++i) {
-          double s = 0;
-          for (int J = 0; J < dim; ++J) s += P(i, J) * G[J * nn + a];
-          fe[a * dim + i] += s * w;
-        }
+      // F-bar's nominal stress alpha P(F_bar)
+      add_point_forces(resp_[k].P, mesh_.dNdX(c, g), mesh_.weight(k) * alpha_[k], nn, dim, fe.data());
     }
     element_dofs(c, idx);
     for (double v : fe) flux += v * v;
@@ -147,12 +151,9 @@ double ElementIntegrator::unit_stress_flux() const {
   std::vector<double> fe(static_cast<std::size_t>(nn * dim));
   for (int c = 0; c < mesh_.local_cells(); ++c) {
     std::fill(fe.begin(), fe.end(), 0.0);
-    for (int g = 0; g < nq; ++g) {
-      const double* G = mesh_.dNdX(c, g);
-      const double w = mesh_.weight(static_cast<std::size_t>(c * nq + g));
-      for (int a = 0; a < nn; ++a)
-        for (int i = 0; i < dim; ++i) fe[a * dim + i] += G[i * nn + a] * w;
-    }
+    for (int g = 0; g < nq; ++g)
+      add_point_forces(Mat3::Identity(), mesh_.dNdX(c, g), mesh_.weight(static_cast<std::size_t>(c * nq + g)), nn,
+                       dim, fe.data());
     for (double v : fe) flux += v * v;
   }
   return flux;
@@ -202,12 +203,8 @@ void ElementIntegrator::assemble_jacobian(Mat A) const {
               for (int L = 0; L < dim; ++L) Dbar(voigt9(i, J), voigt9(kk, L)) -= ca * Q(i, J) * FiT(kk, L);
         Dp = &Dbar;
         // The coupling to the centre: K_(a i),(b k) += w c (sum_J Q_iJ dN_a/dX_J) r0_(b k).
-        for (int an = 0; an < nn; ++an)
-          for (int i = 0; i < dim; ++i) {
-            double s = 0;
-            for (int J = 0; J < dim; ++J) s += Q(i, J) * G[J * nn + an];
-            qa[an * dim + i] = s * w * ca;
-          }
+        qa.setZero();
+        add_point_forces(Q, G, w * ca, nn, dim, qa.data());
         Ke.noalias() += qa * r0.transpose();
       }
       const Mat9& D = *Dp;
