@@ -2,8 +2,6 @@
 #pragma once
 // Helpers of the coupling tests: a small prepared RVE sample (inputs/rve/sample.yaml at
 // 100 particles), made once per test process; the FE2 roller's unstressed sample.
-#include <unistd.h>
-
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -24,10 +22,9 @@ inline RveSpec small_rve_spec() {
 }
 
 /// The folder of the small sample of this test process (ctest runs tests in parallel
-/// processes: each prepares its own).
+/// processes, each with a temporary folder of its own: tests/private_tmpdir.cpp).
 inline std::filesystem::path small_sample_dir() {
-  return std::filesystem::temp_directory_path() /
-         ("fe2dem_rve_sample_" + std::to_string(::getpid()));
+  return std::filesystem::temp_directory_path() / "fe2dem_rve_sample";
 }
 
 /// The prepared small sample (100 particles, p ~ 1e5 Pa), made once per process; its
