@@ -23,6 +23,7 @@ add_executable(fe2dem_tests
   macro/fe/test_solid.cpp
   macro/fe/test_fbar.cpp
   macro/fe/test_drum.cpp
+  macro/fe/test_drum_inertia.cpp
   macro/fe/test_ranks.cpp
   macro/fe/test_run.cpp
   macro/test_thesis_camclay.cpp

@@ -228,6 +228,17 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
     if (d.line_load->kind == History::Kind::Constant && !(d.line_load->value > 0))
       m.fail("line_load", "a load > 0 (N/m)");
   }
+  // The drum's inertia: its mass per m of width and Newmark's parameters.
+  d.mass = m.number("mass", Dim{1, -1, 0}, Range::non_negative(), 0.0);
+  if (d.mass > 0 && control != "line_load") m.fail("mass", "0 for a drum whose height is prescribed (sinkage)");
+  if (auto nm = m.optional_map("newmark")) {
+    if (!(d.mass > 0)) nm->fail_here("a drum with a mass (drum.mass > 0)");
+    d.newmark_gamma = nm->number("gamma", dims::none, Range{0.5, 1, false, false}, 0.5);
+    // Unconditionally stable for beta >= (gamma + 1/2)^2 / 4 (the default: that bound).
+    const double beta_min = 0.25 * (d.newmark_gamma + 0.5) * (d.newmark_gamma + 0.5);
+    d.newmark_beta = nm->number("beta", dims::none, Range{beta_min, 0.5, false, false}, beta_min);
+    nm->finish();
+  }
   if (auto v = m.optional_map("vibration")) {
     if (control != "line_load" || !m.is_scalar("line_load"))
       v->fail_here("a drum under a line load given as a number (force control)");
@@ -235,9 +246,10 @@ DrumSpec read_drum(InputMap& m, const MeshSpec& mesh) {
     const double P = m.number("line_load", dims::stiffness, Range::positive());
     d.vibration_force = v->number("force_amplitude", dims::stiffness, Range::positive());
     d.vibration_frequency = v->number("frequency", dims::rate, Range::positive());
-    if (!(d.vibration_force < P))
+    if (!(d.vibration_force < P) && !(d.mass > 0))
       v->fail("force_amplitude", "an amplitude below the line load (" + std::to_string(P) +
-                                     " N/m): without the drum's inertia the quasi-static model cannot lift off");
+                                     " N/m), or a drum mass (drum.mass): without the drum's inertia the "
+                                     "quasi-static model cannot lift off");
     v->finish();
     d.vibration_from = start, d.vibration_to = passes_end;
   }

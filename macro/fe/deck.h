@@ -67,9 +67,15 @@ struct DrumSpec {
   std::optional<History> line_load;
   /// A vibrating drum (force control): an exciter's vertical force F0 sin(2 pi f (t - t0))
   /// per m of width on top of the line load while the drum rolls its passes (t0: the first
-  /// pass's start, until the last one's end). Quasi-static: no inertia, so F0 stays below the
-  /// static load (no lift-off) and every period is resolved by at least 8 steps.
+  /// pass's start, until the last one's end); every period is resolved by at least 8 steps.
+  /// Without a drum mass it is quasi-static, so F0 stays below the static load (no lift-off).
   double vibration_force = 0, vibration_frequency = 0, vibration_from = 0, vibration_to = 0;
+  /// The drum's vibrating mass (kg per m of drum width; 0: none, the quasi-static drum). With
+  /// a mass, the height's equation under force control is the drum's equation of motion,
+  /// m h'' = (upward force from the body) - (line load + exciter), integrated by Newmark's
+  /// method with these gamma and beta (default: the average acceleration, no numerical
+  /// damping); the layer itself stays quasi-static.
+  double mass = 0, newmark_gamma = 0.5, newmark_beta = 0.25;
   /// ... or displacement control: the depth of the drum's lowest point below the
   /// surface's highest reference point (m, positive into the body).
   std::optional<History> sinkage;

@@ -139,6 +139,14 @@ double DrumContact::load(double t) const {
   return P;
 }
 
+std::array<double, 2> DrumContact::inertia(double cv, double t) const {
+  const double dt = t - tn_;
+  if (!(spec_.mass > 0) || !(dt > 0)) return {0, 0};
+  const double m = spec_.mass * width_, b = spec_.newmark_beta;
+  const double a = (cv - cvn_ - dt * vn_) / (b * dt * dt) - (0.5 / b - 1) * an_;
+  return {m * a, m / (b * dt * dt)};
+}
+
 double DrumContact::prescribed_angle(double t) const {
   // Fixed: 0. Rolling, and a frictionless drum whatever its drive (its angle does not
   // matter then): as if it rolled without slip.
@@ -293,12 +301,18 @@ bool DrumContact::evaluate(Vec x, double t) {
         s[8] += abutment_stiffness_ * width_;
       }
     }
-    return Sweep{{s[0] - P, s[1] + M}, {{s[2], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8], s[9]};
+    // A drum with a mass: the upward force less the line load accelerates it.
+    const std::array<double, 2> in = height_unknown_ ? inertia(c, t) : std::array<double, 2>{0, 0};
+    return Sweep{{s[0] - P - in[0], s[1] + M}, {{s[2] - in[1], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8], s[9]};
   };
   // The force is known to 1e-10 of the load, or to what the rounding of the heights allows
-  // (the penalties times a few ulps of the coordinates).
+  // (the penalties, and a drum's inertia over the step, times a few ulps of the
+  // coordinates). A vibrating drum's load may pull (exciter beyond the line load).
   const double ulp = 8 * std::numeric_limits<double>::epsilon() * (std::abs(top_) + std::abs(cv_) + 1e-6 * R);
-  const auto force_tol = [&](const Sweep& w) { return 1e-10 * std::max(P, w.fsum) + ulp * w.ksum + 1e-300; };
+  const double k_inertia = height_unknown_ ? inertia(cv_, t)[1] : 0;
+  const auto force_tol = [&](const Sweep& w) {
+    return 1e-10 * std::max(std::abs(P), w.fsum) + ulp * (w.ksum + k_inertia) + 1e-300;
+  };
   // The torque likewise, or to what the rounding of the angle a allows (a few ulps of it
   // times the sticking nodes' k_t R^2: near lift-off, where the caps are small, one ulp
   // can take a node from stick to slip, and 1e-10 of the load is below that jump).
@@ -319,8 +333,10 @@ bool DrumContact::evaluate(Vec x, double t) {
   };
   double cv = height_unknown_ ? cv_ : prescribed_height(t);
   double th = angle_unknown_ ? th_ : prescribed_angle(t);
-  if (height_unknown_ && sweep(cv, th, false).count == 0) {
-    cv = touching_height();  // not touching: lower the drum onto the surface
+  // Not touching: lower the drum onto the surface (a drum with a mass may fly instead: its
+  // equation of motion has a root off the surface too).
+  if (height_unknown_ && inertia(cv, t)[1] == 0 && sweep(cv, th, false).count == 0) {
+    cv = touching_height();
     if (P > 0) cv -= 1e-9 * R;
   }
   if (height_unknown_) {
@@ -346,6 +362,13 @@ bool DrumContact::evaluate(Vec x, double t) {
   }
   cv_ = cv;
   th_ = th;
+  if (inertia(cv, t)[1] > 0) {
+    const double dt = t - tn_;
+    acc_ = inertia(cv, t)[0] / (spec_.mass * width_);
+    vel_ = vn_ + dt * ((1 - spec_.newmark_gamma) * an_ + spec_.newmark_gamma * acc_);
+  } else {
+    acc_ = vel_ = 0;  // at rest: the start, or a drum without a mass
+  }
   const Sweep w = sweep(cv, th, true);
   // The inverse of the unknowns' Jacobian, for the coupling block (a saturated equation,
   // every node slipping, has no inverse: its row is left out).
@@ -470,18 +493,20 @@ void DrumContact::commit() {
     n.taun[1] = n.contact ? n.tau[1] : 0;
   }
   can_ = ca_, cvn_ = cv_, thn_ = th_;
+  tn_ = t_, vn_ = vel_, an_ = acc_;
 }
 
 void DrumContact::pack(std::vector<double>& out) const {
-  out.insert(out.end(), {can_, cvn_, thn_});
+  out.insert(out.end(), {can_, cvn_, thn_, tn_, vn_, an_});
   for (const Node& n : nodes_) out.insert(out.end(), {n.xn[0], n.xn[1], n.xn[2], n.taun[0], n.taun[1], n.lamn});
 }
 
 const double* DrumContact::unpack(const double* in, const double* end) {
-  FE2DEM_CHECK(end - in == std::ptrdiff_t(3 + 6 * nodes_.size()),
-               "checkpoint drum state has " << (end - in) << " values on this rank, expected " << 3 + 6 * nodes_.size());
+  FE2DEM_CHECK(end - in == std::ptrdiff_t(6 + 6 * nodes_.size()),
+               "checkpoint drum state has " << (end - in) << " values on this rank, expected " << 6 + 6 * nodes_.size());
   can_ = ca_ = in[0], cvn_ = cv_ = in[1], thn_ = th_ = in[2];
-  in += 3;
+  tn_ = t_ = in[3], vn_ = vel_ = in[4], an_ = acc_ = in[5];
+  in += 6;
   for (Node& n : nodes_) {
     n.x = n.xn = Vec3(in[0], in[1], in[2]);
     n.taun[0] = in[3], n.taun[1] = in[4];
@@ -519,6 +544,9 @@ DrumContact::Measures DrumContact::measures() const {
   m.contact_length = m.nodes_in_contact > 0 ? mx[1] + mx[0] : 0;
   m.peak_pressure = mx[2];
   m.spring_energy = s[6] / width_;
+  m.velocity = vel_;
+  m.acceleration = acc_;
+  m.kinetic_energy = 0.5 * spec_.mass * vel_ * vel_;
   return m;
 }
 

@@ -10,6 +10,9 @@
 // by a torque - are eliminated: for the nodal positions of every residual evaluation they
 // are solved from the drum's equilibrium (vertical force = the line load, torque = the
 // applied one) by a small Newton iteration, so the load is held exactly at every iterate.
+// A drum with a mass has its equation of motion in place of the vertical equilibrium
+// (Newmark's method in time: the height's acceleration is that of the step's end, from the
+// committed height, velocity and acceleration), the same monotone equation in the height.
 // The solid's Jacobian then carries, besides each node's contact stiffness, the coupling
 // of all nodes in contact through the unknowns (implicit function theorem: a rank-1 or
 // rank-2 block over the contact nodes), and Newton keeps its quadratic rate.
@@ -66,6 +69,8 @@ class DrumContact {
   /// The drum's own part of the state (the same on every rank): position, the height of its
   /// lowest point, angle.
   std::array<double, 3> pose() const { return {ca_, cv_, th_}; }
+  /// Whether the drum has a mass (its height follows its equation of motion).
+  bool inertial() const { return spec_.mass > 0; }
 
   /// The drum at the last evaluation (collective).
   struct Measures {
@@ -80,6 +85,9 @@ class DrumContact {
     /// The energy held in the layer's contact springs (J per m of width): the normal
     /// penalty's 1/2 k_n g^2 and the sticking tangential spring's 1/2 |t|^2 / k_t.
     double spring_energy = 0;
+    /// A drum with a mass: the vertical velocity and acceleration of its axis (up
+    /// positive) and its kinetic energy in that motion (J per m of width); 0 otherwise.
+    double velocity = 0, acceleration = 0, kinetic_energy = 0;
     long nodes_in_contact = 0, nodes_slipping = 0;
   };
   Measures measures() const;
@@ -151,10 +159,18 @@ class DrumContact {
   double top_ = 0, width_ = 1, xlo_ = 0, xhi_ = 0;
   double abutment_stiffness_ = 0;  ///< per m of width (N/m/m)
   std::vector<Node> nodes_;
+  /// A drum with a mass, over the step from the committed time to t: its inertial force
+  /// m h'' with its lowest point at height cv (Newmark's acceleration at the step's end) and
+  /// the derivative m dh''/dcv (both for the drum's whole width); {0, 0} without a mass or
+  /// at the committed time itself (the drum is then in equilibrium: the start at rest).
+  std::array<double, 2> inertia(double cv, double t) const;
+
   // The drum: position, height of its lowest point and angle, committed (n) and at the
-  // last evaluation.
+  // last evaluation; with a mass, its vertical velocity and acceleration too, and the
+  // committed time.
   double can_ = 0, cvn_ = 0, thn_ = 0;
   double ca_ = 0, cv_ = 0, th_ = 0, t_ = 0;
+  double tn_ = 0, vn_ = 0, an_ = 0, vel_ = 0, acc_ = 0;
   // The unknowns' Jacobian (inverse) at the last evaluation.
   double Jinv_[2][2] = {{0, 0}, {0, 0}};
   std::string error_;

@@ -211,6 +211,8 @@ std::vector<std::string> MacroJob::curve_columns() const {
     for (const char* c : {"drum_torque", "drum_contact_length", "drum_peak_pressure", "drum_nodes_in_contact",
                           "drum_nodes_slipping", "drum_abutment_force"})
       cols.push_back(c);
+    if (deck_.drum->mass > 0)
+      for (const char* c : {"drum_velocity", "drum_acceleration"}) cols.push_back(c);
   }
   return cols;
 }
@@ -339,6 +341,7 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
   for (double v : {m.torque, m.contact_length, m.peak_pressure, double(m.nodes_in_contact), double(m.nodes_slipping),
                    m.abutment_force})
     row.push_back(v);
+  if (drum.inertial()) row.insert(row.end(), {m.velocity, m.acceleration});
   // The nodes in contact, in the order of their reference x whatever the ranks.
   std::vector<double> mine;
   for (const DrumContact::NodeRow& r : drum.contact_rows())
@@ -367,6 +370,11 @@ nlohmann::json MacroJob::record_drum(long step, double t, std::vector<double>& r
                    {"nodes_slipping", m.nodes_slipping},
                    {"abutment_force_N_per_m", m.abutment_force}};
   if (std::isfinite(m.line_load)) j["line_load_N_per_m"] = m.line_load;
+  if (drum.inertial()) {
+    j["velocity_m_per_s"] = m.velocity;
+    j["acceleration_m_per_s2"] = m.acceleration;
+    j["kinetic_energy_J_per_m"] = m.kinetic_energy;
+  }
   return j;
 }
 
