@@ -88,8 +88,13 @@ def main(work, fig_dir, passes):
             f"| {1e3 * t['rut_depth_m'][-1]:.2f} | {1e3 * t['bow_wave_m'][0]:.1f} | {1e3 * t['max_sinkage_m'][0]:.2f} "
             f"| {t['contact_length_m'][0]:.3f} | {t['rolling_resistance_N_per_m'][0] / 1e3:.2f} "
             f"| {'—' if w != w else f'{w:.0f}'} |")
+    write_table(os.path.join(work, "sweep.md"), lines)
+
+
+def write_table(path, lines):
+    """The Markdown table of `lines` into `path`, and on stdout."""
     table = "\n".join(lines) + "\n"
-    with open(os.path.join(work, "sweep.md"), "w") as f:
+    with open(path, "w") as f:
         f.write(table)
     print(table)
 

@@ -16,6 +16,7 @@ from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from plot_dem import read  # noqa: E402
+from figures import wall, write_table  # noqa: E402  (bench/roller/figures.py, beside this one)
 
 # name: (label, the exciter's frequency in Hz or None)
 CASES = {
@@ -28,14 +29,6 @@ CASES = {
     "vibratory_dt_half": ("vibratory, half the time step", 48),
 }
 START, PASS = 0.05, 0.5  # the first pass runs over [START, START + PASS]
-
-
-def wall(path):
-    try:
-        with open(path) as f:
-            return float(f.read().split()[-1])
-    except (OSError, ValueError, IndexError):
-        return float("nan")
 
 
 def first_pass(curve):
@@ -128,10 +121,7 @@ def main(work, fig_dir):
             f"| {1e3 * amplitude(c, rows, CASES[name][1]):.2f} | {min(fy) / 1e3:.1f}–{max(fy) / 1e3:.1f} "
             f"| {100 * air / span:.0f} % | {p['drum_work_J_per_m'][0]:.0f} | {s['steps']['newton_iterations']} "
             f"| {'—' if w != w else f'{w:.0f}'} |")
-    table = "\n".join(lines) + "\n"
-    with open(os.path.join(work, "vibratory.md"), "w") as f:
-        f.write(table)
-    print(table)
+    write_table(os.path.join(work, "vibratory.md"), lines)
 
 
 if __name__ == "__main__":
