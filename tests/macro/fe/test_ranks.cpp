@@ -106,6 +106,16 @@ TEST(MacroRanks, DrumOnOneAndTwoRanksGivesTheSameCurves) {
   expect_ranks_agree("roller_elastic_layer", "--set drum.path.passes=1 --set steps.end_time=0.1", 1e-7);
 }
 
+// A drum with a mass, vibrating until it jumps (test_drum_inertia.cpp): its equation of
+// motion from the ranks' sums, in contact and in flight.
+TEST(MacroRanks, AJumpingDrumOnOneAndTwoRanksGivesTheSameCurves) {
+  expect_ranks_agree("roller_elastic_layer",
+                     "--set drum.path.passes=1 --set drum.friction=0 --set drum.mass=1500 "
+                     "--set 'drum.vibration={force_amplitude: 40.0e3, frequency: 30}' "
+                     "--set 'steps={end_time: 0.085, dt: 8.0e-4, dt_max: 8.0e-4}'",
+                     1e-7);
+}
+
 // FE2 on two cells, each on its own rank with its 8 RVEs (the stick-state triaxial case of
 // tests/coupling/test_fe2.cpp; the sample is read on rank 0 and broadcast). Newton stops
 // within 3e-4 of the element forces (3 x the hold tolerance), and the ranks' iterates
