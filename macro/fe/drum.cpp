@@ -190,11 +190,15 @@ std::array<double, 2> DrumContact::abutment_force(double cv) const {
 }
 
 double DrumContact::gap(const Vec3& x, double cv) const {
-  // cv is the height of the drum's lowest point: the gap |x - centre| - R from small
+  const double ra = x[0] - ca_, e = x[dim_ - 1] - cv;
+  return gap(ra, e, std::hypot(ra, e - spec_.radius));
+}
+
+double DrumContact::gap(double ra, double e, double d) const {
+  // e is the height above the drum's lowest point: the gap |x - centre| - R from small
   // differences, free of the cancellation that a penalty of 1e11 Pa/m would feel.
   const double R = spec_.radius;
-  const double ra = x[0] - ca_, e = x[dim_ - 1] - cv;
-  return (ra * ra + e * (e - 2 * R)) / (std::hypot(ra, e - R) + R);
+  return (ra * ra + e * (e - 2 * R)) / (d + R);
 }
 
 std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, double th, bool keep, const Branch* on,
@@ -203,7 +207,7 @@ std::array<double, 4> DrumContact::kernel(Node& n, const Vec3& x, double cv, dou
   const double R = spec_.radius;
   const double ra = x[0] - ca_, rv = x[v] - cv - R;
   const double d = std::hypot(ra, rv);
-  const double gap = this->gap(x, cv);
+  const double gap = this->gap(ra, x[v] - cv, d);
   const double fn = n.lam - n.kn * gap;  // augmented: the multiplier plus the penalty
   std::array<double, 4> out = {0, 0, 0, 0};
   if (keep) {

@@ -139,6 +139,9 @@ class DrumContact {
                                Branch* seen = nullptr) const;
   /// The gap between a node at x and the drum with its lowest point at height cv.
   double gap(const Vec3& x, double cv) const;
+  /// The same from the node's offsets from the drum: ra along x, e above its lowest point,
+  /// and d = |x - centre|.
+  double gap(double ra, double e, double d) const;
   /// Height and angle prescribed at time t (where they are not unknowns).
   double prescribed_height(double t) const;
   double prescribed_angle(double t) const;
