@@ -5,8 +5,7 @@
 # fixed ends. The drum is set down at x = 0.2 m (its load ramped on over 0.05 s) and turns
 # on the layer at 0.2 and 1.8 m, as a roller reverses on the mat: the rolled zone is 1.6 m,
 # more than 10 contact lengths of ~0.14 m, and the turns stay 0.2 m from the ends. (Rolling
-# over the ends onto abutments instead, the drum could not get off the pile of shoved
-# material against the far end in the fifth pass.)
+# over the ends onto abutments instead, on 1.5 m, also runs its 8 passes: docs/roller.md.)
 # Mesh: 200 x 8 cells (10 mm along the path, graded from 8.6 mm at the base to 4.3 mm under
 # the surface; the contact spans ~14 cells). Against 10 mm -> 5 mm cells the first pass of
 # the 1.5 m layer between abutments differed by 3.9 % in the zone's volumetric strain,
