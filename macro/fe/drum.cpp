@@ -141,7 +141,7 @@ double DrumContact::load(double t) const {
 
 std::array<double, 2> DrumContact::inertia(double cv, double t) const {
   const double dt = t - tn_;
-  if (!(spec_.mass > 0) || !(dt > 0)) return {0, 0};
+  if (!height_unknown_ || !(spec_.mass > 0) || !(dt > 0)) return {0, 0};
   const double m = spec_.mass * width_, b = spec_.newmark_beta;
   const double a = (cv - cvn_ - dt * vn_) / (b * dt * dt) - (0.5 / b - 1) * an_;
   return {m * a, m / (b * dt * dt)};
@@ -306,14 +306,14 @@ bool DrumContact::evaluate(Vec x, double t) {
       }
     }
     // A drum with a mass: the upward force less the line load accelerates it.
-    const std::array<double, 2> in = height_unknown_ ? inertia(c, t) : std::array<double, 2>{0, 0};
+    const std::array<double, 2> in = inertia(c, t);
     return Sweep{{s[0] - P - in[0], s[1] + M}, {{s[2] - in[1], s[3]}, {s[4], s[5]}}, s[6], s[7], s[8], s[9]};
   };
   // The force is known to 1e-10 of the load, or to what the rounding of the heights allows
   // (the penalties, and a drum's inertia over the step, times a few ulps of the
   // coordinates). A vibrating drum's load may pull (exciter beyond the line load).
   const double ulp = 8 * std::numeric_limits<double>::epsilon() * (std::abs(top_) + std::abs(cv_) + 1e-6 * R);
-  const double k_inertia = height_unknown_ ? inertia(cv_, t)[1] : 0;
+  const double k_inertia = inertia(cv_, t)[1];
   const auto force_tol = [&](const Sweep& w) {
     return 1e-10 * std::max(std::abs(P), w.fsum) + ulp * (w.ksum + k_inertia) + 1e-300;
   };
@@ -339,7 +339,7 @@ bool DrumContact::evaluate(Vec x, double t) {
   double th = angle_unknown_ ? th_ : prescribed_angle(t);
   // Not touching: lower the drum onto the surface (a drum with a mass may fly instead: its
   // equation of motion has a root off the surface too).
-  if (height_unknown_ && inertia(cv, t)[1] == 0 && sweep(cv, th, false).count == 0) {
+  if (height_unknown_ && k_inertia == 0 && sweep(cv, th, false).count == 0) {
     cv = touching_height();
     if (P > 0) cv -= 1e-9 * R;
   }
@@ -366,10 +366,9 @@ bool DrumContact::evaluate(Vec x, double t) {
   }
   cv_ = cv;
   th_ = th;
-  if (inertia(cv, t)[1] > 0) {
-    const double dt = t - tn_;
-    acc_ = inertia(cv, t)[0] / (spec_.mass * width_);
-    vel_ = vn_ + dt * ((1 - spec_.newmark_gamma) * an_ + spec_.newmark_gamma * acc_);
+  if (const std::array<double, 2> in = inertia(cv, t); in[1] > 0) {
+    acc_ = in[0] / (spec_.mass * width_);
+    vel_ = vn_ + (t - tn_) * ((1 - spec_.newmark_gamma) * an_ + spec_.newmark_gamma * acc_);
   } else {
     acc_ = vel_ = 0;  // at rest: the start, or a drum without a mass
   }

@@ -164,8 +164,9 @@ class DrumContact {
   std::vector<Node> nodes_;
   /// A drum with a mass, over the step from the committed time to t: its inertial force
   /// m h'' with its lowest point at height cv (Newmark's acceleration at the step's end) and
-  /// the derivative m dh''/dcv (both for the drum's whole width); {0, 0} without a mass or
-  /// at the committed time itself (the drum is then in equilibrium: the start at rest).
+  /// the derivative m dh''/dcv (both for the drum's whole width); {0, 0} without a mass, for
+  /// a prescribed height, or at the committed time itself (the drum is then in equilibrium:
+  /// the start at rest).
   std::array<double, 2> inertia(double cv, double t) const;
 
   // The drum: position, height of its lowest point and angle, committed (n) and at the
